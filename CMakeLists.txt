@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(Tessera VERSION 0.1.0 LANGUAGES CXX)
+
+# Tessera: a tile-based, multithreaded software rasterizer for teaching the deferred
+# SSAO pipeline. See README.md and docs/pipeline.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TESSERA_BUILD_TESTS "Build the test suite" ON)
+option(TESSERA_WERROR "Treat warnings as errors" OFF)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 as an include dir and fails
+# without OpenCV, so OpenImageIO is found through its pkg-config file instead.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+add_library(tessera_warnings INTERFACE)
+target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(TESSERA_WERROR)
+  target_compile_options(tessera_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(shaders_cpp)
+add_subdirectory(engine)
+
+if(TESSERA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

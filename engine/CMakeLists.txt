@@ -1,0 +1,38 @@
+# The engine: scene loading, the rasterizer, the pass graph, image I/O.
+add_library(tessera_engine STATIC
+  core/error.cpp
+  core/color.cpp
+  core/thread_pool.cpp
+  scene/scene.cpp
+  scene/cornell.cpp
+  scene/gltf_accessor.cpp
+  scene/gltf_loader.cpp
+  scene/scene_source.cpp
+  raster/clipper.cpp
+  raster/setup.cpp
+  raster/binner.cpp
+  raster/rasterizer.cpp
+  pipeline/settings.cpp
+  pipeline/frame_graph.cpp
+  pipeline/renderer.cpp
+  pipeline/passes/gbuffer_pass.cpp
+  pipeline/passes/ssao_kernel_pass.cpp
+  pipeline/passes/ssao_pass.cpp
+  pipeline/passes/blur_pass.cpp
+  pipeline/passes/lighting_pass.cpp
+  pipeline/passes/composite_pass.cpp
+  io/atomic_file.cpp
+  io/image_io.cpp
+  io/buffer_views.cpp
+  io/frame_writer.cpp
+  io/compare.cpp)
+target_include_directories(tessera_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(tessera_engine
+  PUBLIC tessera_shaders glm::glm Threads::Threads
+  PRIVATE tessera_warnings TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json)
+
+add_executable(tessera
+  cli/main.cpp
+  cli/render_command.cpp
+  cli/compare_command.cpp)
+target_link_libraries(tessera PRIVATE tessera_engine CLI11::CLI11 tessera_warnings)

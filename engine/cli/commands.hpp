@@ -1,0 +1,19 @@
+#pragma once
+// The `tessera` subcommands. Each registers its options on the CLI11 app and returns the
+// function that runs it; the function returns the process exit status.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace tessera::cli {
+
+using Command = std::function<int()>;
+
+Command add_render_command(CLI::App& app);
+Command add_compare_command(CLI::App& app);
+
+// Exit statuses: 0 success / images match, 1 images differ, 2 bad input or usage.
+constexpr int kExitDiffer = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace tessera::cli

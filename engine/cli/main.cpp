@@ -1,0 +1,36 @@
+// tessera: the command-line front end. See README.md for the commands.
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"Tessera: a tile-based software rasterizer for teaching the deferred SSAO pipeline"};
+    app.require_subcommand(1);
+    std::map<CLI::App*, tessera::cli::Command> commands;
+    auto add = [&](tessera::cli::Command cmd) { commands[app.get_subcommands({}).back()] = std::move(cmd); };
+    add(tessera::cli::add_render_command(app));
+    add(tessera::cli::add_compare_command(app));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int status = app.exit(e);
+        return status == 0 ? 0 : tessera::cli::kExitBadInput;
+    }
+    try {
+        for (auto& [sub, cmd] : commands)
+            if (sub->parsed()) return cmd();
+    } catch (const tessera::InputError& e) {
+        std::fprintf(stderr, "tessera: error: %s\n", e.what());
+        return tessera::cli::kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "tessera: error: out of memory\n");
+        return tessera::cli::kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "tessera: internal error: %s\n", e.what());
+        return 3;
+    }
+    return tessera::cli::kExitBadInput;
+}

@@ -1,0 +1,86 @@
+// tessera render SCENE [options]: one frame through every stage, each stage's image written.
+#include <cstdio>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "io/frame_writer.hpp"
+#include "pipeline/renderer.hpp"
+#include "scene/scene_source.hpp"
+
+namespace tessera::cli {
+namespace {
+
+struct RenderOptions {
+    std::string scene;
+    std::string out = "out";
+    RenderSettings settings;
+    std::string kernel = "biased";
+    std::string blur = "box4";
+    bool no_ssao = false;
+    std::vector<std::string> outputs;
+    bool quiet = false;
+};
+
+int run_render(RenderOptions& o) {
+    RenderSettings& s = o.settings;
+    s.ssao.enabled = !o.no_ssao;
+    s.ssao.kernel = o.kernel == "uniform" ? shaders::KernelShape::Uniform : shaders::KernelShape::Biased;
+    s.blur = o.blur == "none" ? BlurMode::None : BlurMode::Box4;
+    for (const auto& item : o.outputs)
+        if (!item.empty()) s.outputs.push_back(item);
+    validate(s);
+    const Scene scene = load_scene(o.scene);
+    const FrameResult frame = render_frame(scene, s);
+    const auto written = io::write_frame(o.out, frame);
+    if (o.quiet) return 0;
+    double total = 0.0;
+    std::printf("tessera: %s, %dx%d, %u thread(s), %dx%d tiles, camera '%s'\n", scene.source.c_str(), s.width, s.height,
+                s.threads, s.tile, s.tile, frame.report.camera.c_str());
+    for (const auto& p : frame.report.passes) {
+        std::printf("  %-12s %9.2f ms\n", p.name.c_str(), p.ms);
+        total += p.ms;
+    }
+    std::printf("  %-12s %9.2f ms\n", "frame", total);
+    for (const auto& sk : frame.report.skipped) std::printf("  %-12s skipped (%s)\n", sk.name.c_str(), sk.reason.c_str());
+    const auto& t = frame.report.triangles;
+    std::printf("  triangles: %llu submitted, %llu culled, %llu clipped, %llu binned\n",
+                static_cast<unsigned long long>(t.submitted), static_cast<unsigned long long>(t.culled),
+                static_cast<unsigned long long>(t.clipped), static_cast<unsigned long long>(t.binned));
+    std::printf("wrote %zu files to %s/:\n", written.size(), o.out.c_str());
+    for (const auto& p : written) std::printf("  %s\n", p.string().c_str());
+    return 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& app) {
+    auto o = std::make_shared<RenderOptions>();
+    o->settings.threads = std::max(1u, std::thread::hardware_concurrency());
+    CLI::App* cmd = app.add_subcommand("render", "Render SCENE through G-buffer, SSAO, blur, lighting and composite");
+    cmd->add_option("scene", o->scene, "a .gltf/.glb file, or 'cornell' for the built-in Cornell box")->required();
+    cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+    cmd->add_option("--width", o->settings.width, "image width in pixels")->capture_default_str();
+    cmd->add_option("--height", o->settings.height, "image height in pixels")->capture_default_str();
+    cmd->add_option("--threads", o->settings.threads, "worker threads; 0 runs everything on the calling thread")
+        ->capture_default_str();
+    cmd->add_option("--tile", o->settings.tile, "tile edge in pixels")->capture_default_str();
+    cmd->add_option("--camera", o->settings.camera, "camera index in traversal order (default: the first)");
+    cmd->add_option("--ssao-samples", o->settings.ssao.samples, "SSAO kernel size")->capture_default_str();
+    cmd->add_option("--ssao-radius", o->settings.ssao.radius, "SSAO radius in scene units")->capture_default_str();
+    cmd->add_option("--ssao-bias", o->settings.ssao.bias, "SSAO depth bias in scene units")->capture_default_str();
+    cmd->add_option("--ssao-kernel", o->kernel, "kernel shape")->check(CLI::IsMember({"biased", "uniform"}))
+        ->capture_default_str();
+    cmd->add_option("--blur", o->blur, "AO blur")->check(CLI::IsMember({"box4", "none"}))->capture_default_str();
+    cmd->add_flag("--no-ssao", o->no_ssao, "leave out SSAO and its blur (ambient is unoccluded)");
+    cmd->add_option("--outputs", o->outputs, "comma-separated outputs: depth,position,normal,albedo,ssao,ssao_blur,lighting,final")
+        ->delimiter(',');
+    cmd->add_option("--seed", o->settings.ssao.seed, "seed of the SSAO kernel and noise")->capture_default_str();
+    cmd->add_option("--exposure", o->settings.exposure, "exposure multiplier before tone mapping")->capture_default_str();
+    cmd->add_option("--ambient", o->settings.ambient, "ambient term k_a")->capture_default_str();
+    cmd->add_flag("--no-cull", [o](std::int64_t) { o->settings.cull_back_faces = false; }, "draw back faces too");
+    cmd->add_flag("--quiet", o->quiet, "print nothing on success");
+    return [o] { return run_render(*o); };
+}
+
+}  // namespace tessera::cli

@@ -1,0 +1,28 @@
+#pragma once
+// sRGB transfer functions (IEC 61966-2-1), used for textures (glTF baseColorTexture is
+// sRGB-encoded), for the albedo G-buffer target (stored 8-bit sRGB like GL_SRGB8_ALPHA8)
+// and for the composite's output encoding.
+#include <cmath>
+#include <cstdint>
+
+namespace tessera {
+
+inline float srgb_to_linear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+inline float linear_to_srgb(float c) {
+    return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+// Quantise [0, 1] to 8 bits with round-to-nearest; NaN and out-of-range values clamp.
+inline std::uint8_t unorm8(float v) {
+    if (!(v > 0.0f)) return 0;
+    if (v >= 1.0f) return 255;
+    return static_cast<std::uint8_t>(v * 255.0f + 0.5f);
+}
+
+// Decoding table for 8-bit sRGB texels.
+const float* srgb8_to_linear_table();
+
+}  // namespace tessera

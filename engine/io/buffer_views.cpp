@@ -1,0 +1,83 @@
+#include "io/buffer_views.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/common.hpp>
+
+#include "core/color.hpp"
+
+namespace tessera::io {
+
+ImageRGBA8 view_normal(const ImageRGB32F& normal, const ImageRGBA32F* position) {
+    ImageRGBA8 out(normal.width(), normal.height(), glm::u8vec4(0, 0, 0, 255));
+    for (int y = 0; y < normal.height(); ++y)
+        for (int x = 0; x < normal.width(); ++x) {
+            if (position && position->at(x, y).w == 0.0f) continue;
+            const glm::vec3 n = normal.at(x, y) * 0.5f + 0.5f;
+            out.at(x, y) = {unorm8(n.x), unorm8(n.y), unorm8(n.z), 255};
+        }
+    return out;
+}
+
+ImageRGBA8 view_position(const ImageRGBA32F& position) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const auto& p : position.texels())
+        if (p.w != 0.0f) {
+            lo = glm::min(lo, glm::vec3(p));
+            hi = glm::max(hi, glm::vec3(p));
+        }
+    const glm::vec3 scale = 1.0f / glm::max(hi - lo, glm::vec3(1e-20f));
+    ImageRGBA8 out(position.width(), position.height(), glm::u8vec4(0, 0, 0, 255));
+    for (int y = 0; y < position.height(); ++y)
+        for (int x = 0; x < position.width(); ++x) {
+            const glm::vec4 p = position.at(x, y);
+            if (p.w == 0.0f) continue;
+            const glm::vec3 t = (glm::vec3(p) - lo) * scale;
+            out.at(x, y) = {unorm8(t.x), unorm8(t.y), unorm8(t.z), 255};
+        }
+    return out;
+}
+
+ImageRGBA8 view_depth(const ImageR32F& depth) {
+    float lo = INFINITY, hi = -INFINITY;
+    for (float d : depth.texels())
+        if (d < 1.0f) {
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+        }
+    const float scale = 1.0f / std::max(hi - lo, 1e-20f);
+    ImageRGBA8 out(depth.width(), depth.height(), glm::u8vec4(255, 255, 255, 255));
+    for (int y = 0; y < depth.height(); ++y)
+        for (int x = 0; x < depth.width(); ++x) {
+            const float d = depth.at(x, y);
+            if (d >= 1.0f) continue;
+            const std::uint8_t g = unorm8((d - lo) * scale);
+            out.at(x, y) = {g, g, g, 255};
+        }
+    return out;
+}
+
+ImageRGBA8 view_scalar(const ImageR32F& value) {
+    ImageRGBA8 out(value.width(), value.height());
+    for (int y = 0; y < value.height(); ++y)
+        for (int x = 0; x < value.width(); ++x) {
+            const std::uint8_t g = unorm8(value.at(x, y));
+            out.at(x, y) = {g, g, g, 255};
+        }
+    return out;
+}
+
+ImageRGBA8 view_linear(const ImageRGB32F& radiance) {
+    ImageRGBA8 out(radiance.width(), radiance.height());
+    for (int y = 0; y < radiance.height(); ++y)
+        for (int x = 0; x < radiance.width(); ++x) {
+            const glm::vec3 c = radiance.at(x, y);
+            out.at(x, y) = {unorm8(linear_to_srgb(std::clamp(c.r, 0.0f, 1.0f))),
+                            unorm8(linear_to_srgb(std::clamp(c.g, 0.0f, 1.0f))),
+                            unorm8(linear_to_srgb(std::clamp(c.b, 0.0f, 1.0f))), 255};
+        }
+    return out;
+}
+
+}  // namespace tessera::io

@@ -1,0 +1,82 @@
+#include "io/frame_writer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "io/buffer_views.hpp"
+#include "io/image_io.hpp"
+
+namespace tessera::io {
+
+std::string frame_report_json(const FrameReport& r) {
+    nlohmann::ordered_json j;
+    j["scene"] = r.scene;
+    j["camera"] = r.camera;
+    j["width"] = r.width;
+    j["height"] = r.height;
+    j["threads"] = r.threads;
+    j["tile"] = r.tile;
+    j["passes"] = nlohmann::ordered_json::array();
+    for (const auto& p : r.passes) j["passes"].push_back({{"name", p.name}, {"ms", p.ms}});
+    j["skipped_passes"] = nlohmann::ordered_json::array();
+    for (const auto& s : r.skipped) j["skipped_passes"].push_back({{"name", s.name}, {"reason", s.reason}});
+    j["buffers"] = nlohmann::ordered_json::array();
+    std::uint64_t total = 0;
+    for (const auto& b : r.buffers) {
+        j["buffers"].push_back({{"name", b.name}, {"format", b.format}, {"bytes", b.bytes}});
+        total += b.bytes;
+    }
+    j["buffer_bytes_total"] = total;
+    j["varyings"] = r.varyings;
+    j["triangles"] = {{"submitted", r.triangles.submitted},
+                      {"culled", r.triangles.culled},
+                      {"clipped", r.triangles.clipped},
+                      {"binned", r.triangles.binned},
+                      {"nonfinite_dropped", r.triangles.nonfinite}};
+    return j.dump(2) + "\n";
+}
+
+std::vector<std::filesystem::path> write_frame(const std::filesystem::path& dir, const FrameResult& frame) {
+    prepare_output_directory(dir);
+    const FrameBuffers& b = frame.buffers;
+    std::vector<std::filesystem::path> written;
+    auto png = [&](const char* name, const ImageRGBA8& img) {
+        write_png(dir / name, img);
+        written.push_back(dir / name);
+    };
+    auto exr = [&](const char* name, const auto& img) {
+        write_exr(dir / name, img);
+        written.push_back(dir / name);
+    };
+    if (b.albedo) png("albedo.png", *b.albedo);
+    if (b.normal) {
+        exr("normal.exr", *b.normal);
+        png("normal.png", view_normal(*b.normal, b.position ? &*b.position : nullptr));
+    }
+    if (b.position) {
+        exr("position.exr", *b.position);
+        png("position.png", view_position(*b.position));
+    }
+    if (b.depth) {
+        exr("depth.exr", *b.depth);
+        png("depth.png", view_depth(*b.depth));
+    }
+    if (b.ssao) {
+        exr("ssao.exr", *b.ssao);
+        png("ssao.png", view_scalar(*b.ssao));
+    }
+    if (b.ssao_blur) {
+        exr("ssao_blur.exr", *b.ssao_blur);
+        png("ssao_blur.png", view_scalar(*b.ssao_blur));
+    }
+    if (b.lighting) {
+        exr("lighting.exr", *b.lighting);
+        png("lighting.png", view_linear(*b.lighting));
+    }
+    if (b.final) png("final.png", *b.final);
+    write_text_atomically(dir / "frame.json", frame_report_json(frame.report));
+    written.push_back(dir / "frame.json");
+    return written;
+}
+
+}  // namespace tessera::io

@@ -1,0 +1,22 @@
+#pragma once
+// Image files through OpenImageIO: EXR for float buffers, PNG for 8-bit ones, written
+// atomically, rows top first.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/image.hpp"
+
+namespace tessera::io {
+
+// `channels` floats per pixel, row-major, top row first.
+void write_exr(const std::filesystem::path& path, int width, int height, int channels, const float* data,
+               const std::vector<std::string>& channel_names);
+void write_png(const std::filesystem::path& path, int width, int height, int channels, const std::uint8_t* data);
+
+void write_exr(const std::filesystem::path& path, const ImageR32F& image, const std::string& channel = "Y");
+void write_exr(const std::filesystem::path& path, const ImageRGB32F& image);
+void write_exr(const std::filesystem::path& path, const ImageRGBA32F& image);
+void write_png(const std::filesystem::path& path, const ImageRGBA8& image, bool with_alpha = false);
+
+}  // namespace tessera::io

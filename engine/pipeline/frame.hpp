@@ -1,0 +1,97 @@
+#pragma once
+// What one frame owns: the named buffers the passes read and write, and the report of what
+// ran. A buffer is a std::optional that stays empty unless some pass needs it, so a frame
+// that does not use a buffer never allocates it.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "core/image.hpp"
+#include "core/thread_pool.hpp"
+#include "pipeline/settings.hpp"
+#include "scene/scene.hpp"
+#include "shaders_cpp/ssao_kernel.hpp"
+
+namespace tessera {
+
+struct FrameBuffers {
+    std::optional<ImageR32F> depth;        // window depth, [0, 1], 1 = background
+    std::optional<ImageRGBA32F> position;  // view space xyz, w = 1 covered / 0 background
+    std::optional<ImageRGB32F> normal;     // view space unit normal
+    std::optional<ImageRGBA8> albedo;      // base colour, 8-bit sRGB (as GL_SRGB8_ALPHA8)
+    std::optional<ImageRGB32F> emissive;   // only for scenes with emissive materials
+    std::optional<std::vector<glm::vec3>> ssao_kernel;
+    std::optional<shaders::NoiseTexture> ssao_noise;
+    std::optional<ImageR32F> ssao;         // raw AO, 1 = unoccluded
+    std::optional<ImageR32F> ssao_blur;
+    std::optional<ImageRGB32F> lighting;   // linear HDR radiance
+    std::optional<ImageRGBA8> final;       // tone-mapped, sRGB-encoded
+};
+
+struct BufferInfo {
+    std::string name;
+    std::string format;
+    std::uint64_t bytes = 0;
+};
+
+struct PassTiming {
+    std::string name;
+    double ms = 0.0;
+};
+
+struct SkippedPass {
+    std::string name;
+    std::string reason;
+};
+
+struct TriangleCounts {
+    std::uint64_t submitted = 0, culled = 0, clipped = 0, binned = 0, nonfinite = 0;
+};
+
+struct FrameReport {
+    std::vector<PassTiming> passes;
+    std::vector<SkippedPass> skipped;
+    std::vector<BufferInfo> buffers;
+    std::vector<std::string> varyings;
+    TriangleCounts triangles;
+    unsigned threads = 0;
+    int tile = 0;
+    int width = 0, height = 0;
+    std::string scene;
+    std::string camera;
+};
+
+// The camera a frame is seen through, resolved once.
+struct FrameCamera {
+    std::string name;
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    float znear = 0.1f, zfar = 100.0f;
+};
+
+struct FrameContext {
+    const Scene& scene;
+    const RenderSettings& settings;
+    FrameCamera camera;
+    ThreadPool& pool;
+    FrameBuffers buffers;
+    FrameReport report;
+};
+
+// Runs fn(x, y) for every pixel, in parallel over bands of rows. Each pixel's value must
+// depend only on its inputs, never on which band or thread computes it.
+template <class Fn>
+void for_each_pixel(ThreadPool& pool, int width, int height, const Fn& fn) {
+    constexpr int kBand = 8;
+    const int bands = (height + kBand - 1) / kBand;
+    pool.parallel_for(static_cast<std::size_t>(bands), [&](std::size_t b) {
+        const int y0 = static_cast<int>(b) * kBand, y1 = std::min(y0 + kBand, height);
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < width; ++x) fn(x, y);
+    });
+}
+
+}  // namespace tessera

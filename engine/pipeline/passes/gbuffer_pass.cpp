@@ -1,0 +1,140 @@
+// The geometry pass: runs the G-buffer vertex shader over every mesh instance, hands the
+// triangles to the rasterizer, and runs the fragment shader for each fragment that passes
+// the depth test, writing only the targets the frame needs.
+//
+// Varyings are packed into a flat float array whose layout depends on what is needed:
+// a depth-only frame interpolates nothing, an untextured scene no UVs.
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include "core/color.hpp"
+#include "pipeline/passes/passes.hpp"
+#include "raster/rasterizer.hpp"
+#include "shaders_cpp/gbuffer.hpp"
+
+namespace tessera {
+namespace {
+
+struct VaryingLayout {
+    int position = -1, normal = -1, uv = -1;  // float offsets, -1 = not interpolated
+    int count = 0;
+    std::vector<std::string> names;
+
+    void add(int& slot, int size, const char* name) {
+        slot = count;
+        count += size;
+        names.emplace_back(name);
+    }
+    void pack(const shaders::GBufferVaryings& v, float* out) const {
+        if (position >= 0) for (int i = 0; i < 3; ++i) out[position + i] = v.view_position[i];
+        if (normal >= 0) for (int i = 0; i < 3; ++i) out[normal + i] = v.view_normal[i];
+        if (uv >= 0) for (int i = 0; i < 2; ++i) out[uv + i] = v.uv[i];
+    }
+    shaders::GBufferVaryings unpack(const float* in) const {
+        shaders::GBufferVaryings v{glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, 1.0f), glm::vec2(0.0f)};
+        if (position >= 0) v.view_position = glm::vec3(in[position], in[position + 1], in[position + 2]);
+        if (normal >= 0) v.view_normal = glm::vec3(in[normal], in[normal + 1], in[normal + 2]);
+        if (uv >= 0) v.uv = glm::vec2(in[uv], in[uv + 1]);
+        return v;
+    }
+};
+
+class GBufferPass final : public Pass {
+public:
+    PassDesc describe(const FrameContext& frame) const override {
+        PassDesc d{"gbuffer", {}, {{"depth", "r32f"}, {"position", "rgba32f"}, {"normal", "rgb32f"}, {"albedo", "rgba8_srgb"}}, {"depth"}};
+        if (frame.scene.uses_emission()) d.outputs.push_back({"emissive", "rgb32f"});
+        return d;
+    }
+
+    void run(FrameContext& frame, const std::set<std::string>& out) override {
+        const int w = frame.settings.width, h = frame.settings.height;
+        FrameBuffers& b = frame.buffers;
+        const bool want_position = out.count("position") > 0, want_normal = out.count("normal") > 0;
+        const bool want_albedo = out.count("albedo") > 0, want_emissive = out.count("emissive") > 0;
+        b.depth.emplace(w, h, 1.0f);
+        if (want_position) b.position.emplace(w, h, glm::vec4(0.0f));
+        if (want_normal) b.normal.emplace(w, h, glm::vec3(0.0f));
+        if (want_albedo) b.albedo.emplace(w, h, glm::u8vec4(0));
+        if (want_emissive) b.emissive.emplace(w, h, glm::vec3(0.0f));
+
+        VaryingLayout layout;
+        if (want_position) layout.add(layout.position, 3, "view_position");
+        if (want_normal) layout.add(layout.normal, 3, "view_normal");
+        if (want_albedo && frame.scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
+        frame.report.varyings = layout.names;
+        const bool shade = want_position || want_normal || want_albedo || want_emissive;
+
+        raster::Rasterizer rasterizer({w, h}, frame.settings.tile, layout.count, frame.pool);
+        std::vector<shaders::GBufferUniforms> uniforms;
+        for (const MeshInstance& inst : frame.scene.instances)
+            uniforms.push_back(draw_uniforms(frame, inst));
+        std::vector<glm::vec4> clip;
+        std::vector<float> varyings;
+        for (std::size_t d = 0; d < frame.scene.instances.size(); ++d) {
+            const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+            shade_vertices(frame, mesh, uniforms[d], layout, clip, varyings);
+            const bool cull = frame.settings.cull_back_faces && !uniforms[d].double_sided;
+            rasterizer.draw(static_cast<std::uint32_t>(d),
+                            {clip, varyings, mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None});
+        }
+
+        const auto& stats = rasterizer.stats();
+        frame.report.triangles = {stats.submitted, stats.culled, stats.clipped, stats.binned, stats.nonfinite};
+        if (!shade) {
+            rasterizer.execute(*b.depth, [](const raster::Fragment&) {});
+            return;
+        }
+        rasterizer.execute(*b.depth, [&](const raster::Fragment& f) {
+            const shaders::GBufferUniforms& u = uniforms[f.draw];
+            const shaders::GBufferFragmentOutput o =
+                shaders::gbuffer_fragment({layout.unpack(f.varyings), f.front_facing}, u);
+            if (want_position) b.position->at(f.x, f.y) = glm::vec4(o.view_position, 1.0f);
+            if (want_normal) b.normal->at(f.x, f.y) = o.view_normal;
+            if (want_albedo)
+                b.albedo->at(f.x, f.y) = glm::u8vec4(unorm8(linear_to_srgb(o.albedo.r)), unorm8(linear_to_srgb(o.albedo.g)),
+                                                     unorm8(linear_to_srgb(o.albedo.b)), unorm8(o.albedo.a));
+            if (want_emissive) b.emissive->at(f.x, f.y) = o.emissive;
+        });
+    }
+
+private:
+    static shaders::GBufferUniforms draw_uniforms(const FrameContext& frame, const MeshInstance& inst) {
+        const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(inst.mesh)];
+        const Material& mat = frame.scene.material_of(mesh);
+        shaders::GBufferUniforms u;
+        u.model_view = frame.camera.view * inst.world;
+        u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
+        u.projection = frame.camera.projection;
+        u.base_color = mat.base_color;
+        if (mat.base_color_texture >= 0 && !mesh.uv0.empty())
+            u.base_color_texture = &frame.scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
+        u.emissive = mat.emissive;
+        u.double_sided = mat.double_sided;
+        return u;
+    }
+
+    // The vertex stage: every vertex of the mesh, in parallel (each is independent).
+    static void shade_vertices(FrameContext& frame, const Mesh& mesh, const shaders::GBufferUniforms& u,
+                               const VaryingLayout& layout, std::vector<glm::vec4>& clip, std::vector<float>& varyings) {
+        const std::size_t n = mesh.positions.size();
+        const auto nv = static_cast<std::size_t>(layout.count);
+        clip.resize(n);
+        varyings.resize(n * nv);
+        constexpr std::size_t kChunk = 4096;
+        frame.pool.parallel_for((n + kChunk - 1) / kChunk, [&](std::size_t c) {
+            for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+                const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i],
+                                                     mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[i]};
+                const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, u);
+                clip[i] = o.clip_position;
+                layout.pack(o.varyings, varyings.data() + i * nv);
+            }
+        });
+    }
+};
+
+}  // namespace
+
+std::unique_ptr<Pass> make_gbuffer_pass() { return std::make_unique<GBufferPass>(); }
+
+}  // namespace tessera

@@ -1,0 +1,40 @@
+#include "pipeline/settings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "raster/fixed_point.hpp"
+
+namespace tessera {
+
+const std::vector<std::string>& all_output_names() {
+    static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "ssao",
+                                                   "ssao_blur", "lighting", "final"};
+    return names;
+}
+
+void validate(const RenderSettings& s) {
+    auto bad = [](const std::string& what) { throw InputError(what); };
+    if (s.width < 1 || s.width > raster::kMaxViewport)
+        bad("--width " + std::to_string(s.width) + ": must be in [1, " + std::to_string(raster::kMaxViewport) + "]");
+    if (s.height < 1 || s.height > raster::kMaxViewport)
+        bad("--height " + std::to_string(s.height) + ": must be in [1, " + std::to_string(raster::kMaxViewport) + "]");
+    if (s.tile < 8 || s.tile > 1024) bad("--tile " + std::to_string(s.tile) + ": must be in [8, 1024]");
+    if (s.threads > 256) bad("--threads " + std::to_string(s.threads) + ": must be in [0, 256]");
+    if (s.ssao.samples < 1 || s.ssao.samples > 1024)
+        bad("--ssao-samples " + std::to_string(s.ssao.samples) + ": must be in [1, 1024]");
+    if (!(s.ssao.radius > 0.0f) || !std::isfinite(s.ssao.radius)) bad("--ssao-radius: must be a finite number > 0");
+    if (!std::isfinite(s.ssao.bias)) bad("--ssao-bias: must be finite");
+    if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure)) bad("--exposure: must be a finite number > 0");
+    const auto& known = all_output_names();
+    for (const auto& o : s.outputs) {
+        if (std::find(known.begin(), known.end(), o) == known.end())
+            bad("--outputs: unknown output '" + o + "' (known: depth, position, normal, albedo, ssao, ssao_blur, lighting, final)");
+        if (!s.ssao.enabled && (o == "ssao" || o == "ssao_blur"))
+            bad("--outputs " + o + ": not produced with --no-ssao");
+        if (s.blur == BlurMode::None && o == "ssao_blur") bad("--outputs ssao_blur: not produced with --blur none");
+    }
+}
+
+}  // namespace tessera

@@ -1,0 +1,45 @@
+#pragma once
+// Everything `tessera render` can be told, with the documented defaults.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shaders_cpp/ssao_kernel.hpp"
+
+namespace tessera {
+
+enum class BlurMode { Box4, None };
+
+struct SsaoSettings {
+    bool enabled = true;
+    int samples = 16;
+    // Scene units (metres). 0.1 m suits room-sized scenes such as the Cornell box (0.56 m)
+    // and matches ../shared/tools/glref's defaults, so the two can be compared directly.
+    float radius = 0.1f;
+    float bias = 0.0025f;
+    shaders::KernelShape kernel = shaders::KernelShape::Biased;
+    std::uint64_t seed = 1;
+};
+
+struct RenderSettings {
+    int width = 1280;
+    int height = 720;
+    unsigned threads = 0;   // worker threads; 0 = everything on the calling thread
+    int tile = 64;          // tile edge in pixels
+    int camera = -1;        // index into Scene::cameras; -1 = the first (or the default camera)
+    bool cull_back_faces = true;
+    SsaoSettings ssao;
+    BlurMode blur = BlurMode::Box4;
+    float exposure = 1.0f;
+    float ambient = 0.5f;
+    // The buffers the caller wants; empty = every output the settings allow.
+    std::vector<std::string> outputs;
+};
+
+// Names accepted by --outputs, in pipeline order.
+const std::vector<std::string>& all_output_names();
+
+// Checks ranges (size, tile, samples, ...) and throws InputError naming the option.
+void validate(const RenderSettings& s);
+
+}  // namespace tessera

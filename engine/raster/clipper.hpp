@@ -1,0 +1,40 @@
+#pragma once
+// Homogeneous clipping (Sutherland-Hodgman against planes in clip space, before the divide:
+// Blinn & Newell 1978). Only the near and far planes are always clipped; x and y are clipped
+// to the guard band, and only when a vertex would leave it, so ordinary triangles that poke
+// out of the viewport are left to the rasterizer's scissor.
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+namespace tessera::raster {
+
+// A vertex in clip space with its varyings (a pointer into the caller's storage).
+struct ClipPolygonVertex {
+    glm::vec4 clip;
+    std::size_t varyings;  // offset of this vertex's varyings in ClipScratch::varyings
+};
+
+struct ClipScratch {
+    std::vector<ClipPolygonVertex> in, out;
+    std::vector<float> varyings;
+};
+
+struct ClipPlanes {
+    float guard_x = 1.0f;  // |x| <= guard_x * w keeps x inside the guard band
+    float guard_y = 1.0f;
+};
+
+enum class ClipResult { Inside, Outside, Clipped };
+
+// Classifies a triangle without clipping it: Inside (no plane cuts it), Outside (all three
+// vertices outside one plane, or outside one side of the view frustum) or Clipped (needs
+// clip_polygon).
+ClipResult classify(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const ClipPlanes& planes);
+
+// Clips the polygon in scratch.in (varyings `count` floats each) against near, far and the
+// guard band. The result is left in scratch.in; fewer than 3 vertices means nothing is left.
+void clip_polygon(ClipScratch& scratch, int count, const ClipPlanes& planes);
+
+}  // namespace tessera::raster

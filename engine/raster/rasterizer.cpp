@@ -1,0 +1,108 @@
+#include "raster/rasterizer.hpp"
+
+#include <cmath>
+
+#include "raster/clipper.hpp"
+#include "raster/fixed_point.hpp"
+
+namespace tessera::raster {
+namespace {
+
+constexpr std::size_t kChunk = 2048;  // triangles per front-end work item
+
+struct ChunkOutput {
+    std::vector<SetupTriangle> triangles;
+    std::vector<float> varyings;
+    RasterStats stats;
+};
+
+bool finite(const glm::vec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+}  // namespace
+
+Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool)
+    : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool) {}
+
+void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& in) {
+    const std::size_t tri_count = in.indices.size() / 3;
+    const std::size_t chunks = (tri_count + kChunk - 1) / kChunk;
+    std::vector<ChunkOutput> out(chunks);
+    const auto nv = static_cast<std::size_t>(varying_count_);
+    const ClipPlanes planes{static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.width),
+                            static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.height)};
+
+    pool_.parallel_for(chunks, [&](std::size_t c) {
+        ChunkOutput& o = out[c];
+        ClipScratch scratch;
+        auto emit = [&](const glm::vec4* pos[3], const float* vary[3], std::uint32_t prim) {
+            SetupTriangle t;
+            int order[3];
+            const SetupResult r = setup_triangle(*pos[0], *pos[1], *pos[2], viewport_, in.cull, t, order);
+            if (r == SetupResult::ZeroArea || r == SetupResult::BackFacing) {
+                ++o.stats.culled;
+                return;
+            }
+            if (r == SetupResult::OutsideViewport) return;
+            t.draw = draw_id;
+            t.primitive = prim;
+            t.varyings = static_cast<std::uint32_t>(o.varyings.size());
+            for (int k = 0; k < 3; ++k) o.varyings.insert(o.varyings.end(), vary[order[k]], vary[order[k]] + nv);
+            o.triangles.push_back(t);
+        };
+        const std::size_t end = std::min(tri_count, (c + 1) * kChunk);
+        for (std::size_t tri = c * kChunk; tri < end; ++tri) {
+            ++o.stats.submitted;
+            const std::uint32_t i[3] = {in.indices[3 * tri], in.indices[3 * tri + 1], in.indices[3 * tri + 2]};
+            const glm::vec4* pos[3] = {&in.clip[i[0]], &in.clip[i[1]], &in.clip[i[2]]};
+            if (!finite(*pos[0]) || !finite(*pos[1]) || !finite(*pos[2])) {
+                ++o.stats.nonfinite;
+                continue;
+            }
+            const float* vary[3] = {in.varyings.data() + i[0] * nv, in.varyings.data() + i[1] * nv,
+                                    in.varyings.data() + i[2] * nv};
+            const ClipResult cls = classify(*pos[0], *pos[1], *pos[2], planes);
+            if (cls == ClipResult::Outside) {
+                ++o.stats.culled;
+                continue;
+            }
+            if (cls == ClipResult::Inside) {
+                emit(pos, vary, static_cast<std::uint32_t>(tri));
+                continue;
+            }
+            ++o.stats.clipped;
+            scratch.in.clear();
+            scratch.varyings.clear();
+            for (int k = 0; k < 3; ++k) {
+                scratch.in.push_back({*pos[k], scratch.varyings.size()});
+                scratch.varyings.insert(scratch.varyings.end(), vary[k], vary[k] + nv);
+            }
+            clip_polygon(scratch, varying_count_, planes);
+            // Fan triangulation of the clipped convex polygon.
+            for (std::size_t k = 1; k + 1 < scratch.in.size(); ++k) {
+                const glm::vec4* fp[3] = {&scratch.in[0].clip, &scratch.in[k].clip, &scratch.in[k + 1].clip};
+                const float* fv[3] = {scratch.varyings.data() + scratch.in[0].varyings,
+                                      scratch.varyings.data() + scratch.in[k].varyings,
+                                      scratch.varyings.data() + scratch.in[k + 1].varyings};
+                emit(fp, fv, static_cast<std::uint32_t>(tri));
+            }
+        }
+    });
+
+    for (ChunkOutput& o : out) {
+        const auto base = static_cast<std::uint32_t>(varyings_.size());
+        for (SetupTriangle& t : o.triangles) {
+            t.varyings += base;
+            triangles_.push_back(t);
+        }
+        varyings_.insert(varyings_.end(), o.varyings.begin(), o.varyings.end());
+        stats_.submitted += o.stats.submitted;
+        stats_.culled += o.stats.culled;
+        stats_.clipped += o.stats.clipped;
+        stats_.nonfinite += o.stats.nonfinite;
+        stats_.binned += o.triangles.size();
+    }
+}
+
+}  // namespace tessera::raster

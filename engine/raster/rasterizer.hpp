@@ -1,0 +1,70 @@
+#pragma once
+// The rasterizer's two halves. The front end (draw) takes shaded vertices of one draw call,
+// assembles triangles, culls, clips and sets them up, in parallel over chunks of triangles
+// whose results are concatenated in submission order. The back end (execute) bins the
+// set-up triangles into tiles and runs the tiles on the thread pool, one thread per tile.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "core/image.hpp"
+#include "core/thread_pool.hpp"
+#include "raster/binner.hpp"
+#include "raster/setup.hpp"
+#include "raster/tile_raster.hpp"
+
+namespace tessera::raster {
+
+struct RasterStats {
+    std::uint64_t submitted = 0;    // triangles handed to draw()
+    std::uint64_t culled = 0;       // back-facing, zero-area, or wholly outside the frustum
+    std::uint64_t clipped = 0;      // triangles that went through the polygon clipper
+    std::uint64_t nonfinite = 0;    // dropped because a vertex was NaN or infinite
+    std::uint64_t binned = 0;       // set-up triangles that reached at least one tile
+    std::uint64_t bin_references = 0;
+};
+
+struct DrawInput {
+    const std::vector<glm::vec4>& clip;      // one per vertex
+    const std::vector<float>& varyings;      // varying_count floats per vertex
+    const std::vector<std::uint32_t>& indices;
+    CullMode cull = CullMode::Back;
+};
+
+class Rasterizer {
+public:
+    Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool);
+
+    void draw(std::uint32_t draw_id, const DrawInput& input);
+
+    template <class Sink>
+    void execute(ImageR32F& depth, const Sink& sink);
+
+    const RasterStats& stats() const { return stats_; }
+    int varying_count() const { return varying_count_; }
+
+private:
+    Viewport viewport_;
+    TileGrid grid_;
+    int varying_count_;
+    ThreadPool& pool_;
+    std::vector<SetupTriangle> triangles_;
+    std::vector<float> varyings_;
+    RasterStats stats_;
+};
+
+template <class Sink>
+void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
+    const Bins bins = bin_triangles(triangles_, grid_);
+    stats_.bin_references = bins.references;
+    const int cols = grid_.cols();
+    pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
+        const int tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
+        const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
+                            std::min((ty + 1) * grid_.tile, viewport_.height)};
+        rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth, sink);
+    });
+}
+
+}  // namespace tessera::raster

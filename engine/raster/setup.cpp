@@ -1,0 +1,74 @@
+#include "raster/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "raster/fixed_point.hpp"
+
+namespace tessera::raster {
+namespace {
+
+std::int64_t snap(double window) { return static_cast<std::int64_t>(std::nearbyint(window * static_cast<double>(kSubpixelScale))); }
+
+// Smallest pixel index whose centre (256 p + 128) is >= v, and largest whose centre is <= v.
+std::int64_t first_pixel(std::int64_t v) {
+    const std::int64_t t = v - kHalfPixel;
+    return t >= 0 ? (t + kSubpixelScale - 1) / kSubpixelScale : -((-t) / kSubpixelScale);
+}
+std::int64_t last_pixel(std::int64_t v) {
+    const std::int64_t t = v - kHalfPixel;
+    return t >= 0 ? t / kSubpixelScale : -((-t + kSubpixelScale - 1) / kSubpixelScale);
+}
+
+}  // namespace
+
+SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const Viewport& vp,
+                           CullMode cull, SetupTriangle& t, int order[3]) {
+    const glm::vec4* v[3] = {&a, &b, &c};
+    for (int i = 0; i < 3; ++i) {
+        const double inv_w = 1.0 / static_cast<double>(v[i]->w);
+        const double nx = v[i]->x * inv_w, ny = v[i]->y * inv_w, nz = v[i]->z * inv_w;
+        t.x[i] = snap((nx * 0.5 + 0.5) * vp.width);
+        t.y[i] = snap((0.5 - ny * 0.5) * vp.height);  // window y points down: row 0 is the top
+        t.z[i] = static_cast<float>(nz * 0.5 + 0.5);
+        t.inv_w[i] = static_cast<float>(inv_w);
+        order[i] = i;
+    }
+    std::int64_t area = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.y[1] - t.y[0]) * (t.x[2] - t.x[0]);
+    // Cull only on an exactly zero fixed-point area: a triangle smaller than a pixel can still
+    // cover a pixel centre, and dropping it would open holes in finely tessellated meshes.
+    if (area == 0) return SetupResult::ZeroArea;
+    // With y pointing down, counter-clockwise in NDC has a negative area here.
+    t.front_facing = area < 0;
+    if (cull == CullMode::Back && !t.front_facing) return SetupResult::BackFacing;
+    if (area < 0) {
+        std::swap(t.x[1], t.x[2]);
+        std::swap(t.y[1], t.y[2]);
+        std::swap(t.z[1], t.z[2]);
+        std::swap(t.inv_w[1], t.inv_w[2]);
+        std::swap(order[1], order[2]);
+        area = -area;
+    }
+    t.area = area;
+    for (int i = 0; i < 3; ++i) {
+        const int from = (i + 1) % 3, to = (i + 2) % 3;
+        const std::int64_t dx = t.x[to] - t.x[from], dy = t.y[to] - t.y[from];
+        // Top-left rule for this winding (clockwise on a y-down screen): a left edge goes up,
+        // a top edge is horizontal and goes right. Samples exactly on other edges are outside.
+        const bool top_left = dy < 0 || (dy == 0 && dx > 0);
+        t.bias[i] = top_left ? 0 : -1;
+    }
+    const std::int64_t min_x = first_pixel(std::min({t.x[0], t.x[1], t.x[2]}));
+    const std::int64_t max_x = last_pixel(std::max({t.x[0], t.x[1], t.x[2]}));
+    const std::int64_t min_y = first_pixel(std::min({t.y[0], t.y[1], t.y[2]}));
+    const std::int64_t max_y = last_pixel(std::max({t.y[0], t.y[1], t.y[2]}));
+    t.min_x = static_cast<int>(std::max<std::int64_t>(min_x, 0));
+    t.min_y = static_cast<int>(std::max<std::int64_t>(min_y, 0));
+    t.max_x = static_cast<int>(std::min<std::int64_t>(max_x, vp.width - 1));
+    t.max_y = static_cast<int>(std::min<std::int64_t>(max_y, vp.height - 1));
+    if (t.min_x > t.max_x || t.min_y > t.max_y) return SetupResult::OutsideViewport;
+    return SetupResult::Ok;
+}
+
+}  // namespace tessera::raster

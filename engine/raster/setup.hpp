@@ -1,0 +1,45 @@
+#pragma once
+// Triangle setup: the viewport transform, snapping to 16.8 fixed point, the 64-bit edge
+// functions and the top-left fill rule (D3D11 functional spec 3.4.2.1; window y grows
+// downwards, as in D3D). Everything the per-tile loop needs is precomputed here once per
+// triangle, in the spirit of llvmpipe's lp_setup (setup) / lp_rast (tile work) split.
+#include <cstdint>
+
+#include <glm/vec4.hpp>
+
+namespace tessera::raster {
+
+struct Viewport {
+    int width = 0;
+    int height = 0;
+};
+
+struct SetupTriangle {
+    std::int64_t x[3], y[3];  // snapped window coordinates, 16.8 fixed point
+    std::int64_t area;        // twice the signed area, made > 0 by reordering vertices
+    std::int64_t bias[3];     // 0 for a top or left edge, -1 otherwise (edge i is opposite vertex i)
+    int min_x, min_y, max_x, max_y;  // pixels whose centres may be covered, clipped to the viewport
+    float z[3];               // window depth in [0, 1]
+    float inv_w[3];
+    std::uint32_t varyings;   // offset of the 3 corners' varyings (3 x count floats, set-up order)
+    std::uint32_t draw;
+    std::uint32_t primitive;
+    bool front_facing;
+};
+
+enum class CullMode { None, Back };
+
+enum class SetupResult { Ok, ZeroArea, BackFacing, OutsideViewport };
+
+// Sets up the triangle (a, b, c), given in clip space with w > 0. Front faces are
+// counter-clockwise in normalized device coordinates, as in glTF and OpenGL.
+SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const Viewport& vp,
+                           CullMode cull, SetupTriangle& out, int order[3]);
+
+// The edge function of edge i at a sample point given in 16.8 fixed point: positive inside.
+inline std::int64_t edge_value(const SetupTriangle& t, int i, std::int64_t px, std::int64_t py) {
+    const int a = (i + 1) % 3, b = (i + 2) % 3;
+    return (t.x[b] - t.x[a]) * (py - t.y[a]) - (t.y[b] - t.y[a]) * (px - t.x[a]);
+}
+
+}  // namespace tessera::raster

@@ -1,0 +1,85 @@
+#pragma once
+// The per-tile loop: for every triangle binned to the tile, in submission order, walk the
+// pixels of its bounding box inside the tile, test coverage with the integer edge functions
+// and the fill-rule bias, test depth (early-z: shaders cannot change depth), and hand each
+// surviving fragment to the sink with its perspective-correct varyings.
+//
+// Every per-pixel value is computed from that pixel's exact edge values, never accumulated
+// from the tile's corner, so a pixel's result does not depend on the tile size.
+#include <cstdint>
+#include <vector>
+
+#include "core/image.hpp"
+#include "raster/fixed_point.hpp"
+#include "raster/setup.hpp"
+
+namespace tessera::raster {
+
+constexpr int kMaxVaryings = 16;
+
+struct Fragment {
+    int x = 0, y = 0;
+    float depth = 0.0f;
+    float barycentric[3] = {0, 0, 0};  // perspective-correct, in the triangle's set-up order
+    const float* varyings = nullptr;   // `count` interpolated floats
+    std::uint32_t draw = 0;
+    std::uint32_t primitive = 0;
+    bool front_facing = true;
+};
+
+struct TileRect {
+    int x0, y0, x1, y1;  // half-open
+};
+
+template <class Sink>
+void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list,
+                    const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
+                    int varying_count, ImageR32F& depth, Sink&& sink) {
+    float interpolated[kMaxVaryings];
+    const auto nv = static_cast<std::size_t>(varying_count);
+    for (const std::uint32_t index : list) {
+        const SetupTriangle& t = triangles[index];
+        const int x0 = std::max(t.min_x, rect.x0), x1 = std::min(t.max_x + 1, rect.x1);
+        const int y0 = std::max(t.min_y, rect.y0), y1 = std::min(t.max_y + 1, rect.y1);
+        if (x0 >= x1 || y0 >= y1) continue;
+        const double inv_area = 1.0 / static_cast<double>(t.area);
+        const float* v = varying_pool.data() + t.varyings;
+        std::int64_t step[3];
+        for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;
+        for (int y = y0; y < y1; ++y) {
+            const std::int64_t py = y * kSubpixelScale + kHalfPixel;
+            const std::int64_t px0 = x0 * kSubpixelScale + kHalfPixel;
+            std::int64_t e[3] = {edge_value(t, 0, px0, py), edge_value(t, 1, px0, py), edge_value(t, 2, px0, py)};
+            for (int x = x0; x < x1; ++x, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
+                if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
+                const double b0 = static_cast<double>(e[0]) * inv_area, b1 = static_cast<double>(e[1]) * inv_area,
+                             b2 = static_cast<double>(e[2]) * inv_area;
+                // Depth is affine in screen space (it was divided by w in setup).
+                const auto z = static_cast<float>(b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2]);
+                float& stored = depth.at(x, y);
+                if (!(z < stored)) continue;  // GL_LESS
+                stored = z;
+                // Perspective-correct weights: interpolate attribute/w and 1/w, then divide.
+                const double p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
+                const double inv = 1.0 / (p0 + p1 + p2);
+                const float w0 = static_cast<float>(p0 * inv), w1 = static_cast<float>(p1 * inv),
+                            w2 = static_cast<float>(p2 * inv);
+                for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
+                Fragment f;
+                f.x = x;
+                f.y = y;
+                f.depth = z;
+                f.barycentric[0] = w0;
+                f.barycentric[1] = w1;
+                f.barycentric[2] = w2;
+                f.varyings = interpolated;
+                f.draw = t.draw;
+                f.primitive = t.primitive;
+                f.front_facing = t.front_facing;
+                sink(f);
+            }
+        }
+    }
+}
+
+}  // namespace tessera::raster

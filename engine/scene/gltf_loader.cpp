@@ -1,0 +1,365 @@
+#include "scene/gltf_loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <tiny_gltf.h>
+
+#include "core/color.hpp"
+#include "core/error.hpp"
+#include "scene/gltf_accessor.hpp"
+
+namespace tessera {
+namespace {
+
+using gltf::AccessorContext;
+
+struct Loader {
+    const tinygltf::Model& model;
+    std::string file;
+    Scene scene;
+    std::vector<int> mesh_base;     // first Scene::meshes index of each glTF mesh's primitives
+    std::vector<int> mesh_count;    // number of Scene meshes made from each glTF mesh
+
+    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+        throw InputError(file + ": " + path + ": " + what);
+    }
+    AccessorContext ctx() const { return {model, file}; }
+
+    void load_textures();
+    void load_materials();
+    void load_meshes();
+    void add_primitive(int mesh_index, int prim_index);
+    void visit(int node_index, const glm::mat4& parent, std::vector<char>& on_path, int depth);
+};
+
+Wrap to_wrap(int mode) {
+    switch (mode) {
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::ClampToEdge;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::MirroredRepeat;
+        default: return Wrap::Repeat;
+    }
+}
+
+Filter to_filter(int mode, Filter fallback) {
+    switch (mode) {
+        case TINYGLTF_TEXTURE_FILTER_NEAREST:
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return Filter::Nearest;
+        case -1: return fallback;
+        default: return Filter::Linear;
+    }
+}
+
+void Loader::load_textures() {
+    for (std::size_t t = 0; t < model.textures.size(); ++t) {
+        const auto& tex = model.textures[t];
+        const std::string path = "textures[" + std::to_string(t) + "]";
+        Texture out;
+        out.name = tex.name;
+        if (tex.source < 0 || tex.source >= static_cast<int>(model.images.size()))
+            fail(path + ".source", "image index " + std::to_string(tex.source) + " is out of range");
+        const auto& img = model.images[static_cast<std::size_t>(tex.source)];
+        const std::string ipath = "images[" + std::to_string(tex.source) + "]";
+        if (img.width <= 0 || img.height <= 0 || img.image.empty())
+            fail(ipath, "image '" + img.uri + "' could not be decoded");
+        if (img.bits != 8 && img.bits != 16) fail(ipath, "unsupported bit depth " + std::to_string(img.bits));
+        const auto comps = static_cast<std::size_t>(img.component);
+        const std::size_t bytes_per = static_cast<std::size_t>(img.bits / 8);
+        const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
+        if (comps < 1 || comps > 4 || img.image.size() < n * comps * bytes_per)
+            fail(ipath, "decoded data is shorter than width x height x components");
+        out.width = img.width;
+        out.height = img.height;
+        out.texels.resize(n);
+        auto channel = [&](std::size_t i, std::size_t c) -> float {
+            if (bytes_per == 1) return static_cast<float>(img.image[i * comps + c]) / 255.0f;
+            const std::size_t o = (i * comps + c) * 2;
+            return static_cast<float>(img.image[o] | (img.image[o + 1] << 8)) / 65535.0f;
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            // Base colour textures are sRGB-encoded (glTF 2.0 spec 3.9.2); alpha is linear.
+            const float r = srgb_to_linear(channel(i, 0));
+            const float g = comps >= 3 ? srgb_to_linear(channel(i, 1)) : r;
+            const float b = comps >= 3 ? srgb_to_linear(channel(i, 2)) : r;
+            const float a = comps == 4 ? channel(i, 3) : (comps == 2 ? channel(i, 1) : 1.0f);
+            out.texels[i] = glm::vec4(r, g, b, a);
+        }
+        if (tex.sampler >= 0) {
+            if (tex.sampler >= static_cast<int>(model.samplers.size()))
+                fail(path + ".sampler", "index " + std::to_string(tex.sampler) + " is out of range");
+            const auto& s = model.samplers[static_cast<std::size_t>(tex.sampler)];
+            out.wrap_s = to_wrap(s.wrapS);
+            out.wrap_t = to_wrap(s.wrapT);
+            out.mag_filter = to_filter(s.magFilter, Filter::Linear);
+            out.min_filter = to_filter(s.minFilter, Filter::Linear);
+        }
+        scene.textures.push_back(std::move(out));
+    }
+}
+
+void Loader::load_materials() {
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        const auto& m = model.materials[i];
+        const std::string path = "materials[" + std::to_string(i) + "]";
+        Material out;
+        out.name = m.name;
+        const auto& f = m.pbrMetallicRoughness.baseColorFactor;
+        if (f.size() == 4) out.base_color = glm::vec4(f[0], f[1], f[2], f[3]);
+        const auto& t = m.pbrMetallicRoughness.baseColorTexture;
+        if (t.index >= 0) {
+            if (t.index >= static_cast<int>(scene.textures.size()))
+                fail(path + ".pbrMetallicRoughness.baseColorTexture.index", "texture " + std::to_string(t.index) +
+                                                                               " is out of range");
+            if (t.texCoord != 0)
+                warn(file + ": " + path + ".pbrMetallicRoughness.baseColorTexture.texCoord: only TEXCOORD_0 is "
+                     "supported; TEXCOORD_0 is used");
+            out.base_color_texture = t.index;
+        }
+        if (m.emissiveFactor.size() == 3)
+            out.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
+        out.double_sided = m.doubleSided;
+        scene.materials.push_back(out);
+    }
+}
+
+// Flat normals for a primitive without NORMAL: the triangles are unwelded so each corner can
+// carry its face's normal (glTF 2.0 spec 3.7.2.1: "client implementations must calculate flat
+// normals").
+void make_flat(Mesh& mesh) {
+    Mesh flat;
+    flat.name = mesh.name;
+    flat.material = mesh.material;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const glm::vec3 a = mesh.positions[mesh.indices[i]], b = mesh.positions[mesh.indices[i + 1]],
+                        c = mesh.positions[mesh.indices[i + 2]];
+        glm::vec3 n = glm::cross(b - a, c - a);
+        const float len = glm::length(n);
+        n = len > 0.0f && std::isfinite(len) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = mesh.indices[i + static_cast<std::size_t>(k)];
+            flat.positions.push_back(mesh.positions[v]);
+            flat.normals.push_back(n);
+            if (!mesh.uv0.empty()) flat.uv0.push_back(mesh.uv0[v]);
+            flat.indices.push_back(static_cast<std::uint32_t>(flat.indices.size()));
+        }
+    }
+    mesh = std::move(flat);
+}
+
+// Triangle lists from TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (glTF 2.0 spec 3.7.2.1).
+std::vector<std::uint32_t> to_triangle_list(const std::vector<std::uint32_t>& idx, int mode) {
+    std::vector<std::uint32_t> out;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        out.assign(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(idx.size() / 3 * 3));
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+        for (std::size_t i = 2; i < idx.size(); ++i) {
+            if (i % 2 == 0) out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
+            else out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
+        }
+    } else {
+        for (std::size_t i = 2; i < idx.size(); ++i) out.insert(out.end(), {idx[0], idx[i - 1], idx[i]});
+    }
+    return out;
+}
+
+void Loader::add_primitive(int mesh_index, int prim_index) {
+    const auto& gmesh = model.meshes[static_cast<std::size_t>(mesh_index)];
+    const auto& prim = gmesh.primitives[static_cast<std::size_t>(prim_index)];
+    const std::string path =
+        "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(prim_index) + "]";
+    const std::string label = "mesh '" + gmesh.name + "' (" + path + ")";
+    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        warn(file + ": " + label + ": mode " + std::to_string(prim.mode) +
+             " is not a triangle mode; the primitive is skipped");
+        return;
+    }
+    const auto pos_it = prim.attributes.find("POSITION");
+    if (pos_it == prim.attributes.end()) fail(path + ".attributes", "has no POSITION");
+    Mesh mesh;
+    mesh.name = gmesh.name.empty() ? "mesh" + std::to_string(mesh_index) : gmesh.name;
+    if (gmesh.primitives.size() > 1) mesh.name += "/" + std::to_string(prim_index);
+    if (prim.material >= static_cast<int>(scene.materials.size()))
+        fail(path + ".material", "index " + std::to_string(prim.material) + " is out of range");
+    mesh.material = prim.material;
+
+    const std::vector<float> pos = gltf::read_floats(ctx(), pos_it->second, 3);
+    const std::size_t nverts = pos.size() / 3;
+    for (std::size_t i = 0; i < nverts; ++i) mesh.positions.emplace_back(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+    if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) {
+        const std::vector<float> n = gltf::read_floats(ctx(), it->second, 3);
+        if (n.size() != pos.size()) fail(path + ".attributes.NORMAL", "count differs from POSITION's");
+        for (std::size_t i = 0; i < nverts; ++i) mesh.normals.emplace_back(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
+    }
+    if (auto it = prim.attributes.find("TEXCOORD_0"); it != prim.attributes.end()) {
+        const std::vector<float> uv = gltf::read_floats(ctx(), it->second, 2);
+        if (uv.size() / 2 != nverts) fail(path + ".attributes.TEXCOORD_0", "count differs from POSITION's");
+        for (std::size_t i = 0; i < nverts; ++i) mesh.uv0.emplace_back(uv[2 * i], uv[2 * i + 1]);
+    }
+    std::vector<std::uint32_t> idx;
+    if (prim.indices >= 0) {
+        idx = gltf::read_indices(ctx(), prim.indices);
+        for (std::size_t i = 0; i < idx.size(); ++i)
+            if (idx[i] >= nverts)
+                fail("accessors[" + std::to_string(prim.indices) + "]",
+                     "index value " + std::to_string(idx[i]) + " at element " + std::to_string(i) +
+                         " is past the vertex count " + std::to_string(nverts) + " of " + path);
+    } else {
+        idx.resize(nverts);
+        for (std::size_t i = 0; i < nverts; ++i) idx[i] = static_cast<std::uint32_t>(i);
+    }
+    mesh.indices = to_triangle_list(idx, prim.mode);
+    if (mesh.normals.empty()) make_flat(mesh);
+    scene.meshes.push_back(std::move(mesh));
+}
+
+void Loader::load_meshes() {
+    for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+        mesh_base.push_back(static_cast<int>(scene.meshes.size()));
+        for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p)
+            add_primitive(static_cast<int>(m), static_cast<int>(p));
+        mesh_count.push_back(static_cast<int>(scene.meshes.size()) - mesh_base.back());
+    }
+}
+
+glm::mat4 local_transform(const tinygltf::Node& n) {
+    if (n.matrix.size() == 16) {
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[static_cast<std::size_t>(i)]);
+        return m;  // glTF matrices are column-major, as GLM's
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (n.translation.size() == 3)
+        t = glm::translate(glm::mat4(1.0f), glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4)  // glTF stores (x, y, z, w); glm::quat takes (w, x, y, z)
+        r = glm::mat4_cast(glm::normalize(glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
+                                                    static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]))));
+    if (n.scale.size() == 3) s = glm::scale(glm::mat4(1.0f), glm::vec3(n.scale[0], n.scale[1], n.scale[2]));
+    return t * r * s;
+}
+
+// A camera's world matrix without scale: the view must be a rigid transform.
+glm::mat4 rigid(const glm::mat4& m) {
+    glm::mat4 out = m;
+    for (int c = 0; c < 3; ++c) {
+        const float len = glm::length(glm::vec3(m[c]));
+        if (len > 0.0f) out[c] = m[c] / len;
+    }
+    return out;
+}
+
+void Loader::visit(int node_index, const glm::mat4& parent, std::vector<char>& on_path, int depth) {
+    const std::string path = "nodes[" + std::to_string(node_index) + "]";
+    if (node_index < 0 || node_index >= static_cast<int>(model.nodes.size()))
+        fail(path, "node index is out of range (the file has " + std::to_string(model.nodes.size()) + " nodes)");
+    if (on_path[static_cast<std::size_t>(node_index)]) fail(path + ".children", "the node graph has a cycle");
+    if (depth > 1024) fail(path, "node hierarchy deeper than 1024 levels");
+    on_path[static_cast<std::size_t>(node_index)] = 1;
+    const auto& n = model.nodes[static_cast<std::size_t>(node_index)];
+    const glm::mat4 world = parent * local_transform(n);
+    for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(glm::value_ptr(world)[i])) fail(path, "transform has a NaN or infinite value");
+    if (n.mesh >= 0) {
+        if (n.mesh >= static_cast<int>(model.meshes.size())) fail(path + ".mesh", "index is out of range");
+        for (int k = 0; k < mesh_count[static_cast<std::size_t>(n.mesh)]; ++k)
+            scene.instances.push_back({mesh_base[static_cast<std::size_t>(n.mesh)] + k, world, n.name});
+    }
+    if (n.camera >= 0) {
+        if (n.camera >= static_cast<int>(model.cameras.size())) fail(path + ".camera", "index is out of range");
+        const auto& c = model.cameras[static_cast<std::size_t>(n.camera)];
+        Camera cam;
+        cam.name = c.name.empty() ? n.name : c.name;
+        cam.world = rigid(world);
+        const std::string cpath = "cameras[" + std::to_string(n.camera) + "]";
+        if (c.type == "orthographic") {
+            cam.type = Camera::Type::Orthographic;
+            cam.xmag = static_cast<float>(c.orthographic.xmag);
+            cam.ymag = static_cast<float>(c.orthographic.ymag);
+            cam.znear = static_cast<float>(c.orthographic.znear);
+            cam.zfar = static_cast<float>(c.orthographic.zfar);
+            if (!(cam.xmag != 0.0f) || !(cam.ymag != 0.0f)) fail(cpath + ".orthographic", "xmag and ymag must be non-zero");
+            if (!(cam.zfar > cam.znear) || cam.znear < 0.0f) fail(cpath + ".orthographic.zfar", "must be > znear >= 0");
+        } else {
+            cam.yfov = static_cast<float>(c.perspective.yfov);
+            cam.znear = static_cast<float>(c.perspective.znear);
+            if (c.perspective.zfar > 0.0) cam.zfar = static_cast<float>(c.perspective.zfar);
+            if (c.perspective.aspectRatio > 0.0) cam.aspect = static_cast<float>(c.perspective.aspectRatio);
+            if (!(cam.yfov > 0.0f) || !(cam.yfov < 3.14159f)) fail(cpath + ".perspective.yfov", "must be in (0, pi)");
+            if (!(cam.znear > 0.0f)) fail(cpath + ".perspective.znear", "must be > 0");
+            if (!(cam.zfar > cam.znear)) fail(cpath + ".perspective.zfar", "must be > znear");
+        }
+        scene.cameras.push_back(cam);
+    }
+    if (auto it = n.extensions.find("KHR_lights_punctual"); it != n.extensions.end() && it->second.Has("light")) {
+        const int li = it->second.Get("light").GetNumberAsInt();
+        if (li < 0 || li >= static_cast<int>(model.lights.size()))
+            fail(path + ".extensions.KHR_lights_punctual.light", "index is out of range");
+        const auto& l = model.lights[static_cast<std::size_t>(li)];
+        Light light;
+        light.name = l.name;
+        if (l.color.size() == 3) light.color = glm::vec3(l.color[0], l.color[1], l.color[2]);
+        light.intensity = static_cast<float>(l.intensity);
+        light.range = static_cast<float>(l.range);
+        light.inner_cone = static_cast<float>(l.spot.innerConeAngle);
+        light.outer_cone = static_cast<float>(l.spot.outerConeAngle);
+        light.type = l.type == "directional" ? Light::Type::Directional
+                     : l.type == "spot"      ? Light::Type::Spot
+                                             : Light::Type::Point;
+        light.position = glm::vec3(world[3]);
+        // KHR_lights_punctual: lights shine down their local -Z.
+        light.direction = glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
+        scene.lights.push_back(light);
+    }
+    for (int child : n.children) visit(child, world, on_path, depth + 1);
+    on_path[static_cast<std::size_t>(node_index)] = 0;
+}
+
+}  // namespace
+
+Scene load_gltf(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+    tinygltf::Model model;
+    tinygltf::TinyGLTF gltf;
+    std::string err, warning;
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warning, path)
+                                  : gltf.LoadASCIIFromFile(&model, &err, &warning, path);
+    if (!warning.empty()) warn(path + ": " + warning);
+    if (!ok) throw InputError(path + ": cannot load glTF: " + (err.empty() ? std::string("unknown error") : err));
+    for (const auto& e : model.extensionsRequired)
+        if (e != "KHR_lights_punctual" && e != "KHR_materials_emissive_strength")
+            throw InputError(path + ": extensionsRequired: '" + e + "' is not supported");
+
+    Loader loader{model, path, {}, {}, {}};
+    loader.scene.source = path;
+    loader.load_textures();
+    loader.load_materials();
+    loader.load_meshes();
+    std::vector<char> on_path(model.nodes.size(), 0);
+    std::vector<int> roots;
+    if (!model.scenes.empty()) {
+        const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (s >= static_cast<int>(model.scenes.size())) throw InputError(path + ": scene: index is out of range");
+        roots = model.scenes[static_cast<std::size_t>(s)].nodes;
+    } else {
+        // No scenes: every node that is nobody's child is a root.
+        std::vector<char> is_child(model.nodes.size(), 0);
+        for (const auto& n : model.nodes)
+            for (int c : n.children)
+                if (c >= 0 && c < static_cast<int>(model.nodes.size())) is_child[static_cast<std::size_t>(c)] = 1;
+        for (std::size_t i = 0; i < model.nodes.size(); ++i)
+            if (!is_child[i]) roots.push_back(static_cast<int>(i));
+    }
+    for (int r : roots) loader.visit(r, glm::mat4(1.0f), on_path, 0);
+    return std::move(loader.scene);
+}
+
+}  // namespace tessera

@@ -1,0 +1,114 @@
+#pragma once
+// The scene model every front end (glTF loader, built-in scenes) produces and every pass
+// consumes. Units are metres; world space is glTF's: right-handed, +Y up.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace tessera {
+
+// A triangle list. Normals are always present (the loader computes flat normals when a
+// file has none); uv0 is empty when the mesh has no TEXCOORD_0.
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec2> uv0;
+    std::vector<std::uint32_t> indices;  // 3 per triangle
+    int material = -1;                   // -1: the default material
+};
+
+enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
+enum class Filter { Nearest, Linear };
+
+struct Texture {
+    std::string name;
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec4> texels;  // linear RGBA, row 0 = the image's first (top) row
+    Wrap wrap_s = Wrap::Repeat;
+    Wrap wrap_t = Wrap::Repeat;
+    Filter mag_filter = Filter::Linear;
+    Filter min_filter = Filter::Linear;
+};
+
+struct Material {
+    std::string name;
+    glm::vec4 base_color{1.0f};     // linear
+    int base_color_texture = -1;    // index into Scene::textures
+    glm::vec3 emissive{0.0f};       // linear radiance added by the lighting pass
+    bool double_sided = false;
+};
+
+// One draw: a mesh placed in the world. glTF nodes that share a mesh give several instances.
+struct MeshInstance {
+    int mesh = 0;
+    glm::mat4 world{1.0f};
+    std::string node_name;
+};
+
+struct Camera {
+    enum class Type { Perspective, Orthographic };
+    Type type = Type::Perspective;
+    std::string name;
+    glm::mat4 world{1.0f};  // camera-to-world; the camera looks down its local -Z
+    float yfov = 0.785398f; // radians (perspective)
+    float xmag = 1.0f, ymag = 1.0f;  // half extents (orthographic)
+    float znear = 0.1f;
+    float zfar = std::numeric_limits<float>::infinity();  // infinite far plane if not given
+    std::optional<float> aspect;  // the file's aspectRatio; the render's W/H is used instead
+
+    glm::mat4 view() const;
+    // OpenGL-style clip space (z in [-w, w]) as glTF's projection matrices define it.
+    glm::mat4 projection(float render_aspect) const;
+};
+
+// KHR_lights_punctual. `intensity` keeps the file's units (candela for point and spot lights,
+// lux for directional ones); lighting converts with kWattsPerLumen, see docs/pipeline.md.
+struct Light {
+    enum class Type { Point, Spot, Directional };
+    Type type = Type::Point;
+    std::string name;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;  // 0 = infinite
+    float inner_cone = 0.0f;
+    float outer_cone = 0.785398f;
+    glm::vec3 position{0.0f};             // world
+    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // world, the direction the light shines
+};
+
+struct Bounds {
+    glm::vec3 min{std::numeric_limits<float>::infinity()};
+    glm::vec3 max{-std::numeric_limits<float>::infinity()};
+    bool empty() const { return min.x > max.x; }
+};
+
+struct Scene {
+    std::string source;  // file path or built-in name, for messages
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<MeshInstance> instances;
+    std::vector<Camera> cameras;  // in traversal order
+    std::vector<Light> lights;
+
+    Bounds world_bounds() const;
+    bool uses_textures() const;
+    bool uses_emission() const;
+    const Material& material_of(const Mesh& mesh) const;
+};
+
+// A camera that frames `bounds` when a scene has none: looking down -Z from the +Z side
+// of the bounding sphere, 45 degree vertical field of view, near and far planes that
+// enclose the sphere (docs/pipeline.md, "Default camera").
+Camera default_camera(const Bounds& bounds);
+
+}  // namespace tessera

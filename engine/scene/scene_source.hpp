@@ -1,0 +1,11 @@
+#pragma once
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace tessera {
+
+// SCENE on the command line: a built-in name ("cornell") or a .gltf / .glb path.
+Scene load_scene(const std::string& name_or_path);
+
+}  // namespace tessera
