@@ -1,1 +1,15 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(tessera_unit_tests
+  unit/test_gltf_loader.cpp
+  unit/test_projection_clipping.cpp
+  unit/test_rasterizer.cpp
+  unit/test_ssao.cpp
+  unit/test_pipeline.cpp)
+target_link_libraries(tessera_unit_tests PRIVATE tessera_engine GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
+target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+#include(cli/cli_tests.cmake)
+#include(golden/golden_tests.cmake)

@@ -1,0 +1,228 @@
+// The whole frame: no NaN anywhere, bit-identical results for any thread count and tile
+// size, and passes/buffers/varyings left out when nothing needs them.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "pipeline/renderer.hpp"
+#include "scene/cornell.hpp"
+#include "scene/gltf_loader.hpp"
+
+namespace tessera {
+namespace {
+
+const std::string kScenes = TESSERA_TEST_SCENES_DIR;
+
+RenderSettings small(unsigned threads = 2, int tile = 64) {
+    RenderSettings s;
+    s.width = 120;
+    s.height = 80;
+    s.threads = threads;
+    s.tile = tile;
+    return s;
+}
+
+template <class T>
+bool same_bits(const std::optional<Image<T>>& a, const std::optional<Image<T>>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    if (!a) return true;
+    return a->width() == b->width() && a->height() == b->height() && std::memcmp(a->data(), b->data(), a->bytes()) == 0;
+}
+
+void expect_identical(const FrameBuffers& a, const FrameBuffers& b, const std::string& what) {
+    EXPECT_TRUE(same_bits(a.depth, b.depth)) << what << ": depth";
+    EXPECT_TRUE(same_bits(a.position, b.position)) << what << ": position";
+    EXPECT_TRUE(same_bits(a.normal, b.normal)) << what << ": normal";
+    EXPECT_TRUE(same_bits(a.albedo, b.albedo)) << what << ": albedo";
+    EXPECT_TRUE(same_bits(a.ssao, b.ssao)) << what << ": ssao";
+    EXPECT_TRUE(same_bits(a.ssao_blur, b.ssao_blur)) << what << ": ssao_blur";
+    EXPECT_TRUE(same_bits(a.lighting, b.lighting)) << what << ": lighting";
+    EXPECT_TRUE(same_bits(a.final, b.final)) << what << ": final";
+}
+
+template <class T>
+int count_nonfinite(const Image<T>& img) {
+    int bad = 0;
+    for (const auto& t : img.texels()) {
+        if constexpr (std::is_same_v<T, float>) bad += !std::isfinite(t);
+        else
+            for (int c = 0; c < T::length(); ++c) bad += !std::isfinite(static_cast<float>(t[c]));
+    }
+    return bad;
+}
+
+std::vector<std::string> pass_names(const FrameReport& r) {
+    std::vector<std::string> n;
+    for (const auto& p : r.passes) n.push_back(p.name);
+    return n;
+}
+
+bool has_buffer(const FrameReport& r, const std::string& name) {
+    return std::any_of(r.buffers.begin(), r.buffers.end(), [&](const BufferInfo& b) { return b.name == name; });
+}
+
+class SceneTest : public testing::TestWithParam<std::string> {
+protected:
+    Scene load() const { return GetParam() == "cornell" ? make_cornell_box() : load_gltf(kScenes + "/" + GetParam()); }
+};
+
+TEST_P(SceneTest, NoNanOrInfInAnyBufferAndAoInUnitInterval) {
+    const FrameResult f = render_frame(load(), small());
+    const FrameBuffers& b = f.buffers;
+    ASSERT_TRUE(b.depth && b.position && b.normal && b.ssao && b.ssao_blur && b.lighting && b.final);
+    EXPECT_EQ(count_nonfinite(*b.depth), 0);
+    EXPECT_EQ(count_nonfinite(*b.position), 0);
+    EXPECT_EQ(count_nonfinite(*b.normal), 0);
+    EXPECT_EQ(count_nonfinite(*b.ssao), 0);
+    EXPECT_EQ(count_nonfinite(*b.ssao_blur), 0);
+    EXPECT_EQ(count_nonfinite(*b.lighting), 0);
+    int covered = 0;
+    for (int y = 0; y < 80; ++y)
+        for (int x = 0; x < 120; ++x) {
+            ASSERT_GE(b.ssao->at(x, y), 0.0f);
+            ASSERT_LE(b.ssao->at(x, y), 1.0f);
+            ASSERT_GE(b.ssao_blur->at(x, y), 0.0f);
+            ASSERT_LE(b.ssao_blur->at(x, y), 1.0f);
+            if (b.position->at(x, y).w != 0.0f) {
+                ++covered;
+                EXPECT_NEAR(glm::length(b.normal->at(x, y)), 1.0f, 1e-4f);
+                EXPECT_LT(b.position->at(x, y).z, 0.0f) << "in front of the camera: view z < 0";
+                EXPECT_LT(b.depth->at(x, y), 1.0f);
+            } else {
+                EXPECT_EQ(b.depth->at(x, y), 1.0f);
+            }
+        }
+    EXPECT_GT(covered, 120 * 80 / 5);
+}
+
+TEST_P(SceneTest, BitIdenticalForAnyThreadCountAndTileSize) {
+    const Scene scene = load();
+    const FrameResult ref = render_frame(scene, small(0, 64));
+    for (unsigned threads : {0u, 1u, 2u, 4u})
+        for (int tile : {16, 64}) {
+            if (threads == 0 && tile == 64) continue;
+            const FrameResult f = render_frame(scene, small(threads, tile));
+            expect_identical(ref.buffers, f.buffers, "threads " + std::to_string(threads) + " tile " + std::to_string(tile));
+        }
+}
+
+INSTANTIATE_TEST_SUITE_P(OwnedScenes, SceneTest, testing::Values("cornell", "blocks.gltf", "textured_ortho.gltf"),
+                         [](const auto& info) {
+                             std::string n = info.param;
+                             std::replace(n.begin(), n.end(), '.', '_');
+                             return n;
+                         });
+
+TEST(FrameGraph, NoSsaoLeavesOutSsaoPassesAndBuffers) {
+    RenderSettings s = small();
+    s.ssao.enabled = false;
+    const FrameResult f = render_frame(make_cornell_box(), s);
+    const auto names = pass_names(f.report);
+    for (const char* gone : {"ssao_kernel", "ssao", "blur"}) {
+        EXPECT_EQ(std::count(names.begin(), names.end(), gone), 0) << gone;
+        EXPECT_TRUE(std::any_of(f.report.skipped.begin(), f.report.skipped.end(),
+                                [&](const SkippedPass& p) { return p.name == gone && p.reason == "--no-ssao"; }));
+    }
+    for (const char* gone : {"ssao", "ssao_blur", "ssao_kernel", "ssao_noise"}) EXPECT_FALSE(has_buffer(f.report, gone));
+    EXPECT_FALSE(f.buffers.ssao || f.buffers.ssao_blur || f.buffers.ssao_kernel || f.buffers.ssao_noise);
+    EXPECT_TRUE(f.buffers.final);
+}
+
+TEST(FrameGraph, DepthOnlyRunsTheGeometryPassWithoutVaryings) {
+    RenderSettings s = small();
+    s.outputs = {"depth"};
+    const FrameResult f = render_frame(make_cornell_box(), s);
+    EXPECT_EQ(pass_names(f.report), std::vector<std::string>{"gbuffer"});
+    ASSERT_EQ(f.report.buffers.size(), 1u);
+    EXPECT_EQ(f.report.buffers[0].name, "depth");
+    EXPECT_TRUE(f.report.varyings.empty());
+    // The depth is the same as a full frame's.
+    const FrameResult full = render_frame(make_cornell_box(), small());
+    EXPECT_TRUE(same_bits(f.buffers.depth, full.buffers.depth));
+}
+
+TEST(FrameGraph, BlurNoneFeedsRawAoToLighting) {
+    RenderSettings s = small();
+    s.blur = BlurMode::None;
+    const FrameResult f = render_frame(make_cornell_box(), s);
+    const auto names = pass_names(f.report);
+    EXPECT_EQ(std::count(names.begin(), names.end(), "blur"), 0);
+    EXPECT_TRUE(f.buffers.ssao);
+    EXPECT_FALSE(f.buffers.ssao_blur);
+}
+
+TEST(FrameGraph, UvVaryingOnlyForTexturedScenes) {
+    const FrameResult untextured = render_frame(make_cornell_box(), small());
+    EXPECT_EQ(untextured.report.varyings, (std::vector<std::string>{"view_position", "view_normal"}));
+    const FrameResult textured = render_frame(load_gltf(kScenes + "/textured_ortho.gltf"), small());
+    EXPECT_EQ(textured.report.varyings, (std::vector<std::string>{"view_position", "view_normal", "uv0"}));
+}
+
+TEST(FrameGraph, EmissiveBufferOnlyForEmissiveScenes) {
+    EXPECT_TRUE(render_frame(make_cornell_box(), small()).buffers.emissive);
+    EXPECT_FALSE(render_frame(load_gltf(kScenes + "/blocks.gltf"), small()).buffers.emissive);
+}
+
+TEST(FrameGraph, ReportCountsTriangles) {
+    const FrameResult f = render_frame(make_cornell_box(), small());
+    const auto& t = f.report.triangles;
+    EXPECT_EQ(t.submitted, 32u);  // 6 room quads + 2 blocks x 5 quads, 2 triangles each
+    EXPECT_GT(t.culled, 0u);      // the blocks' back faces
+    EXPECT_EQ(t.submitted, t.culled + t.binned);
+}
+
+TEST(Cornell, AoDarkensTheCornersAndTheBlocksBases) {
+    RenderSettings s = small(2);
+    s.width = 256;
+    s.height = 256;
+    const FrameResult f = render_frame(make_cornell_box(), s);
+    const auto& ao = *f.buffers.ssao_blur;
+    const auto& pos = *f.buffers.position;
+    // Mean AO of back-wall pixels within 3 cm of the floor vs. the open middle of the wall.
+    const glm::mat4 inv_view = glm::inverse(resolve_camera(make_cornell_box(), s).view);
+    double crease = 0, open = 0;
+    int nc = 0, no = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            if (pos.at(x, y).w == 0.0f) continue;
+            const glm::vec3 w = glm::vec3(inv_view * glm::vec4(glm::vec3(pos.at(x, y)), 1.0f));
+            if (w.z < 0.555f) continue;  // the back wall is the plane z = 0.5592
+            if (w.y < 0.03f) { crease += ao.at(x, y); ++nc; }
+            if (w.y > 0.2f && w.y < 0.35f && w.x > 0.1f && w.x < 0.45f) { open += ao.at(x, y); ++no; }
+        }
+    ASSERT_GT(nc, 10);
+    ASSERT_GT(no, 10);
+    EXPECT_LT(crease / nc, open / no - 0.1) << "crease " << crease / nc << " open floor " << open / no;
+}
+
+TEST(Settings, BadValuesNameTheOption) {
+    auto expect_bad = [](RenderSettings s, const std::string& option) {
+        try {
+            render_frame(make_cornell_box(), s);
+            ADD_FAILURE() << option;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(option), std::string::npos) << e.what();
+        }
+    };
+    RenderSettings s = small();
+    s.width = 0;
+    expect_bad(s, "--width");
+    s = small();
+    s.height = 100000;
+    expect_bad(s, "--height");
+    s = small();
+    s.ssao.samples = 0;
+    expect_bad(s, "--ssao-samples");
+    s = small();
+    s.outputs = {"bogus"};
+    expect_bad(s, "--outputs");
+    s = small();
+    s.camera = 3;
+    expect_bad(s, "--camera 3");
+}
+
+}  // namespace
+}  // namespace tessera
