@@ -11,5 +11,5 @@ target_link_libraries(tessera_unit_tests PRIVATE tessera_engine GTest::gtest_mai
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-#include(cli/cli_tests.cmake)
-#include(golden/golden_tests.cmake)
+include(cli/cli_tests.cmake)
+include(golden/golden_tests.cmake)

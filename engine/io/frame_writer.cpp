@@ -19,7 +19,7 @@ std::string frame_report_json(const FrameReport& r) {
     j["passes"] = nlohmann::ordered_json::array();
     for (const auto& p : r.passes) j["passes"].push_back({{"name", p.name}, {"ms", p.ms}});
     j["skipped_passes"] = nlohmann::ordered_json::array();
-    for (const auto& s : r.skipped) j["skipped_passes"].push_back({{"name", s.name}, {"reason", s.reason}});
+    for (const auto& s : r.skipped) j["skipped_passes"].push_back({{"pass", s.name}, {"reason", s.reason}});
     j["buffers"] = nlohmann::ordered_json::array();
     std::uint64_t total = 0;
     for (const auto& b : r.buffers) {

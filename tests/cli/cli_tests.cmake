@@ -1,0 +1,46 @@
+# Command-line behaviour: bad input gets a clear message naming the file or option, exit
+# status 2, and leaves no output files; `compare` exits 0 / 1 / 2; the frame report shows
+# what a frame left out.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(bad ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad)
+set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+
+function(tessera_cli_test name status pattern outdir)
+  add_test(NAME cli.${name} COMMAND ${expect} ${status} ${pattern} ${outdir} -- $<TARGET_FILE:tessera> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+tessera_cli_test(missing_scene 2 "nonexistent.gltf: no such file" ${cli_out}/missing render nonexistent.gltf --out ${cli_out}/missing)
+tessera_cli_test(truncated_json 2 "truncated.gltf" ${cli_out}/truncated render ${bad}/truncated.gltf --out ${cli_out}/truncated)
+tessera_cli_test(garbage_glb 2 "garbage.glb" ${cli_out}/garbage render ${bad}/garbage.glb --out ${cli_out}/garbage)
+tessera_cli_test(index_out_of_range 2 "accessors[1]: index value 9" ${cli_out}/index render ${bad}/index_out_of_range.gltf --out ${cli_out}/index)
+tessera_cli_test(missing_texture 2 "missing_texture.png" ${cli_out}/tex render ${bad}/missing_texture.gltf --out ${cli_out}/tex)
+tessera_cli_test(missing_buffer 2 "missing_buffer.bin" ${cli_out}/buf render ${bad}/missing_buffer.gltf --out ${cli_out}/buf)
+tessera_cli_test(buffer_too_short 2 "bufferViews[0].byteLength" ${cli_out}/short render ${bad}/buffer_too_short.gltf --out ${cli_out}/short)
+tessera_cli_test(width_zero 2 "--width 0" ${cli_out}/w0 render cornell --width 0 --out ${cli_out}/w0)
+tessera_cli_test(width_too_large 2 "--width 100000" ${cli_out}/wbig render cornell --width 100000 --out ${cli_out}/wbig)
+tessera_cli_test(bad_kernel 2 "--ssao-kernel" ${cli_out}/kern render cornell --ssao-kernel sphere --out ${cli_out}/kern)
+tessera_cli_test(bad_camera 2 "--camera 4" ${cli_out}/cam render cornell --camera 4 --out ${cli_out}/cam)
+tessera_cli_test(bad_output 2 "unknown output 'colour'" ${cli_out}/outs render cornell --outputs depth,colour --out ${cli_out}/outs)
+tessera_cli_test(unwritable_out 2 "--out /proc/tessera" - render cornell --width 8 --height 8 --out /proc/tessera)
+
+# A successful small render: every file written, and the report's shape.
+tessera_cli_test(render_ok 0 "frame.json" - render cornell --width 64 --height 36 --threads 2 --out ${cli_out}/ok)
+add_test(NAME cli.render_ok_report COMMAND sh -c
+  "grep -q '\"name\": \"ssao\"' ${cli_out}/ok/frame.json && grep -q '\"triangles\"' ${cli_out}/ok/frame.json && grep -q '\"varyings\"' ${cli_out}/ok/frame.json && for f in albedo.png normal.exr normal.png position.exr position.png depth.exr depth.png ssao.exr ssao.png ssao_blur.exr ssao_blur.png lighting.exr lighting.png final.png frame.json; do test -s ${cli_out}/ok/$f || { echo missing $f; exit 1; }; done; ! ls -A ${cli_out}/ok | grep -q tmp")
+set_tests_properties(cli.render_ok_report PROPERTIES DEPENDS cli.render_ok LABELS cli)
+
+# --no-ssao: no SSAO pass and no AO buffer in frame.json.
+tessera_cli_test(no_ssao 0 "ssao_kernel  skipped (--no-ssao)" - render cornell --width 48 --height 32 --no-ssao --out ${cli_out}/nossao)
+add_test(NAME cli.no_ssao_report COMMAND sh -c
+  "! grep -q -e '\"name\": \"ssao\"' -e '\"name\": \"ssao_blur\"' -e 'ssao.exr' ${cli_out}/nossao/frame.json && test ! -e ${cli_out}/nossao/ssao.exr && grep -q '\"pass\": \"ssao\"' ${cli_out}/nossao/frame.json")
+set_tests_properties(cli.no_ssao_report PROPERTIES DEPENDS cli.no_ssao LABELS cli)
+
+# compare: 0 on a match, 1 on a difference, 2 on unreadable or mismatched input.
+tessera_cli_test(compare_same 0 "MATCH" - compare ${cli_out}/ok/final.png ${cli_out}/ok/final.png)
+tessera_cli_test(compare_differ 1 "DIFFER" - compare ${cli_out}/ok/ssao.exr ${cli_out}/ok/ssao_blur.exr)
+tessera_cli_test(compare_tolerated 0 "MATCH" - compare ${cli_out}/ok/ssao.exr ${cli_out}/ok/ssao_blur.exr --fail 1)
+tessera_cli_test(compare_missing 2 "nope.png" - compare ${cli_out}/ok/final.png ${cli_out}/nope.png)
+tessera_cli_test(compare_size 2 "differs" - compare ${cli_out}/ok/final.png ${cli_out}/nossao/final.png)
+set_tests_properties(cli.compare_same cli.compare_differ cli.compare_tolerated cli.compare_missing PROPERTIES DEPENDS cli.render_ok)
+set_tests_properties(cli.compare_size PROPERTIES DEPENDS "cli.render_ok;cli.no_ssao")
