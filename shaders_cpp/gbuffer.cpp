@@ -33,6 +33,7 @@ GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBu
     out.albedo = u.base_color;
     if (u.base_color_texture != nullptr) out.albedo *= texture(*u.base_color_texture, in.varyings.uv);
     out.emissive = u.emissive;
+    if (u.emissive_texture != nullptr) out.emissive *= glm::vec3(texture(*u.emissive_texture, in.varyings.uv));
     return out;
 }
 

@@ -19,6 +19,7 @@ struct GBufferUniforms {
     glm::vec4 base_color{1.0f};
     const Texture* base_color_texture = nullptr;  // nullptr: untextured
     glm::vec3 emissive{0.0f};
+    const Texture* emissive_texture = nullptr;
     bool double_sided = false;
 };
 

@@ -120,6 +120,11 @@ void Loader::load_materials() {
                      "supported; TEXCOORD_0 is used");
             out.base_color_texture = t.index;
         }
+        if (m.emissiveTexture.index >= 0) {
+            if (m.emissiveTexture.index >= static_cast<int>(scene.textures.size()))
+                fail(path + ".emissiveTexture.index", "texture " + std::to_string(m.emissiveTexture.index) + " is out of range");
+            out.emissive_texture = m.emissiveTexture.index;
+        }
         if (m.emissiveFactor.size() == 3)
             out.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
         out.double_sided = m.doubleSided;

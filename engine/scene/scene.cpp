@@ -52,7 +52,8 @@ Bounds Scene::world_bounds() const {
 bool Scene::uses_textures() const {
     for (const auto& inst : instances) {
         const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];
-        if (material_of(m).base_color_texture >= 0 && !m.uv0.empty()) return true;
+        const Material& mat = material_of(m);
+        if ((mat.base_color_texture >= 0 || mat.emissive_texture >= 0) && !m.uv0.empty()) return true;
     }
     return false;
 }

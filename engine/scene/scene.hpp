@@ -44,6 +44,7 @@ struct Material {
     glm::vec4 base_color{1.0f};     // linear
     int base_color_texture = -1;    // index into Scene::textures
     glm::vec3 emissive{0.0f};       // linear radiance added by the lighting pass
+    int emissive_texture = -1;      // multiplies `emissive` (sRGB-encoded, glTF 3.9.3)
     bool double_sided = false;
 };
 

@@ -60,7 +60,7 @@ public:
         VaryingLayout layout;
         if (want_position) layout.add(layout.position, 3, "view_position");
         if (want_normal) layout.add(layout.normal, 3, "view_normal");
-        if (want_albedo && frame.scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
+        if ((want_albedo || want_emissive) && frame.scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
         frame.report.varyings = layout.names;
         const bool shade = want_position || want_normal || want_albedo || want_emissive;
 
@@ -109,6 +109,8 @@ private:
         if (mat.base_color_texture >= 0 && !mesh.uv0.empty())
             u.base_color_texture = &frame.scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
         u.emissive = mat.emissive;
+        if (mat.emissive_texture >= 0 && !mesh.uv0.empty())
+            u.emissive_texture = &frame.scene.textures[static_cast<std::size_t>(mat.emissive_texture)];
         u.double_sided = mat.double_sided;
         return u;
     }
