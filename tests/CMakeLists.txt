@@ -13,3 +13,8 @@ gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS u
 
 include(cli/cli_tests.cmake)
 include(golden/golden_tests.cmake)
+
+# Micro-benchmarks (Google Benchmark): built with the tests, never run by ctest.
+find_package(benchmark REQUIRED)
+add_executable(tessera_benchmarks benchmarks/bench_pipeline.cpp)
+target_link_libraries(tessera_benchmarks PRIVATE tessera_engine benchmark::benchmark tessera_warnings)

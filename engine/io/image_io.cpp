@@ -23,6 +23,11 @@ void write_with(const std::filesystem::path& path, const char* format, const OII
 
 }  // namespace
 
+void configure_image_library() {
+    OIIO::attribute("threads", 1);
+    OIIO::attribute("exr_threads", 0);  // 0: OpenEXR reads and writes on the calling thread
+}
+
 void write_exr(const std::filesystem::path& path, int width, int height, int channels, const float* data,
                const std::vector<std::string>& channel_names) {
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);

@@ -9,6 +9,11 @@
 
 namespace tessera::io {
 
+// OpenImageIO and OpenEXR run their own thread pools; Tessera's images are small next to
+// its own work, and one thread keeps file I/O deterministic and out of ThreadSanitizer's way
+// (those libraries are not instrumented). Called once before any image I/O.
+void configure_image_library();
+
 // `channels` floats per pixel, row-major, top row first.
 void write_exr(const std::filesystem::path& path, int width, int height, int channels, const float* data,
                const std::vector<std::string>& channel_names);

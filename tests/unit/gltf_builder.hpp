@@ -104,3 +104,69 @@ inline std::string write_text(const std::string& name, const std::string& text) 
 }
 
 }  // namespace tessera::test
+
+namespace tessera::test {
+
+// CRC-32 (PNG) and Adler-32 (zlib), for writing a PNG without a library.
+inline std::uint32_t crc32(const std::uint8_t* p, std::size_t n) {
+    std::uint32_t c = 0xffffffffu;
+    for (std::size_t i = 0; i < n; ++i) {
+        c ^= p[i];
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+}
+
+// Byte by byte: GCC 12 warns falsely (-Wstringop-overflow) on vector<uint8_t>::insert of
+// initializer lists.
+inline void append(std::vector<std::uint8_t>& v, std::initializer_list<unsigned> bytes) {
+    for (unsigned b : bytes) v.push_back(static_cast<std::uint8_t>(b));
+}
+
+// An 8-bit RGB PNG with uncompressed ("stored") deflate blocks.
+inline std::vector<std::uint8_t> png_rgb(int w, int h, const std::vector<std::uint8_t>& rgb) {
+    std::vector<std::uint8_t> raw;
+    for (int y = 0; y < h; ++y) {
+        raw.push_back(0);
+        raw.insert(raw.end(), rgb.begin() + y * w * 3, rgb.begin() + (y + 1) * w * 3);
+    }
+    std::vector<std::uint8_t> z;
+    const unsigned n = static_cast<std::uint16_t>(raw.size());  // small images only: one block
+    append(z, {0x78, 0x01, 1, n & 0xff, n >> 8, ~n & 0xff, (~n >> 8) & 0xff});
+    z.insert(z.end(), raw.begin(), raw.end());
+    std::uint32_t a = 1, b = 0;
+    for (auto v : raw) { a = (a + v) % 65521u; b = (b + a) % 65521u; }
+    const std::uint32_t adler = (b << 16) | a;
+    for (int s = 24; s >= 0; s -= 8) z.push_back(static_cast<std::uint8_t>(adler >> s));
+    std::vector<std::uint8_t> out;
+    append(out, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+    auto be32 = [&](std::vector<std::uint8_t>& v, std::uint32_t x) {
+        for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<std::uint8_t>(x >> s));
+    };
+    auto chunk = [&](const char* type, const std::vector<std::uint8_t>& data) {
+        be32(out, static_cast<std::uint32_t>(data.size()));
+        std::vector<std::uint8_t> td(type, type + 4);
+        td.insert(td.end(), data.begin(), data.end());
+        out.insert(out.end(), td.begin(), td.end());
+        be32(out, crc32(td.data(), td.size()));
+    };
+    std::vector<std::uint8_t> ihdr;
+    be32(ihdr, static_cast<std::uint32_t>(w));
+    be32(ihdr, static_cast<std::uint32_t>(h));
+    append(ihdr, {8, 2, 0, 0, 0});
+    chunk("IHDR", ihdr);
+    chunk("IDAT", z);
+    chunk("IEND", {});
+    return out;
+}
+
+inline std::string write_bytes(const std::string& name, const std::vector<std::uint8_t>& bytes) {
+    const auto dir = std::filesystem::temp_directory_path() / "tessera-tests";
+    std::filesystem::create_directories(dir);
+    const auto path = dir / name;
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                static_cast<std::streamsize>(bytes.size()));
+    return path.string();
+}
+
+}  // namespace tessera::test

@@ -210,6 +210,61 @@ TEST(GltfLoader, MaterialsAndTextureSampler) {
     EXPECT_FALSE(s.uses_textures());
 }
 
+TEST(GltfLoader, ExternalBufferAndImageFiles) {
+    GltfBuilder b;
+    const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const int uv = b.accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
+    b.doc["images"] = json::array({{{"uri", "ext_texture.png"}}});
+    b.doc["samplers"] = json::array({{{"magFilter", 9728}, {"wrapS", 33071}}});
+    b.doc["textures"] = json::array({{{"source", 0}, {"sampler", 0}}});
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+    b.node({{"mesh", b.mesh({{"attributes", {{"POSITION", p}, {"TEXCOORD_0", uv}}}, {"material", 0}})}});
+    // A 2x1 texture: red, then 50 % grey (sRGB 188 ~ linear 0.5).
+    std::vector<std::uint8_t> pixels;
+    test::append(pixels, {255, 0, 0, 188, 188, 188});
+    test::write_bytes("ext_texture.png", test::png_rgb(2, 1, pixels));
+    test::write_bytes("ext_buffer.bin", b.blob);
+    json d = b.doc;
+    d["buffers"] = json::array({{{"byteLength", b.blob.size()}, {"uri", "ext_buffer.bin"}}});
+    const Scene s = load_gltf(test::write_text("external.gltf", d.dump()));
+    ASSERT_EQ(s.textures.size(), 1u);
+    const Texture& t = s.textures[0];
+    ASSERT_EQ(t.width, 2);
+    EXPECT_FLOAT_EQ(t.texels[0].r, 1.0f);
+    EXPECT_NEAR(t.texels[1].g, 0.5f, 0.01f) << "textures are decoded from sRGB to linear";
+    EXPECT_EQ(t.mag_filter, Filter::Nearest);
+    EXPECT_EQ(t.wrap_s, Wrap::ClampToEdge);
+    EXPECT_EQ(t.wrap_t, Wrap::Repeat);
+    EXPECT_TRUE(s.uses_textures());
+    EXPECT_EQ(s.meshes[0].uv0[1], glm::vec2(1, 0));
+}
+
+TEST(GltfLoader, BinaryGlb) {
+    GltfBuilder b;
+    b.add_triangle_node({{"translation", {0, 0, -3}}});
+    json d = b.doc;
+    d["buffers"] = json::array({{{"byteLength", b.blob.size()}}});
+    std::string text = d.dump();
+    while (text.size() % 4) text += ' ';
+    std::vector<std::uint8_t> bin = b.blob;
+    while (bin.size() % 4) bin.push_back(0);
+    std::vector<std::uint8_t> glb;
+    auto le32 = [&](std::uint32_t v) { for (int i = 0; i < 4; ++i) glb.push_back(static_cast<std::uint8_t>(v >> (8 * i))); };
+    le32(0x46546C67u);  // "glTF"
+    le32(2);
+    le32(static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + bin.size()));
+    le32(static_cast<std::uint32_t>(text.size()));
+    le32(0x4E4F534Au);  // "JSON"
+    glb.insert(glb.end(), text.begin(), text.end());
+    le32(static_cast<std::uint32_t>(bin.size()));
+    le32(0x004E4942u);  // "BIN\0"
+    glb.insert(glb.end(), bin.begin(), bin.end());
+    const Scene s = load_gltf(test::write_bytes("scene.glb", glb));
+    ASSERT_EQ(s.meshes.size(), 1u);
+    EXPECT_EQ(s.meshes[0].positions[1], glm::vec3(1, 0, 0));
+    EXPECT_EQ(glm::vec3(s.instances[0].world[3]), glm::vec3(0, 0, -3));
+}
+
 TEST(GltfLoaderErrors, MissingFileNamesThePath) { expect_error("/nonexistent/scene.gltf", {"/nonexistent/scene.gltf"}); }
 
 TEST(GltfLoaderErrors, MalformedJson) {

@@ -101,7 +101,7 @@ TEST_P(SceneTest, NoNanOrInfInAnyBufferAndAoInUnitInterval) {
 TEST_P(SceneTest, BitIdenticalForAnyThreadCountAndTileSize) {
     const Scene scene = load();
     const FrameResult ref = render_frame(scene, small(0, 64));
-    for (unsigned threads : {0u, 1u, 2u, 4u})
+    for (unsigned threads : {0u, 1u, 2u, 4u, 8u})
         for (int tile : {16, 64}) {
             if (threads == 0 && tile == 64) continue;
             const FrameResult f = render_frame(scene, small(threads, tile));
