@@ -5,6 +5,8 @@ add_executable(tessera_unit_tests
   unit/test_gltf_loader.cpp
   unit/test_projection_clipping.cpp
   unit/test_rasterizer.cpp
+  unit/test_raster_conformance.cpp
+  unit/test_raster_watertight.cpp
   unit/test_ssao.cpp
   unit/test_pipeline.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_engine GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)

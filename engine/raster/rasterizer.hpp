@@ -41,6 +41,7 @@ public:
     template <class Sink>
     void execute(ImageR32F& depth, const Sink& sink);
 
+    void set_depth_func(DepthFunc f) { depth_func_ = f; }
     const RasterStats& stats() const { return stats_; }
     int varying_count() const { return varying_count_; }
 
@@ -52,6 +53,7 @@ private:
     std::vector<SetupTriangle> triangles_;
     std::vector<float> varyings_;
     RasterStats stats_;
+    DepthFunc depth_func_ = DepthFunc::Less;
 };
 
 template <class Sink>
@@ -63,7 +65,7 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
         const int tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
         const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
                             std::min((ty + 1) * grid_.tile, viewport_.height)};
-        rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth, sink);
+        rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink);
     });
 }
 

@@ -27,6 +27,9 @@ struct Fragment {
     bool front_facing = true;
 };
 
+// GL_LESS, or GL_ALWAYS (tests that count every fragment use it; depth is still written).
+enum class DepthFunc { Less, Always };
+
 struct TileRect {
     int x0, y0, x1, y1;  // half-open
 };
@@ -34,7 +37,7 @@ struct TileRect {
 template <class Sink>
 void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list,
                     const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
-                    int varying_count, ImageR32F& depth, Sink&& sink) {
+                    int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink) {
     float interpolated[kMaxVaryings];
     const auto nv = static_cast<std::size_t>(varying_count);
     for (const std::uint32_t index : list) {
@@ -57,7 +60,7 @@ void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list
                 // Depth is affine in screen space (it was divided by w in setup).
                 const auto z = static_cast<float>(b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2]);
                 float& stored = depth.at(x, y);
-                if (!(z < stored)) continue;  // GL_LESS
+                if (depth_func == DepthFunc::Less && !(z < stored)) continue;
                 stored = z;
                 // Perspective-correct weights: interpolate attribute/w and 1/w, then divide.
                 const double p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
