@@ -10,4 +10,10 @@ namespace tessera::shaders {
 // cancels the 4x4 noise tile exactly.
 float blur_box4(int x, int y, const ImageR32F& ao);
 
+// The same 4x4 taps, each weighted by how close its view-space depth is to this pixel's:
+// w = exp(-(dz / sigma)^2 / 2), sigma = half the SSAO radius, and background taps weigh 0.
+// AO then does not bleed across silhouettes onto the surface behind (or in front), where the
+// box blur smears it (a cross-bilateral filter: Tomasi & Manduchi 1998, Petschnigg et al. 2004).
+float blur_bilateral4(int x, int y, const ImageR32F& ao, const ImageRGBA32F& position, float sigma);
+
 }  // namespace tessera::shaders

@@ -11,6 +11,7 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 // The closest a light is taken to be (1 mm): inverse-square falloff is infinite at d = 0.
 constexpr float kMinLightDistance = 1e-3f;
+constexpr float kMaxRadiance = 1e30f;
 
 // KHR_lights_punctual's recommended range window: smooth to zero at `range`.
 float range_window(float d, float range) {
@@ -54,7 +55,11 @@ glm::vec3 lighting_fragment(const LightingInputs& in, const LightingUniforms& u)
         const float specular = u.specular * (u.shininess + 8.0f) / (8.0f * kPi) * std::pow(n_dot_h, u.shininess);
         colour += (diffuse + glm::vec3(specular)) * irradiance * n_dot_l;
     }
-    return colour + in.emissive;
+    colour += in.emissive;
+    // A light of absurd intensity must not turn into Inf (and NaN after tone mapping):
+    // radiance is capped far above anything a display or an 8-bit file can show.
+    for (int c = 0; c < 3; ++c) colour[c] = colour[c] > 0.0f ? std::min(colour[c], kMaxRadiance) : 0.0f;
+    return colour;
 }
 
 }  // namespace tessera::shaders

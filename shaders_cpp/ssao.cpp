@@ -36,7 +36,10 @@ glm::mat3 ssao_tbn(const glm::vec3& normal, const glm::vec3& noise) {
 float ssao_fragment(int x, int y, const SsaoInputs& in, const SsaoUniforms& u) {
     const glm::vec4 frag = in.position.at(x, y);
     if (frag.w == 0.0f) return 1.0f;  // background: nothing to occlude
-    const glm::vec3 frag_pos(frag);
+    // Optionally pulled toward the eye (at the view-space origin) by a fraction of its distance:
+    // at grazing angles the depth buffer's own rounding then no longer occludes the surface
+    // (XeGTAO, Intel 2021, "viewspaceZ * 0.99999").
+    const glm::vec3 frag_pos = glm::vec3(frag) * (1.0f - u.center_offset);
     const glm::vec3 normal = in.normal.at(x, y);
     // The 4x4 noise texture tiles the screen: each pixel of a 4x4 block rotates the kernel
     // differently, and the blur pass averages the 16 rotations away.

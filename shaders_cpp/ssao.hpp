@@ -19,6 +19,7 @@ struct SsaoUniforms {
     glm::mat4 projection{1.0f};
     float radius = 0.5f;   // scene units (metres)
     float bias = 0.025f;   // scene units
+    float center_offset = 0.0f;  // fraction of the distance to move P toward the camera
 };
 
 struct SsaoInputs {

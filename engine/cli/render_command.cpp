@@ -17,6 +17,7 @@ struct RenderOptions {
     RenderSettings settings;
     std::string kernel = "biased";
     std::string blur = "box4";
+    std::string depth = "standard";
     bool no_ssao = false;
     std::vector<std::string> outputs;
     bool quiet = false;
@@ -26,7 +27,8 @@ int run_render(RenderOptions& o) {
     RenderSettings& s = o.settings;
     s.ssao.enabled = !o.no_ssao;
     s.ssao.kernel = o.kernel == "uniform" ? shaders::KernelShape::Uniform : shaders::KernelShape::Biased;
-    s.blur = o.blur == "none" ? BlurMode::None : BlurMode::Box4;
+    s.blur = o.blur == "none" ? BlurMode::None : (o.blur == "bilateral" ? BlurMode::Bilateral : BlurMode::Box4);
+    s.depth = o.depth == "reversed" ? DepthMode::Reversed : DepthMode::Standard;
     for (const auto& item : o.outputs)
         if (!item.empty()) s.outputs.push_back(item);
     validate(s);
@@ -71,7 +73,17 @@ Command add_render_command(CLI::App& app) {
     cmd->add_option("--ssao-bias", o->settings.ssao.bias, "SSAO depth bias in scene units")->capture_default_str();
     cmd->add_option("--ssao-kernel", o->kernel, "kernel shape")->check(CLI::IsMember({"biased", "uniform"}))
         ->capture_default_str();
-    cmd->add_option("--blur", o->blur, "AO blur")->check(CLI::IsMember({"box4", "none"}))->capture_default_str();
+    cmd->add_option("--blur", o->blur, "AO blur: 4x4 box, depth-aware 4x4, or none")
+        ->check(CLI::IsMember({"box4", "bilateral", "none"}))
+        ->capture_default_str();
+    cmd->add_option("--depth", o->depth, "depth buffer: standard (GL) or reversed (float reversed-Z)")
+        ->check(CLI::IsMember({"standard", "reversed"}))
+        ->capture_default_str();
+    cmd->add_option("--ssao-center-offset", o->settings.ssao.center_offset,
+                    "move P toward the camera by this fraction before sampling (grazing-angle fix)")
+        ->capture_default_str();
+    cmd->add_flag("--no-camera-relative", [o](std::int64_t) { o->settings.camera_relative = false; },
+                  "compose model-view in float (shows the precision loss far from the origin)");
     cmd->add_flag("--no-ssao", o->no_ssao, "leave out SSAO and its blur (ambient is unoccluded)");
     cmd->add_option("--outputs", o->outputs, "comma-separated outputs: depth,position,normal,albedo,ssao,ssao_blur,lighting,final")
         ->delimiter(',');

@@ -39,10 +39,10 @@ ImageRGBA8 view_position(const ImageRGBA32F& position) {
     return out;
 }
 
-ImageRGBA8 view_depth(const ImageR32F& depth) {
+ImageRGBA8 view_depth(const ImageR32F& depth, float background) {
     float lo = INFINITY, hi = -INFINITY;
     for (float d : depth.texels())
-        if (d < 1.0f) {
+        if (d != background) {
             lo = std::min(lo, d);
             hi = std::max(hi, d);
         }
@@ -51,7 +51,7 @@ ImageRGBA8 view_depth(const ImageR32F& depth) {
     for (int y = 0; y < depth.height(); ++y)
         for (int x = 0; x < depth.width(); ++x) {
             const float d = depth.at(x, y);
-            if (d >= 1.0f) continue;
+            if (d == background) continue;
             const std::uint8_t g = unorm8((d - lo) * scale);
             out.at(x, y) = {g, g, g, 255};
         }

@@ -16,6 +16,7 @@ std::string frame_report_json(const FrameReport& r) {
     j["height"] = r.height;
     j["threads"] = r.threads;
     j["tile"] = r.tile;
+    j["depth"] = r.depth_mode;
     j["passes"] = nlohmann::ordered_json::array();
     for (const auto& p : r.passes) j["passes"].push_back({{"name", p.name}, {"ms", p.ms}});
     j["skipped_passes"] = nlohmann::ordered_json::array();
@@ -59,7 +60,7 @@ std::vector<std::filesystem::path> write_frame(const std::filesystem::path& dir,
     }
     if (b.depth) {
         exr("depth.exr", *b.depth);
-        png("depth.png", view_depth(*b.depth));
+        png("depth.png", view_depth(*b.depth, frame.report.depth_mode == "reversed" ? 0.0f : 1.0f));
     }
     if (b.ssao) {
         exr("ssao.exr", *b.ssao);

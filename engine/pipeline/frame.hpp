@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/ext/matrix_double4x4.hpp>
 #include <glm/mat4x4.hpp>
 
 #include "core/image.hpp"
@@ -18,7 +19,7 @@
 namespace tessera {
 
 struct FrameBuffers {
-    std::optional<ImageR32F> depth;        // window depth, [0, 1], 1 = background
+    std::optional<ImageR32F> depth;        // window depth, [0, 1]; background 1 (standard) or 0 (reversed)
     std::optional<ImageRGBA32F> position;  // view space xyz, w = 1 covered / 0 background
     std::optional<ImageRGB32F> normal;     // view space unit normal
     std::optional<ImageRGBA8> albedo;      // base colour, 8-bit sRGB (as GL_SRGB8_ALPHA8)
@@ -62,6 +63,7 @@ struct FrameReport {
     int width = 0, height = 0;
     std::string scene;
     std::string camera;
+    std::string depth_mode = "standard";
 };
 
 // The camera a frame is seen through, resolved once.
@@ -70,6 +72,8 @@ struct FrameCamera {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
     float znear = 0.1f, zfar = 100.0f;
+    glm::dmat4 view_d{1.0};  // the view matrix in double, for camera-relative transforms
+    bool reversed_depth = false;
 };
 
 struct FrameContext {

@@ -23,7 +23,9 @@ FrameCamera resolve_camera(const Scene& scene, const RenderSettings& s) {
     FrameCamera fc;
     fc.name = cam.name;
     fc.view = cam.view();
-    fc.projection = cam.projection(static_cast<float>(s.width) / static_cast<float>(s.height));
+    fc.view_d = glm::inverse(glm::dmat4(cam.world));
+    fc.reversed_depth = s.depth == DepthMode::Reversed;
+    fc.projection = cam.projection(static_cast<float>(s.width) / static_cast<float>(s.height), fc.reversed_depth);
     fc.znear = cam.znear;
     fc.zfar = cam.zfar;
     return fc;
@@ -58,6 +60,7 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     frame.report.height = settings.height;
     frame.report.scene = scene.source;
     frame.report.camera = frame.camera.name;
+    frame.report.depth_mode = settings.depth == DepthMode::Reversed ? "reversed" : "standard";
 
     std::vector<std::string> requested = settings.outputs;
     if (requested.empty()) {

@@ -26,6 +26,8 @@ void validate(const RenderSettings& s) {
         bad("--ssao-samples " + std::to_string(s.ssao.samples) + ": must be in [1, 1024]");
     if (!(s.ssao.radius > 0.0f) || !std::isfinite(s.ssao.radius)) bad("--ssao-radius: must be a finite number > 0");
     if (!std::isfinite(s.ssao.bias)) bad("--ssao-bias: must be finite");
+    if (!(s.ssao.center_offset >= 0.0f && s.ssao.center_offset < 0.5f))
+        bad("--ssao-center-offset: must be in [0, 0.5)");
     if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure)) bad("--exposure: must be a finite number > 0");
     const auto& known = all_output_names();
     for (const auto& o : s.outputs) {

@@ -8,7 +8,11 @@
 
 namespace tessera {
 
-enum class BlurMode { Box4, None };
+enum class BlurMode { Box4, Bilateral, None };
+
+// Standard: OpenGL depth (near -> 0, far -> 1, GL_LESS). Reversed: near -> 1, far -> 0 in
+// the float depth buffer, GL_GREATER; far more uniform precision (docs/numerics.md).
+enum class DepthMode { Standard, Reversed };
 
 struct SsaoSettings {
     bool enabled = true;
@@ -18,6 +22,9 @@ struct SsaoSettings {
     float radius = 0.1f;
     float bias = 0.0025f;
     shaders::KernelShape kernel = shaders::KernelShape::Biased;
+    // Moves the centre point toward the camera by this fraction of its distance before
+    // sampling (XeGTAO's fix for self-occlusion at grazing angles). 0 = the lecture's SSAO.
+    float center_offset = 0.0f;
     std::uint64_t seed = 1;
 };
 
@@ -28,6 +35,10 @@ struct RenderSettings {
     int tile = 64;          // tile edge in pixels
     int camera = -1;        // index into Scene::cameras; -1 = the first (or the default camera)
     bool cull_back_faces = true;
+    DepthMode depth = DepthMode::Standard;
+    // Model-view matrices composed in double, so geometry far from the origin keeps its
+    // precision in view space (docs/numerics.md, case 8). Off only to show the error.
+    bool camera_relative = true;
     SsaoSettings ssao;
     BlurMode blur = BlurMode::Box4;
     float exposure = 1.0f;

@@ -17,8 +17,8 @@ double distance(int plane, const glm::vec4& f, const ClipPlanes& p) {
     const glm::dvec4 v(f);
     const double gx = p.guard_x, gy = p.guard_y;
     switch (plane) {
-        case 0: return v.z + v.w;
-        case 1: return v.w - v.z;
+        case 0: return p.reversed_depth ? v.w - v.z : v.z + v.w;  // near (w > 0 after this plane)
+        case 1: return p.reversed_depth ? v.z : v.w - v.z;        // far
         case 2: return gx * v.w - v.x;
         case 3: return gx * v.w + v.x;
         case 4: return gy * v.w - v.y;

@@ -24,6 +24,8 @@ struct ClipScratch {
 struct ClipPlanes {
     float guard_x = 1.0f;  // |x| <= guard_x * w keeps x inside the guard band
     float guard_y = 1.0f;
+    // Standard depth: near z >= -w, far z <= w. Reversed: near z <= w, far z >= 0.
+    bool reversed_depth = false;
 };
 
 enum class ClipResult { Inside, Outside, Clipped };

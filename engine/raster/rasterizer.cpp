@@ -1,5 +1,6 @@
 #include "raster/rasterizer.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "raster/clipper.hpp"
@@ -16,6 +17,15 @@ struct ChunkOutput {
     RasterStats stats;
 };
 
+// Subtracts from the three corners' values of one varying the same multiple of its period.
+void rebase(float* corners, std::size_t stride, const PeriodicVarying& pv) {
+    float* v[3] = {corners + pv.index, corners + stride + pv.index, corners + 2 * stride + pv.index};
+    const float lo = std::min({*v[0], *v[1], *v[2]});
+    if (!std::isfinite(lo)) return;
+    const float shift = std::floor(lo / pv.period) * pv.period;
+    for (float* p : v) *p -= shift;  // exact when |v| < 2^24: both are integers or nearby
+}
+
 bool finite(const glm::vec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
@@ -31,7 +41,7 @@ void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& in) {
     std::vector<ChunkOutput> out(chunks);
     const auto nv = static_cast<std::size_t>(varying_count_);
     const ClipPlanes planes{static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.width),
-                            static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.height)};
+                            static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.height), viewport_.reversed_depth};
 
     pool_.parallel_for(chunks, [&](std::size_t c) {
         ChunkOutput& o = out[c];
@@ -49,6 +59,7 @@ void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& in) {
             t.primitive = prim;
             t.varyings = static_cast<std::uint32_t>(o.varyings.size());
             for (int k = 0; k < 3; ++k) o.varyings.insert(o.varyings.end(), vary[order[k]], vary[order[k]] + nv);
+            for (const PeriodicVarying& pv : in.periodic) rebase(o.varyings.data() + t.varyings, nv, pv);
             o.triangles.push_back(t);
         };
         const std::size_t end = std::min(tri_count, (c + 1) * kChunk);

@@ -25,11 +25,21 @@ struct RasterStats {
     std::uint64_t bin_references = 0;
 };
 
+// A varying that may be shifted per triangle by a whole multiple of `period` without changing
+// what it means: texture coordinates under REPEAT (period 1) or MIRRORED_REPEAT (period 2).
+// Shifting each triangle's values near zero before interpolation keeps their fraction exact
+// when they are huge (uv ~ 10^7, where a float has no fractional bits left).
+struct PeriodicVarying {
+    int index = 0;
+    float period = 1.0f;
+};
+
 struct DrawInput {
     const std::vector<glm::vec4>& clip;      // one per vertex
     const std::vector<float>& varyings;      // varying_count floats per vertex
     const std::vector<std::uint32_t>& indices;
     CullMode cull = CullMode::Back;
+    std::vector<PeriodicVarying> periodic = {};
 };
 
 class Rasterizer {

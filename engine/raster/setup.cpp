@@ -31,7 +31,7 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
         const double nx = v[i]->x * inv_w, ny = v[i]->y * inv_w, nz = v[i]->z * inv_w;
         t.x[i] = snap((nx * 0.5 + 0.5) * vp.width);
         t.y[i] = snap((0.5 - ny * 0.5) * vp.height);  // window y points down: row 0 is the top
-        t.z[i] = static_cast<float>(nz * 0.5 + 0.5);
+        t.z[i] = static_cast<float>(vp.reversed_depth ? nz : nz * 0.5 + 0.5);
         t.inv_w[i] = static_cast<float>(inv_w);
         order[i] = i;
     }

@@ -12,6 +12,8 @@ namespace tessera::raster {
 struct Viewport {
     int width = 0;
     int height = 0;
+    // Window depth = z_ndc * 0.5 + 0.5 (OpenGL, standard) or z_ndc (reversed, z_ndc in [0, 1]).
+    bool reversed_depth = false;
 };
 
 struct SetupTriangle {

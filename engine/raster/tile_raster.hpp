@@ -27,8 +27,9 @@ struct Fragment {
     bool front_facing = true;
 };
 
-// GL_LESS, or GL_ALWAYS (tests that count every fragment use it; depth is still written).
-enum class DepthFunc { Less, Always };
+// GL_LESS (standard depth), GL_GREATER (reversed depth), or GL_ALWAYS (tests that count
+// every fragment use it; depth is still written).
+enum class DepthFunc { Less, Greater, Always };
 
 struct TileRect {
     int x0, y0, x1, y1;  // half-open
@@ -61,6 +62,7 @@ void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list
                 const auto z = static_cast<float>(b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2]);
                 float& stored = depth.at(x, y);
                 if (depth_func == DepthFunc::Less && !(z < stored)) continue;
+                if (depth_func == DepthFunc::Greater && !(z > stored)) continue;
                 stored = z;
                 // Perspective-correct weights: interpolate attribute/w and 1/w, then divide.
                 const double p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];

@@ -10,22 +10,33 @@ namespace tessera {
 
 glm::mat4 Camera::view() const { return glm::inverse(world); }
 
-glm::mat4 Camera::projection(float render_aspect) const {
+glm::mat4 Camera::projection(float render_aspect, bool reversed_depth) const {
     // glTF 2.0 spec, "Projection Matrices" (column-major, OpenGL clip conventions).
     glm::mat4 p(0.0f);
+    const float n = znear, f = zfar;
     if (type == Type::Orthographic) {
-        const float n = znear, f = zfar;
         p[0][0] = 1.0f / xmag;
         p[1][1] = 1.0f / ymag;
-        p[2][2] = 2.0f / (n - f);
-        p[3][2] = (f + n) / (n - f);
         p[3][3] = 1.0f;
+        if (reversed_depth) {  // z_ndc = (f + z_view) / (f - n): 1 at the near plane, 0 at the far
+            p[2][2] = 1.0f / (f - n);
+            p[3][2] = f / (f - n);
+        } else {
+            p[2][2] = 2.0f / (n - f);
+            p[3][2] = (f + n) / (n - f);
+        }
         return p;
     }
     const float t = std::tan(0.5f * yfov);
     p[0][0] = 1.0f / (render_aspect * t);
     p[1][1] = 1.0f / t;
     p[2][3] = -1.0f;
+    if (reversed_depth) {  // z_ndc = n (f - d) / (d (f - n)) at distance d; n / d when f is infinite
+        const bool infinite = std::isinf(f);
+        p[2][2] = infinite ? 0.0f : n / (f - n);
+        p[3][2] = infinite ? n : n * f / (f - n);
+        return p;
+    }
     if (std::isinf(zfar)) {
         p[2][2] = -1.0f;
         p[3][2] = -2.0f * znear;

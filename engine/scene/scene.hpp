@@ -67,8 +67,10 @@ struct Camera {
     std::optional<float> aspect;  // the file's aspectRatio; the render's W/H is used instead
 
     glm::mat4 view() const;
-    // OpenGL-style clip space (z in [-w, w]) as glTF's projection matrices define it.
-    glm::mat4 projection(float render_aspect) const;
+    // Standard: OpenGL-style clip space (z in [-w, w]) as glTF's projection matrices define it.
+    // Reversed: z in [0, w] with the near plane at z = w and the far plane (or infinity) at
+    // z = 0, for a float depth buffer (Reed 2015, "Depth Precision Visualized").
+    glm::mat4 projection(float render_aspect, bool reversed_depth = false) const;
 };
 
 // KHR_lights_punctual. `intensity` keeps the file's units (candela for point and spot lights,

@@ -7,8 +7,10 @@ namespace {
 
 class BlurPass final : public Pass {
 public:
-    PassDesc describe(const FrameContext&) const override {
-        return {"blur", {"ssao"}, {{"ssao_blur", "r32f"}}, {}};
+    PassDesc describe(const FrameContext& frame) const override {
+        PassDesc d{"blur", {"ssao"}, {{"ssao_blur", "r32f"}}, {}};
+        if (frame.settings.blur == BlurMode::Bilateral) d.inputs.emplace_back("position");
+        return d;
     }
     std::string skip_reason(const FrameContext& frame) const override {
         if (!frame.settings.ssao.enabled) return "--no-ssao";
@@ -19,6 +21,13 @@ public:
         frame.buffers.ssao_blur.emplace(w, h, 1.0f);
         const ImageR32F& ao = *frame.buffers.ssao;
         ImageR32F& out = *frame.buffers.ssao_blur;
+        if (frame.settings.blur == BlurMode::Bilateral) {
+            const ImageRGBA32F& position = *frame.buffers.position;
+            const float sigma = 0.5f * frame.settings.ssao.radius;
+            for_each_pixel(frame.pool, w, h,
+                           [&](int x, int y) { out.at(x, y) = shaders::blur_bilateral4(x, y, ao, position, sigma); });
+            return;
+        }
         for_each_pixel(frame.pool, w, h, [&](int x, int y) { out.at(x, y) = shaders::blur_box4(x, y, ao); });
     }
 };

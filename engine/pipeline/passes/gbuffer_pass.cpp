@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "core/color.hpp"
+#include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"
@@ -51,7 +52,8 @@ public:
         FrameBuffers& b = frame.buffers;
         const bool want_position = out.count("position") > 0, want_normal = out.count("normal") > 0;
         const bool want_albedo = out.count("albedo") > 0, want_emissive = out.count("emissive") > 0;
-        b.depth.emplace(w, h, 1.0f);
+        const bool reversed = frame.camera.reversed_depth;
+        b.depth.emplace(w, h, reversed ? 0.0f : 1.0f);
         if (want_position) b.position.emplace(w, h, glm::vec4(0.0f));
         if (want_normal) b.normal.emplace(w, h, glm::vec3(0.0f));
         if (want_albedo) b.albedo.emplace(w, h, glm::u8vec4(0));
@@ -64,7 +66,8 @@ public:
         frame.report.varyings = layout.names;
         const bool shade = want_position || want_normal || want_albedo || want_emissive;
 
-        raster::Rasterizer rasterizer({w, h}, frame.settings.tile, layout.count, frame.pool);
+        raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool);
+        rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
         std::vector<shaders::GBufferUniforms> uniforms;
         for (const MeshInstance& inst : frame.scene.instances)
             uniforms.push_back(draw_uniforms(frame, inst));
@@ -75,10 +78,14 @@ public:
             shade_vertices(frame, mesh, uniforms[d], layout, clip, varyings);
             const bool cull = frame.settings.cull_back_faces && !uniforms[d].double_sided;
             rasterizer.draw(static_cast<std::uint32_t>(d),
-                            {clip, varyings, mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None});
+                            {clip, varyings, mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None,
+                             periodic_uv(layout, uniforms[d])});
         }
 
         const auto& stats = rasterizer.stats();
+        if (stats.nonfinite > 0)
+            warn(frame.scene.source + ": " + std::to_string(stats.nonfinite) +
+                 " triangle(s) with a NaN or infinite vertex position were dropped");
         frame.report.triangles = {stats.submitted, stats.culled, stats.clipped, stats.binned, stats.nonfinite};
         if (!shade) {
             rasterizer.execute(*b.depth, [](const raster::Fragment&) {});
@@ -98,11 +105,33 @@ public:
     }
 
 private:
+    // Texture coordinates wrap: under REPEAT (period 1) or MIRRORED_REPEAT (period 2) each
+    // triangle's UVs may be shifted near zero before interpolation (raster::PeriodicVarying),
+    // which keeps their fractional part when they are huge. CLAMP_TO_EDGE forbids it.
+    static std::vector<raster::PeriodicVarying> periodic_uv(const VaryingLayout& layout, const shaders::GBufferUniforms& u) {
+        std::vector<raster::PeriodicVarying> out;
+        if (layout.uv < 0) return out;
+        for (int axis = 0; axis < 2; ++axis) {
+            float period = 1.0f;
+            for (const Texture* t : {u.base_color_texture, u.emissive_texture}) {
+                if (t == nullptr) continue;
+                const Wrap wrap = axis == 0 ? t->wrap_s : t->wrap_t;
+                period = wrap == Wrap::ClampToEdge ? 0.0f : (wrap == Wrap::MirroredRepeat && period > 0.0f ? 2.0f : period);
+                if (period == 0.0f) break;
+            }
+            if (period > 0.0f && (u.base_color_texture || u.emissive_texture)) out.push_back({layout.uv + axis, period});
+        }
+        return out;
+    }
+
     static shaders::GBufferUniforms draw_uniforms(const FrameContext& frame, const MeshInstance& inst) {
         const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(inst.mesh)];
         const Material& mat = frame.scene.material_of(mesh);
         shaders::GBufferUniforms u;
-        u.model_view = frame.camera.view * inst.world;
+        // Composed in double: for geometry 10^5 m from the origin seen from 1 m away, the two
+        // large translations cancel exactly instead of leaving float rounding (~8 mm) behind.
+        u.model_view = frame.settings.camera_relative ? glm::mat4(frame.camera.view_d * glm::dmat4(inst.world))
+                                                      : frame.camera.view * inst.world;
         u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
         u.projection = frame.camera.projection;
         u.base_color = mat.base_color;

@@ -23,6 +23,7 @@ public:
         u.projection = frame.camera.projection;
         u.radius = frame.settings.ssao.radius;
         u.bias = frame.settings.ssao.bias;
+        u.center_offset = frame.settings.ssao.center_offset;
         const shaders::SsaoInputs in{*b.position, *b.normal};
         ImageR32F& ao = *b.ssao;
         for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = shaders::ssao_fragment(x, y, in, u); });
