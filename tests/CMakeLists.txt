@@ -13,6 +13,14 @@ target_link_libraries(tessera_unit_tests PRIVATE tessera_engine GTest::gtest_mai
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The extreme-case numerical stability suite (docs/numerics.md).
+add_executable(tessera_numerics_tests
+  numerics/test_numerics.cpp
+  numerics/test_numerics_depth.cpp
+  numerics/test_numerics_shading.cpp)
+target_link_libraries(tessera_numerics_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
+gtest_discover_tests(tessera_numerics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS numerics)
+
 include(cli/cli_tests.cmake)
 include(golden/golden_tests.cmake)
 
