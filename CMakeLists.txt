@@ -14,6 +14,7 @@ endif()
 
 option(TESSERA_BUILD_TESTS "Build the test suite" ON)
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
+option(TESSERA_FUZZ "Build the libFuzzer harness (clang only)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)

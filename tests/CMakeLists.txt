@@ -28,3 +28,29 @@ include(golden/golden_tests.cmake)
 find_package(benchmark REQUIRED)
 add_executable(tessera_benchmarks benchmarks/bench_pipeline.cpp)
 target_link_libraries(tessera_benchmarks PRIVATE tessera_engine benchmark::benchmark tessera_warnings)
+
+# libFuzzer harness (the `fuzz` preset: clang, -fsanitize=fuzzer,address,undefined).
+if(TESSERA_FUZZ)
+  add_executable(tessera_fuzz fuzz/fuzz_load_render.cpp)
+  target_link_libraries(tessera_fuzz PRIVATE tessera_engine)
+  target_link_options(tessera_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
+
+# The malformed-input corpus: generated from tests/scenes/ at test time, then every file is run
+# through `tessera render` (tests/reliability/run_corpus.cpp): a clear error (exit 2, naming the
+# file) or a render (exit 0), never a crash, a hang, runaway memory or a partial output.
+add_executable(tessera_make_corpus reliability/make_corpus.cpp)
+target_link_libraries(tessera_make_corpus PRIVATE nlohmann_json::nlohmann_json tessera_warnings)
+# GCC 12 reports a false -Wrestrict on `"literal" + std::string` at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(tessera_make_corpus PRIVATE -Wno-restrict)
+endif()
+add_executable(tessera_run_corpus reliability/run_corpus.cpp)
+target_link_libraries(tessera_run_corpus PRIVATE tessera_warnings)
+add_test(NAME reliability.make_corpus
+  COMMAND tessera_make_corpus ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+set_tests_properties(reliability.make_corpus PROPERTIES FIXTURES_SETUP corpus LABELS reliability)
+add_test(NAME reliability.corpus
+  COMMAND tessera_run_corpus $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/corpus
+          ${CMAKE_CURRENT_SOURCE_DIR}/reliability/fuzz_regressions ${CMAKE_CURRENT_BINARY_DIR}/corpus_out)
+set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABELS reliability TIMEOUT 1500)

@@ -5,12 +5,14 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"Tessera: a tile-based software rasterizer for teaching the deferred SSAO pipeline"};
     app.require_subcommand(1);
     tessera::io::configure_image_library();
+    tessera::io::remove_temporaries_on_signal();
     std::map<CLI::App*, tessera::cli::Command> commands;
     auto add = [&](tessera::cli::Command cmd) { commands[app.get_subcommands({}).back()] = std::move(cmd); };
     add(tessera::cli::add_render_command(app));

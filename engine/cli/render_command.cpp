@@ -91,6 +91,9 @@ Command add_render_command(CLI::App& app) {
     cmd->add_option("--exposure", o->settings.exposure, "exposure multiplier before tone mapping")->capture_default_str();
     cmd->add_option("--ambient", o->settings.ambient, "ambient term k_a")->capture_default_str();
     cmd->add_flag("--no-cull", [o](std::int64_t) { o->settings.cull_back_faces = false; }, "draw back faces too");
+    cmd->add_option_function<std::uint64_t>(
+        "--memory-budget", [o](std::uint64_t mib) { o->settings.memory_budget = mib << 20; },
+        "refuse frames estimated to need more MiB than this (default: 3/4 of RAM, at most 8192)");
     cmd->add_flag("--quiet", o->quiet, "print nothing on success");
     return [o] { return run_render(*o); };
 }

@@ -16,4 +16,7 @@ public:
 // Warnings go to stderr with a common prefix; they never stop a render.
 void warn(const std::string& message);
 
+// Turns warnings off (the fuzzer, whose inputs are nearly all bad) or back on.
+void set_warnings_enabled(bool enabled);
+
 }  // namespace tessera

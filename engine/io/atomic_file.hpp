@@ -17,4 +17,9 @@ void write_text_atomically(const std::filesystem::path& path, const std::string&
 // Creates the directory if needed and checks that it is writable; throws InputError.
 void prepare_output_directory(const std::filesystem::path& dir);
 
+// Installs SIGINT/SIGTERM/SIGHUP handlers that remove the temporary file being written, if
+// any, then end the process with the signal's default action (so an interrupted render
+// leaves no partial file, and the shell sees "killed by SIGINT").
+void remove_temporaries_on_signal();
+
 }  // namespace tessera::io

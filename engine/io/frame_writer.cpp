@@ -28,6 +28,7 @@ std::string frame_report_json(const FrameReport& r) {
         total += b.bytes;
     }
     j["buffer_bytes_total"] = total;
+    j["memory_estimate_bytes"] = r.memory_estimate;
     j["varyings"] = r.varyings;
     j["triangles"] = {{"submitted", r.triangles.submitted},
                       {"culled", r.triangles.culled},

@@ -64,6 +64,7 @@ struct FrameReport {
     std::string scene;
     std::string camera;
     std::string depth_mode = "standard";
+    std::uint64_t memory_estimate = 0;  // bytes, estimated before allocating
 };
 
 // The camera a frame is seen through, resolved once.

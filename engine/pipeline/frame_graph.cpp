@@ -27,6 +27,8 @@ FramePlan plan_frame(const std::vector<std::unique_ptr<Pass>>& passes, const Fra
             continue;
         }
         p.outputs.insert(desc.always_written.begin(), desc.always_written.end());
+        for (const auto& out : desc.outputs)
+            if (p.outputs.count(out.name)) plan.buffers.push_back(out);
         produced.insert(p.outputs.begin(), p.outputs.end());
         needed.insert(desc.inputs.begin(), desc.inputs.end());
         plan.passes.push_back(std::move(p));

@@ -20,6 +20,7 @@ struct PlannedPass {
 struct FramePlan {
     std::vector<PlannedPass> passes;  // in execution order
     std::vector<SkippedPass> skipped;
+    std::vector<BufferDesc> buffers;  // every buffer the planned passes will write
 };
 
 FramePlan plan_frame(const std::vector<std::unique_ptr<Pass>>& passes, const FrameContext& frame,

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "pipeline/frame_graph.hpp"
 #include "pipeline/passes/passes.hpp"
+#include "raster/setup.hpp"
 
 namespace tessera {
 
@@ -50,6 +51,37 @@ std::vector<BufferInfo> allocated_buffers(const FrameBuffers& b) {
     return out;
 }
 
+namespace {
+
+std::uint64_t texel_bytes(const std::string& format) {
+    if (format == "rgba32f") return 16;
+    if (format == "rgb32f") return 12;
+    return 4;  // r32f, rgba8_srgb
+}
+
+// An upper bound of what the frame will allocate, computed before anything is: the planned
+// buffers, the largest draw's shaded vertices, and every triangle set up, binned once, with
+// the most varyings a G-buffer interpolates (8 floats per corner).
+std::uint64_t estimate_frame_bytes(const Scene& scene, const RenderSettings& s, const FramePlan& plan, std::uint64_t& triangles) {
+    const auto pixels = static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height);
+    std::uint64_t bytes = 0;
+    for (const auto& b : plan.buffers)
+        if (b.name != "ssao_kernel" && b.name != "ssao_noise") bytes += pixels * texel_bytes(b.format);
+    constexpr std::uint64_t kVaryingFloats = 8;
+    std::uint64_t largest_mesh = 0;
+    triangles = 0;
+    for (const auto& inst : scene.instances) {
+        const Mesh& m = scene.meshes[static_cast<std::size_t>(inst.mesh)];
+        largest_mesh = std::max<std::uint64_t>(largest_mesh, m.positions.size());
+        triangles += m.indices.size() / 3;
+    }
+    bytes += largest_mesh * (sizeof(glm::vec4) + kVaryingFloats * sizeof(float));
+    bytes += triangles * (sizeof(raster::SetupTriangle) + sizeof(std::uint32_t) + 3 * kVaryingFloats * sizeof(float));
+    return bytes;
+}
+
+}  // namespace
+
 FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     validate(settings);
     ThreadPool pool(settings.threads);
@@ -72,6 +104,17 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     }
     const auto passes = make_deferred_pipeline();
     const FramePlan plan = plan_frame(passes, frame, requested);
+    std::uint64_t triangles = 0;
+    const std::uint64_t estimate = estimate_frame_bytes(scene, settings, plan, triangles);
+    if (triangles > kMaxSceneTriangles)
+        throw InputError(scene.source + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
+                         std::to_string(kMaxSceneTriangles));
+    const std::uint64_t budget = effective_memory_budget(settings);
+    if (estimate > budget)
+        throw InputError(scene.source + ": this frame needs an estimated " + std::to_string(estimate >> 20) +
+                         " MiB, more than the memory budget of " + std::to_string(budget >> 20) +
+                         " MiB (--memory-budget; lower --width/--height or ask for fewer --outputs)");
+    frame.report.memory_estimate = estimate;
     run_plan(plan, frame);
     frame.report.buffers = allocated_buffers(frame.buffers);
     return {std::move(frame.buffers), std::move(frame.report)};

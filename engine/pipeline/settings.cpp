@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <unistd.h>
+
 #include "core/error.hpp"
 #include "raster/fixed_point.hpp"
 
@@ -12,6 +14,14 @@ const std::vector<std::string>& all_output_names() {
     static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "ssao",
                                                    "ssao_blur", "lighting", "final"};
     return names;
+}
+
+std::uint64_t effective_memory_budget(const RenderSettings& s) {
+    if (s.memory_budget != 0) return s.memory_budget;
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    const std::uint64_t physical = pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+                                                         : std::uint64_t{8} << 30;
+    return std::min<std::uint64_t>(physical / 4 * 3, std::uint64_t{8} << 30);
 }
 
 void validate(const RenderSettings& s) {

@@ -43,6 +43,9 @@ struct RenderSettings {
     BlurMode blur = BlurMode::Box4;
     float exposure = 1.0f;
     float ambient = 0.5f;
+    // Refuse (with InputError) a frame whose memory, estimated before anything is allocated,
+    // exceeds this. 0 = the default: 3/4 of physical memory, at most 8 GiB.
+    std::uint64_t memory_budget = 0;
     // The buffers the caller wants; empty = every output the settings allow.
     std::vector<std::string> outputs;
 };
@@ -52,5 +55,11 @@ const std::vector<std::string>& all_output_names();
 
 // Checks ranges (size, tile, samples, ...) and throws InputError naming the option.
 void validate(const RenderSettings& s);
+
+// The memory budget in bytes that applies (resolving 0 to the default).
+std::uint64_t effective_memory_budget(const RenderSettings& s);
+
+// More triangles than this in one scene are refused.
+constexpr std::uint64_t kMaxSceneTriangles = 200'000'000;
 
 }  // namespace tessera

@@ -9,7 +9,11 @@ namespace tessera::raster {
 namespace {
 
 // Plane i as a signed distance d(v) = dot(plane, v); inside when d >= 0.
-constexpr int kPlaneCount = 6;
+constexpr int kPlaneCount = 7;
+// The near plane implies w >= znear > 0 for every real point, but the degenerate clip-space
+// point (0, 0, 0, 0) — a vertex at the eye — lies on it; this plane removes it, so no vertex
+// reaches the divide with w = 0 (found by the fuzzer: NaN window coordinates).
+constexpr double kMinW = 1e-30;
 
 // Evaluated in double, so that classification and intersection agree, and clipping
 // vertices 10^6 viewports away still places the new vertex to a fraction of a pixel.
@@ -17,12 +21,13 @@ double distance(int plane, const glm::vec4& f, const ClipPlanes& p) {
     const glm::dvec4 v(f);
     const double gx = p.guard_x, gy = p.guard_y;
     switch (plane) {
-        case 0: return p.reversed_depth ? v.w - v.z : v.z + v.w;  // near (w > 0 after this plane)
-        case 1: return p.reversed_depth ? v.z : v.w - v.z;        // far
-        case 2: return gx * v.w - v.x;
-        case 3: return gx * v.w + v.x;
-        case 4: return gy * v.w - v.y;
-        default: return gy * v.w + v.y;
+        case 0: return v.w - kMinW;
+        case 1: return p.reversed_depth ? v.w - v.z : v.z + v.w;  // near
+        case 2: return p.reversed_depth ? v.z : v.w - v.z;        // far
+        case 3: return gx * v.w - v.x;                            // guard band right
+        case 4: return gx * v.w + v.x;                            // guard band left
+        case 5: return gy * v.w - v.y;                            // guard band top
+        default: return gy * v.w + v.y;                           // guard band bottom
     }
 }
 

@@ -29,6 +29,9 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
     for (int i = 0; i < 3; ++i) {
         const double inv_w = 1.0 / static_cast<double>(v[i]->w);
         const double nx = v[i]->x * inv_w, ny = v[i]->y * inv_w, nz = v[i]->z * inv_w;
+        // The clipper guarantees w > 0 and |x/w|, |y/w| inside the guard band; this keeps a
+        // caller that skipped it from converting NaN to an integer (undefined behaviour).
+        if (!(std::fabs(nx) < 1e6) || !(std::fabs(ny) < 1e6) || !std::isfinite(nz)) return SetupResult::ZeroArea;
         t.x[i] = snap((nx * 0.5 + 0.5) * vp.width);
         t.y[i] = snap((0.5 - ny * 0.5) * vp.height);  // window y points down: row 0 is the top
         t.z[i] = static_cast<float>(vp.reversed_depth ? nz : nz * 0.5 + 0.5);

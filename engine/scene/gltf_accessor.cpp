@@ -13,6 +13,9 @@ namespace {
 
 // Upper bound on any one accessor, so a hostile "count" cannot make us allocate without limit.
 constexpr std::size_t kMaxAccessorElements = std::size_t{1} << 28;
+// An accessor without a bufferView is all zeros (plus sparse values): its count is not
+// bounded by any data in the file, so it gets a tighter limit.
+constexpr std::size_t kMaxZeroAccessorElements = std::size_t{1} << 24;
 
 [[noreturn]] void fail(const AccessorContext& ctx, const std::string& path, const std::string& what) {
     throw InputError(ctx.file + ": " + path + ": " + what);
@@ -157,11 +160,17 @@ std::vector<float> read_floats(const AccessorContext& ctx, int index, int compon
     if (csize == 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         fail(ctx, path + ".componentType", std::to_string(a.componentType) + " is not allowed for vertex attributes");
     const auto ncomp = static_cast<std::size_t>(components);
+    // Every bound is checked before anything is allocated: a small file cannot ask for a
+    // huge array (an accessor without a bufferView is bounded by kMaxZeroAccessorElements).
+    Strided v;
+    if (a.bufferView >= 0)
+        v = checked_view(ctx, path, a.bufferView, a.byteOffset, a.count, static_cast<std::size_t>(csize) * ncomp,
+                         static_cast<std::size_t>(csize), true);
+    else if (a.count > kMaxZeroAccessorElements)
+        fail(ctx, path + ".count", std::to_string(a.count) + " elements without a bufferView exceeds the limit of " +
+                                       std::to_string(kMaxZeroAccessorElements));
     std::vector<float> out(a.count * ncomp, 0.0f);
     if (a.bufferView >= 0) {
-        const auto elem = static_cast<std::size_t>(csize) * ncomp;
-        const Strided v = checked_view(ctx, path, a.bufferView, a.byteOffset, a.count, elem,
-                                       static_cast<std::size_t>(csize), true);
         for (std::size_t i = 0; i < a.count; ++i)
             for (std::size_t c = 0; c < ncomp; ++c)
                 out[i * ncomp + c] = decode(v.base + i * v.stride + c * static_cast<std::size_t>(csize),
@@ -180,9 +189,14 @@ std::vector<std::uint32_t> read_indices(const AccessorContext& ctx, int index) {
         a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         fail(ctx, path + ".componentType", "indices must be UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
     const auto csize = static_cast<std::size_t>(component_size(a.componentType));
+    Strided v;
+    if (a.bufferView >= 0)
+        v = checked_view(ctx, path, a.bufferView, a.byteOffset, a.count, csize, csize, false);
+    else if (a.count > kMaxZeroAccessorElements)
+        fail(ctx, path + ".count", std::to_string(a.count) + " indices without a bufferView exceeds the limit of " +
+                                       std::to_string(kMaxZeroAccessorElements));
     std::vector<std::uint32_t> out(a.count, 0u);
     if (a.bufferView >= 0) {
-        const Strided v = checked_view(ctx, path, a.bufferView, a.byteOffset, a.count, csize, csize, false);
         for (std::size_t i = 0; i < a.count; ++i) out[i] = decode_index(v.base + i * v.stride, a.componentType);
     }
     if (a.sparse.isSparse) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -330,13 +332,29 @@ Scene load_gltf(const std::string& path) {
     namespace fs = std::filesystem;
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+    const auto size = fs::file_size(path, ec);
+    if (ec) throw InputError(path + ": cannot read: " + ec.message());
+    if (size > kMaxGltfFileBytes)
+        throw InputError(path + ": " + std::to_string(size) + " bytes is larger than the " +
+                         std::to_string(kMaxGltfFileBytes >> 20) + " MiB limit");
+    std::ifstream in(path, std::ios::binary);
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+        throw InputError(path + ": cannot read");
+    const std::string base_dir = fs::path(path).parent_path().string();
+    return load_gltf_memory(bytes.data(), bytes.size(), path, base_dir.empty() ? "." : base_dir);
+}
+
+Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::string& path, const std::string& base_dir) {
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
     std::string err, warning;
-    std::string ext = fs::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const bool ok = ext == ".glb" ? gltf.LoadBinaryFromFile(&model, &err, &warning, path)
-                                  : gltf.LoadASCIIFromFile(&model, &err, &warning, path);
+    // GLB by its magic number (glTF 2.0 spec 4.4.1), whatever the file is called.
+    const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
+    if (size > kMaxGltfFileBytes) throw InputError(path + ": larger than the file size limit");
+    const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warning, data, static_cast<unsigned int>(size), base_dir)
+                           : gltf.LoadASCIIFromString(&model, &err, &warning, reinterpret_cast<const char*>(data),
+                                                      static_cast<unsigned int>(size), base_dir);
     if (!warning.empty()) warn(path + ": " + warning);
     if (!ok) throw InputError(path + ": cannot load glTF: " + (err.empty() ? std::string("unknown error") : err));
     for (const auto& e : model.extensionsRequired)

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <string>
 
 #include "scene/scene.hpp"
@@ -9,5 +10,12 @@ namespace tessera {
 // and the JSON path of the first bad field; recoverable oddities (a non-triangle primitive,
 // an unknown optional extension) are warnings and the rest of the scene still loads.
 Scene load_gltf(const std::string& path);
+
+// The same from bytes in memory (a fuzzer's input): `path` names it in messages, `base_dir` is
+// where external buffers and images are looked up.
+Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::string& path, const std::string& base_dir);
+
+// Larger files are refused before they are read (the loader keeps a whole file in memory).
+constexpr std::size_t kMaxGltfFileBytes = std::size_t{2} << 30;
 
 }  // namespace tessera

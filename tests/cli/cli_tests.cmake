@@ -44,3 +44,13 @@ tessera_cli_test(compare_missing 2 "nope.png" - compare ${cli_out}/ok/final.png 
 tessera_cli_test(compare_size 2 "differs" - compare ${cli_out}/ok/final.png ${cli_out}/nossao/final.png)
 set_tests_properties(cli.compare_same cli.compare_differ cli.compare_tolerated cli.compare_missing PROPERTIES DEPENDS cli.render_ok)
 set_tests_properties(cli.compare_size PROPERTIES DEPENDS "cli.render_ok;cli.no_ssao")
+
+# Limits, estimated before anything is allocated.
+tessera_cli_test(memory_budget 2 "more than the memory budget of 10 MiB" ${cli_out}/budget render cornell --memory-budget 10 --out ${cli_out}/budget)
+tessera_cli_test(memory_default 2 "more than the memory budget" ${cli_out}/huge render cornell --width 16384 --height 16384 --memory-budget 4096 --out ${cli_out}/huge)
+tessera_cli_test(threads_too_many 2 "--threads 1000" ${cli_out}/thr render cornell --threads 1000 --out ${cli_out}/thr)
+tessera_cli_test(tile_too_small 2 "--tile 4" ${cli_out}/tile render cornell --tile 4 --out ${cli_out}/tile)
+
+# SIGINT/SIGTERM during rendering and during writing leave no temporary or partial file.
+add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:tessera> ${cli_out}/interrupt)
+set_tests_properties(cli.interrupt PROPERTIES LABELS cli TIMEOUT 600 RUN_SERIAL TRUE)
