@@ -94,6 +94,7 @@ Command add_render_command(CLI::App& app) {
     cmd->add_option_function<std::uint64_t>(
         "--memory-budget", [o](std::uint64_t mib) { o->settings.memory_budget = mib << 20; },
         "refuse frames estimated to need more MiB than this (default: 3/4 of RAM, at most 8192)");
+    cmd->add_option("--max-triangles", o->settings.max_triangles, "refuse scenes with more triangles")->capture_default_str();
     cmd->add_flag("--quiet", o->quiet, "print nothing on success");
     return [o] { return run_render(*o); };
 }

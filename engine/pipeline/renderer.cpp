@@ -106,9 +106,9 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     const FramePlan plan = plan_frame(passes, frame, requested);
     std::uint64_t triangles = 0;
     const std::uint64_t estimate = estimate_frame_bytes(scene, settings, plan, triangles);
-    if (triangles > kMaxSceneTriangles)
+    if (triangles > settings.max_triangles)
         throw InputError(scene.source + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
-                         std::to_string(kMaxSceneTriangles));
+                         std::to_string(settings.max_triangles) + " (--max-triangles)");
     const std::uint64_t budget = effective_memory_budget(settings);
     if (estimate > budget)
         throw InputError(scene.source + ": this frame needs an estimated " + std::to_string(estimate >> 20) +

@@ -46,6 +46,8 @@ struct RenderSettings {
     // Refuse (with InputError) a frame whose memory, estimated before anything is allocated,
     // exceeds this. 0 = the default: 3/4 of physical memory, at most 8 GiB.
     std::uint64_t memory_budget = 0;
+    // Scenes with more triangles (counting every instance) are refused.
+    std::uint64_t max_triangles = 200'000'000;
     // The buffers the caller wants; empty = every output the settings allow.
     std::vector<std::string> outputs;
 };
@@ -59,7 +61,5 @@ void validate(const RenderSettings& s);
 // The memory budget in bytes that applies (resolving 0 to the default).
 std::uint64_t effective_memory_budget(const RenderSettings& s);
 
-// More triangles than this in one scene are refused.
-constexpr std::uint64_t kMaxSceneTriangles = 200'000'000;
 
 }  // namespace tessera

@@ -54,3 +54,4 @@ tessera_cli_test(tile_too_small 2 "--tile 4" ${cli_out}/tile render cornell --ti
 # SIGINT/SIGTERM during rendering and during writing leave no temporary or partial file.
 add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:tessera> ${cli_out}/interrupt)
 set_tests_properties(cli.interrupt PROPERTIES LABELS cli TIMEOUT 600 RUN_SERIAL TRUE)
+tessera_cli_test(max_triangles 2 "32 triangles exceed the limit of 20 (--max-triangles)" ${cli_out}/tris render cornell --max-triangles 20 --out ${cli_out}/tris)
