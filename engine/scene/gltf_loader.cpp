@@ -326,6 +326,22 @@ void Loader::visit(int node_index, const glm::mat4& parent, std::vector<char>& o
     on_path[static_cast<std::size_t>(node_index)] = 0;
 }
 
+// tinygltf's messages quote data URIs whole: a megabyte of base64 in one error line. Any
+// run of over 64 non-blank characters keeps its first 40 and says how long it was.
+std::string readable_tinygltf_message(const std::string& err) {
+    std::string out;
+    for (std::size_t i = 0; i < err.size() && out.size() < 2000;) {
+        std::size_t end = i;
+        while (end < err.size() && !std::isspace(static_cast<unsigned char>(err[end]))) ++end;
+        const std::size_t n = end - i;
+        out += n > 64 ? err.substr(i, 40) + "... (" + std::to_string(n) + " characters)" : err.substr(i, n);
+        if (end < err.size()) out += err[end] == '\n' ? ' ' : err[end];
+        i = end + 1;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+}
+
 }  // namespace
 
 Scene load_gltf(const std::string& path) {
@@ -355,8 +371,9 @@ Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::s
     const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warning, data, static_cast<unsigned int>(size), base_dir)
                            : gltf.LoadASCIIFromString(&model, &err, &warning, reinterpret_cast<const char*>(data),
                                                       static_cast<unsigned int>(size), base_dir);
-    if (!warning.empty()) warn(path + ": " + warning);
-    if (!ok) throw InputError(path + ": cannot load glTF: " + (err.empty() ? std::string("unknown error") : err));
+    if (!warning.empty()) warn(path + ": " + readable_tinygltf_message(warning));
+    if (!ok)
+        throw InputError(path + ": cannot load glTF: " + (err.empty() ? std::string("unknown error") : readable_tinygltf_message(err)));
     for (const auto& e : model.extensionsRequired)
         if (e != "KHR_lights_punctual" && e != "KHR_materials_emissive_strength")
             throw InputError(path + ": extensionsRequired: '" + e + "' is not supported");
