@@ -1,6 +1,7 @@
 # The engine: scene loading, the rasterizer, the pass graph, image I/O.
 add_library(tessera_engine STATIC
   core/error.cpp
+  core/debug_break.cpp
   core/color.cpp
   core/thread_pool.cpp
   scene/scene.cpp

@@ -8,6 +8,7 @@ packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gdb
 )
 
 missing=()

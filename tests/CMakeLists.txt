@@ -54,3 +54,17 @@ add_test(NAME reliability.corpus
   COMMAND tessera_run_corpus $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/corpus
           ${CMAKE_CURRENT_SOURCE_DIR}/reliability/fuzz_regressions ${CMAKE_CURRENT_BINARY_DIR}/corpus_out)
 set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABELS reliability TIMEOUT 1500)
+
+# The debugger recipe (docs/debugging.md), in gdb batch mode: needs a build with debug info
+# and no optimisation, so it runs in the `debug` preset (`ctest --preset debug -L debugger`).
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  foreach(case "ssao;ssao_fragment;x=20, y=25" "gbuffer;gbuffer_fragment;in=" "blur;blur_box4;x=20, y=25"
+                "lighting;lighting_fragment;in=" "composite;composite_fragment;hdr=")
+    list(GET case 0 stage)
+    list(GET case 1 shader)
+    list(GET case 2 args)
+    add_test(NAME debugger.break_in_${shader}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/debugger/gdb_break_in_shader.sh $<TARGET_FILE:tessera> ${stage} ${shader} ${args})
+    set_tests_properties(debugger.break_in_${shader} PROPERTIES LABELS debugger)
+  endforeach()
+endif()

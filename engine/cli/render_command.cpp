@@ -21,7 +21,24 @@ struct RenderOptions {
     bool no_ssao = false;
     std::vector<std::string> outputs;
     bool quiet = false;
+    std::string break_pixel;
 };
+
+// "X,Y" or "X,Y:STAGE".
+void parse_break_pixel(const std::string& text, RenderSettings& s) {
+    const auto colon = text.find(':');
+    const std::string xy = text.substr(0, colon);
+    const auto comma = xy.find(',');
+    try {
+        if (comma == std::string::npos) throw std::invalid_argument("no comma");
+        s.break_x = std::stoi(xy.substr(0, comma));
+        s.break_y = std::stoi(xy.substr(comma + 1));
+    } catch (const std::exception&) {
+        throw InputError("--break-pixel '" + text + "': expected X,Y or X,Y:STAGE");
+    }
+    if (s.break_x < 0) throw InputError("--break-pixel '" + text + "': X and Y must be >= 0");
+    if (colon != std::string::npos) s.break_stage = text.substr(colon + 1);
+}
 
 int run_render(RenderOptions& o) {
     RenderSettings& s = o.settings;
@@ -31,6 +48,7 @@ int run_render(RenderOptions& o) {
     s.depth = o.depth == "reversed" ? DepthMode::Reversed : DepthMode::Standard;
     for (const auto& item : o.outputs)
         if (!item.empty()) s.outputs.push_back(item);
+    if (!o.break_pixel.empty()) parse_break_pixel(o.break_pixel, s);
     validate(s);
     const Scene scene = load_scene(o.scene);
     const FrameResult frame = render_frame(scene, s);
@@ -95,6 +113,8 @@ Command add_render_command(CLI::App& app) {
         "--memory-budget", [o](std::uint64_t mib) { o->settings.memory_budget = mib << 20; },
         "refuse frames estimated to need more MiB than this (default: 3/4 of RAM, at most 8192)");
     cmd->add_option("--max-triangles", o->settings.max_triangles, "refuse scenes with more triangles")->capture_default_str();
+    cmd->add_option("--break-pixel", o->break_pixel,
+                    "X,Y[:STAGE]: call tessera_debug_break() before that pixel's shader (STAGE: gbuffer, ssao, blur, lighting, composite)");
     cmd->add_flag("--quiet", o->quiet, "print nothing on success");
     return [o] { return run_render(*o); };
 }

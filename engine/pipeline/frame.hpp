@@ -10,6 +10,7 @@
 #include <glm/ext/matrix_double4x4.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "core/debug_break.hpp"
 #include "core/image.hpp"
 #include "core/thread_pool.hpp"
 #include "pipeline/settings.hpp"
@@ -85,6 +86,12 @@ struct FrameContext {
     FrameBuffers buffers;
     FrameReport report;
 };
+
+// Where a pass should call tessera_debug_break() (--break-pixel), if anywhere.
+inline BreakAt break_at(const RenderSettings& s, const char* stage) {
+    if (s.break_x < 0 || (!s.break_stage.empty() && s.break_stage != stage)) return {};
+    return {s.break_x, s.break_y};
+}
 
 // Runs fn(x, y) for every pixel, in parallel over bands of rows. Each pixel's value must
 // depend only on its inputs, never on which band or thread computes it.

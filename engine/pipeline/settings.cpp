@@ -39,6 +39,14 @@ void validate(const RenderSettings& s) {
     if (!(s.ssao.center_offset >= 0.0f && s.ssao.center_offset < 0.5f))
         bad("--ssao-center-offset: must be in [0, 0.5)");
     if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure)) bad("--exposure: must be a finite number > 0");
+    if (s.break_x >= 0) {
+        if (s.break_x >= s.width || s.break_y < 0 || s.break_y >= s.height)
+            bad("--break-pixel " + std::to_string(s.break_x) + "," + std::to_string(s.break_y) + ": outside the " +
+                std::to_string(s.width) + "x" + std::to_string(s.height) + " image");
+        static const std::vector<std::string> stages = {"", "gbuffer", "ssao", "blur", "lighting", "composite"};
+        if (std::find(stages.begin(), stages.end(), s.break_stage) == stages.end())
+            bad("--break-pixel: unknown stage '" + s.break_stage + "' (gbuffer, ssao, blur, lighting, composite)");
+    }
     const auto& known = all_output_names();
     for (const auto& o : s.outputs) {
         if (std::find(known.begin(), known.end(), o) == known.end())

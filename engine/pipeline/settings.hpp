@@ -48,6 +48,9 @@ struct RenderSettings {
     std::uint64_t memory_budget = 0;
     // Scenes with more triangles (counting every instance) are refused.
     std::uint64_t max_triangles = 200'000'000;
+    // --break-pixel: stop a debugger at this pixel's shader in this stage ("" = every stage).
+    int break_x = -1, break_y = -1;
+    std::string break_stage;
     // The buffers the caller wants; empty = every output the settings allow.
     std::vector<std::string> outputs;
 };

@@ -55,3 +55,10 @@ tessera_cli_test(tile_too_small 2 "--tile 4" ${cli_out}/tile render cornell --ti
 add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:tessera> ${cli_out}/interrupt)
 set_tests_properties(cli.interrupt PROPERTIES LABELS cli TIMEOUT 600 RUN_SERIAL TRUE)
 tessera_cli_test(max_triangles 2 "32 triangles exceed the limit of 20 (--max-triangles)" ${cli_out}/tris render cornell --max-triangles 20 --out ${cli_out}/tris)
+tessera_cli_test(break_pixel_outside 2 "--break-pixel 500,2: outside the 64x36 image" ${cli_out}/bp render cornell --width 64 --height 36 --break-pixel 500,2 --out ${cli_out}/bp)
+tessera_cli_test(break_pixel_stage 2 "unknown stage 'shadow'" ${cli_out}/bp2 render cornell --width 64 --height 36 --break-pixel 5,2:shadow --out ${cli_out}/bp2)
+tessera_cli_test(break_pixel_syntax 2 "expected X,Y or X,Y:STAGE" ${cli_out}/bp3 render cornell --break-pixel five --out ${cli_out}/bp3)
+# Without a debugger attached, --break-pixel changes nothing in the image.
+tessera_cli_test(break_pixel_runs 0 "frame.json" - render cornell --width 64 --height 36 --threads 2 --break-pixel 20,25 --out ${cli_out}/bp4)
+add_test(NAME cli.break_pixel_same_image COMMAND tessera compare ${cli_out}/ok/final.png ${cli_out}/bp4/final.png --fail 0)
+set_tests_properties(cli.break_pixel_same_image PROPERTIES DEPENDS "cli.render_ok;cli.break_pixel_runs" LABELS cli)

@@ -21,14 +21,18 @@ public:
         frame.buffers.ssao_blur.emplace(w, h, 1.0f);
         const ImageR32F& ao = *frame.buffers.ssao;
         ImageR32F& out = *frame.buffers.ssao_blur;
+        const BreakAt stop = break_at(frame.settings, "blur");
         if (frame.settings.blur == BlurMode::Bilateral) {
             const ImageRGBA32F& position = *frame.buffers.position;
             const float sigma = 0.5f * frame.settings.ssao.radius;
-            for_each_pixel(frame.pool, w, h,
-                           [&](int x, int y) { out.at(x, y) = shaders::blur_bilateral4(x, y, ao, position, sigma); });
+            for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+                out.at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::blur_bilateral4(x, y, ao, position, sigma));
+            });
             return;
         }
-        for_each_pixel(frame.pool, w, h, [&](int x, int y) { out.at(x, y) = shaders::blur_box4(x, y, ao); });
+        for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+            out.at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::blur_box4(x, y, ao));
+        });
     }
 };
 

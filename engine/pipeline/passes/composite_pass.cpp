@@ -16,7 +16,11 @@ public:
         const shaders::CompositeUniforms u{frame.settings.exposure};
         const ImageRGB32F& hdr = *frame.buffers.lighting;
         ImageRGBA8& out = *frame.buffers.final;
-        for_each_pixel(frame.pool, w, h, [&](int x, int y) { out.at(x, y) = shaders::composite_fragment(hdr.at(x, y), u); });
+        const BreakAt stop = break_at(frame.settings, "composite");
+        for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+            const glm::vec3& radiance = hdr.at(x, y);
+            out.at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::composite_fragment(radiance, u));
+        });
     }
 };
 

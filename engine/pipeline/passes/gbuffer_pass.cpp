@@ -91,10 +91,11 @@ public:
             rasterizer.execute(*b.depth, [](const raster::Fragment&) {});
             return;
         }
+        const BreakAt stop = break_at(frame.settings, "gbuffer");
         rasterizer.execute(*b.depth, [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
-            const shaders::GBufferFragmentOutput o =
-                shaders::gbuffer_fragment({layout.unpack(f.varyings), f.front_facing}, u);
+            const shaders::GBufferFragmentInput in{layout.unpack(f.varyings), f.front_facing};
+            const shaders::GBufferFragmentOutput o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment(in, u));
             if (want_position) b.position->at(f.x, f.y) = glm::vec4(o.view_position, 1.0f);
             if (want_normal) b.normal->at(f.x, f.y) = o.view_normal;
             if (want_albedo)

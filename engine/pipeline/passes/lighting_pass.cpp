@@ -59,6 +59,7 @@ public:
         const char* ao_name = ao_input(frame.settings);
         const ImageR32F* ao = ao_name == nullptr ? nullptr : (std::string(ao_name) == "ssao" ? &*b.ssao : &*b.ssao_blur);
         const float* srgb = srgb8_to_linear_table();
+        const BreakAt stop = break_at(frame.settings, "lighting");
         for_each_pixel(frame.pool, w, h, [&](int x, int y) {
             const glm::vec4 p = b.position->at(x, y);
             if (p.w == 0.0f) return;  // background stays black
@@ -67,7 +68,7 @@ public:
                                              glm::vec3(srgb[a.r], srgb[a.g], srgb[a.b]),
                                              b.emissive ? b.emissive->at(x, y) : glm::vec3(0.0f),
                                              ao ? ao->at(x, y) : 1.0f};
-            b.lighting->at(x, y) = shaders::lighting_fragment(in, u);
+            b.lighting->at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::lighting_fragment(in, u));
         });
     }
 };

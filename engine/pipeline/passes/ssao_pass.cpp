@@ -26,7 +26,10 @@ public:
         u.center_offset = frame.settings.ssao.center_offset;
         const shaders::SsaoInputs in{*b.position, *b.normal};
         ImageR32F& ao = *b.ssao;
-        for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = shaders::ssao_fragment(x, y, in, u); });
+        const BreakAt stop = break_at(frame.settings, "ssao");
+        for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+            ao.at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::ssao_fragment(x, y, in, u));
+        });
     }
 };
 
