@@ -8,6 +8,7 @@ add_library(tessera_engine STATIC
   scene/cornell.cpp
   scene/gltf_accessor.cpp
   scene/gltf_loader.cpp
+  scene/gltf_prevalidate.cpp
   scene/scene_source.cpp
   raster/clipper.cpp
   raster/setup.cpp

@@ -14,6 +14,7 @@
 #include "core/color.hpp"
 #include "core/error.hpp"
 #include "scene/gltf_accessor.hpp"
+#include "scene/gltf_prevalidate.hpp"
 
 namespace tessera {
 namespace {
@@ -368,6 +369,7 @@ Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::s
     // GLB by its magic number (glTF 2.0 spec 4.4.1), whatever the file is called.
     const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
     if (size > kMaxGltfFileBytes) throw InputError(path + ": larger than the file size limit");
+    gltf::prevalidate(data, size, path, base_dir);
     const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warning, data, static_cast<unsigned int>(size), base_dir)
                            : gltf.LoadASCIIFromString(&model, &err, &warning, reinterpret_cast<const char*>(data),
                                                       static_cast<unsigned int>(size), base_dir);

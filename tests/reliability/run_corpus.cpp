@@ -92,8 +92,11 @@ Outcome run_one(const std::string& tessera, const fs::path& input, const fs::pat
     if (o.message.find("tessera: error: " + input.string()) == std::string::npos)
         return {"error message does not start with the file name", true, false, o.message};
     if (fs::exists(out) && !fs::is_empty(out)) return {"files left behind after an error", true, false, o.message};
+    // The message locates the fault: a JSON path, a GLB header or chunk field, or the line and
+    // column of a JSON syntax error.
     o.json_path = o.message.find('[') != std::string::npos || o.message.find(": scene:") != std::string::npos ||
-                  o.message.find("extensionsRequired") != std::string::npos;
+                  o.message.find("extensionsRequired") != std::string::npos || o.message.find(": GLB ") != std::string::npos ||
+                  (o.message.find("line ") != std::string::npos && o.message.find("column ") != std::string::npos);
     return o;
 }
 
@@ -143,7 +146,7 @@ int main(int argc, char** argv) {
             t.json_path += o.json_path;
         }
     }
-    std::printf("%-26s %6s %9s %7s %15s %7s\n", "kind", "files", "rendered", "errors", "naming a field", "failed");
+    std::printf("%-26s %6s %9s %7s %15s %7s\n", "kind", "files", "rendered", "errors", "locating it", "failed");
     Tally total;
     for (const auto& [kind, t] : by_kind) {
         std::printf("%-26s %6d %9d %7d %15d %7d\n", kind.c_str(), t.files, t.rendered, t.errors, t.json_path, t.failed);
