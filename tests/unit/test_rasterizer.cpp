@@ -6,8 +6,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "core/rng.hpp"
 #include "raster/rasterizer.hpp"
+#include "reference_raster.hpp"
 
 namespace tessera {
 namespace {
@@ -45,59 +45,15 @@ Capture draw(const std::vector<glm::vec4>& clip, const std::vector<std::uint32_t
     return cap;
 }
 
-// The reference: every pixel centre tested with exact 64-bit arithmetic, written
-// independently of the engine's incremental walk.
+// The exact reference rasterizer (reference_raster.hpp), as a pixel -> count map.
 std::map<std::pair<int, int>, int> reference(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, int w, int h) {
-    auto snap = [](double v) { return static_cast<std::int64_t>(std::nearbyint(v * 256.0)); };
-    std::int64_t X[3], Y[3];
-    const glm::vec4* v[3] = {&a, &b, &c};
-    for (int i = 0; i < 3; ++i) {
-        X[i] = snap((static_cast<double>(v[i]->x) / v[i]->w * 0.5 + 0.5) * w);
-        Y[i] = snap((0.5 - static_cast<double>(v[i]->y) / v[i]->w * 0.5) * h);
-    }
-    std::int64_t area = (X[1] - X[0]) * (Y[2] - Y[0]) - (Y[1] - Y[0]) * (X[2] - X[0]);
+    const glm::vec4 v[3] = {a, b, c};
     std::map<std::pair<int, int>, int> out;
-    if (area == 0) return out;
-    if (area < 0) {
-        std::swap(X[1], X[2]);
-        std::swap(Y[1], Y[2]);
-    }
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const std::int64_t px = 256 * x + 128, py = 256 * y + 128;
-            bool inside = true;
-            for (int e = 0; e < 3; ++e) {
-                const int i = (e + 1) % 3, j = (e + 2) % 3;
-                const std::int64_t dx = X[j] - X[i], dy = Y[j] - Y[i];
-                const std::int64_t E = dx * (py - Y[i]) - dy * (px - X[i]);
-                const bool top_left = dy < 0 || (dy == 0 && dx > 0);
-                inside = inside && (E > 0 || (E == 0 && top_left));
-            }
-            if (inside) out[{x, y}] = 1;
-        }
+    for (std::uint32_t p : test::reference_coverage(test::snap_triangle(v, w, h), w, h)) out[{static_cast<int>(p) % w, static_cast<int>(p) / w}] = 1;
     return out;
 }
 
-TEST(Rasterizer, CoverageEqualsTheExactReferenceForRandomTriangles) {
-    Pcg32 rng(7);
-    const int w = 61, h = 47;  // odd sizes: partial tiles on both axes
-    auto coord = [&](float span) { return (rng.next_float() * 2.0f - 1.0f) * span; };
-    for (int trial = 0; trial < 300; ++trial) {
-        glm::vec4 v[3];
-        const int kind = trial % 4;
-        for (auto& p : v) {
-            if (kind == 0) p = {coord(1.2f), coord(1.2f), 0, 1};           // ordinary, some off screen
-            else if (kind == 1) p = {coord(0.05f), coord(0.05f), 0, 1};   // sub-pixel to few pixels
-            else if (kind == 2) {                                          // on pixel centres / edges
-                p = {(std::floor(rng.next_float() * w) + 0.5f * std::floor(rng.next_float() * 3)) / w * 2 - 1,
-                     (std::floor(rng.next_float() * h) + 0.5f * std::floor(rng.next_float() * 3)) / h * 2 - 1, 0, 1};
-            } else p = {coord(1.0f), coord(0.02f), 0, 1};                  // slivers
-        }
-        const auto cap = draw({v[0], v[1], v[2]}, {0, 1, 2}, w, h, 16, 2);
-        const auto ref = reference(v[0], v[1], v[2], w, h);
-        ASSERT_EQ(cap.hits, ref) << "trial " << trial;
-    }
-}
+// (Random-triangle coverage against the reference: test_raster_conformance.cpp.)
 
 TEST(Rasterizer, SharedEdgesAreWatertightInAPerspectiveGrid) {
     // A 7x5 grid of quads in a tilted plane, seen in perspective, partly off screen.
