@@ -121,8 +121,11 @@ const tinygltf::Accessor& get_accessor(const AccessorContext& ctx, int index) {
     return a;
 }
 
+// Substitutes the sparse values into `out`; decode_value(p) reads one component at p. A
+// template, so index accessors keep their exact uint32 values (a float would round past 2^24).
+template <class T, class Decode>
 void apply_sparse(const AccessorContext& ctx, int index, const tinygltf::Accessor& a, int components,
-                  std::vector<float>& out) {
+                  std::vector<T>& out, const Decode& decode_value) {
     const std::string path = accessor_path(index) + ".sparse";
     const auto count = static_cast<std::size_t>(std::max(a.sparse.count, 0));
     if (a.sparse.count < 1 || count > a.count) fail(ctx, path + ".count", "must be in [1, accessor count]");
@@ -145,7 +148,7 @@ void apply_sparse(const AccessorContext& ctx, int index, const tinygltf::Accesso
                                              std::to_string(a.count));
         for (int c = 0; c < components; ++c)
             out[target * static_cast<std::size_t>(components) + static_cast<std::size_t>(c)] =
-                decode(val.base + i * val.stride + static_cast<std::size_t>(c) * csize, a.componentType, a.normalized);
+                decode_value(val.base + i * val.stride + static_cast<std::size_t>(c) * csize);
     }
 }
 
@@ -176,7 +179,9 @@ std::vector<float> read_floats(const AccessorContext& ctx, int index, int compon
                 out[i * ncomp + c] = decode(v.base + i * v.stride + c * static_cast<std::size_t>(csize),
                                             a.componentType, a.normalized);
     }
-    if (a.sparse.isSparse) apply_sparse(ctx, index, a, components, out);
+    if (a.sparse.isSparse)
+        apply_sparse(ctx, index, a, components, out,
+                     [&](const unsigned char* p) { return decode(p, a.componentType, a.normalized); });
     return out;
 }
 
@@ -200,9 +205,7 @@ std::vector<std::uint32_t> read_indices(const AccessorContext& ctx, int index) {
         for (std::size_t i = 0; i < a.count; ++i) out[i] = decode_index(v.base + i * v.stride, a.componentType);
     }
     if (a.sparse.isSparse) {
-        std::vector<float> tmp(out.begin(), out.end());
-        apply_sparse(ctx, index, a, 1, tmp);
-        for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<std::uint32_t>(tmp[i]);
+        apply_sparse(ctx, index, a, 1, out, [&](const unsigned char* p) { return decode_index(p, a.componentType); });
     }
     return out;
 }
