@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../unit/image_checks.hpp"
 #include "pipeline/renderer.hpp"
 
 namespace tessera::numerics {
@@ -68,18 +69,6 @@ inline RenderSettings settings(int w = 96, int h = 64, unsigned threads = 2) {
     return r;
 }
 
-template <class T>
-int nonfinite(const std::optional<Image<T>>& img) {
-    if (!img) return 0;
-    int bad = 0;
-    for (const auto& t : img->texels()) {
-        if constexpr (std::is_same_v<T, float>) bad += !std::isfinite(t);
-        else
-            for (int c = 0; c < T::length(); ++c) bad += !std::isfinite(static_cast<float>(t[c]));
-    }
-    return bad;
-}
-
 inline int covered(const FrameResult& f) {
     int n = 0;
     for (const auto& p : f.buffers.position->texels()) n += p.w != 0.0f;
@@ -89,8 +78,9 @@ inline int covered(const FrameResult& f) {
 // The checks every extreme case makes: no NaN or Inf in any buffer, AO in [0, 1].
 inline void expect_sane(const FrameResult& f) {
     const FrameBuffers& b = f.buffers;
-    EXPECT_EQ(nonfinite(b.depth) + nonfinite(b.position) + nonfinite(b.normal) + nonfinite(b.ssao) +
-                  nonfinite(b.ssao_blur) + nonfinite(b.lighting),
+    using test::count_nonfinite;
+    EXPECT_EQ(count_nonfinite(b.depth) + count_nonfinite(b.position) + count_nonfinite(b.normal) + count_nonfinite(b.ssao) +
+                  count_nonfinite(b.ssao_blur) + count_nonfinite(b.lighting),
               0)
         << "NaN or Inf in a buffer";
     for (const auto* ao : {&b.ssao, &b.ssao_blur})

@@ -12,6 +12,13 @@
 
 namespace tessera::test {
 
+// Where tests write their input files (names are unique per test, so ctest -j is safe).
+inline std::filesystem::path temp_file(const std::string& name) {
+    const auto dir = std::filesystem::temp_directory_path() / "tessera-tests";
+    std::filesystem::create_directories(dir);
+    return dir / name;
+}
+
 inline std::string base64(const std::vector<std::uint8_t>& data) {
     static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
@@ -84,9 +91,7 @@ public:
         nlohmann::json d = doc;
         d["buffers"] = nlohmann::json::array(
             {{{"byteLength", blob.size()}, {"uri", "data:application/octet-stream;base64," + base64(blob)}}});
-        const auto dir = std::filesystem::temp_directory_path() / "tessera-tests";
-        std::filesystem::create_directories(dir);
-        const auto path = dir / name;
+        const auto path = temp_file(name);
         std::ofstream(path) << d.dump();
         return path.string();
     }
@@ -96,9 +101,7 @@ public:
 };
 
 inline std::string write_text(const std::string& name, const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / "tessera-tests";
-    std::filesystem::create_directories(dir);
-    const auto path = dir / name;
+    const auto path = temp_file(name);
     std::ofstream(path, std::ios::binary) << text;
     return path.string();
 }
@@ -161,9 +164,7 @@ inline std::vector<std::uint8_t> png_rgb(int w, int h, const std::vector<std::ui
 }
 
 inline std::string write_bytes(const std::string& name, const std::vector<std::uint8_t>& bytes) {
-    const auto dir = std::filesystem::temp_directory_path() / "tessera-tests";
-    std::filesystem::create_directories(dir);
-    const auto path = dir / name;
+    const auto path = temp_file(name);
     std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
                                                 static_cast<std::streamsize>(bytes.size()));
     return path.string();

@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "image_checks.hpp"
 #include "pipeline/renderer.hpp"
 #include "scene/cornell.hpp"
 #include "scene/gltf_loader.hpp"
 
 namespace tessera {
 namespace {
+
+using test::count_nonfinite;
 
 const std::string kScenes = TESSERA_TEST_SCENES_DIR;
 
@@ -41,17 +44,6 @@ void expect_identical(const FrameBuffers& a, const FrameBuffers& b, const std::s
     EXPECT_TRUE(same_bits(a.ssao_blur, b.ssao_blur)) << what << ": ssao_blur";
     EXPECT_TRUE(same_bits(a.lighting, b.lighting)) << what << ": lighting";
     EXPECT_TRUE(same_bits(a.final, b.final)) << what << ": final";
-}
-
-template <class T>
-int count_nonfinite(const Image<T>& img) {
-    int bad = 0;
-    for (const auto& t : img.texels()) {
-        if constexpr (std::is_same_v<T, float>) bad += !std::isfinite(t);
-        else
-            for (int c = 0; c < T::length(); ++c) bad += !std::isfinite(static_cast<float>(t[c]));
-    }
-    return bad;
 }
 
 std::vector<std::string> pass_names(const FrameReport& r) {
