@@ -22,6 +22,8 @@ find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# Embree 3 traces the rays of the ground-truth AO and the path tracer (engine/reference/).
+find_package(embree 3 REQUIRED)
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 as an include dir and fails
 # without OpenCV, so OpenImageIO is found through its pkg-config file instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

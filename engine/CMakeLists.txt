@@ -27,14 +27,24 @@ add_library(tessera_engine STATIC
   io/image_io.cpp
   io/buffer_views.cpp
   io/frame_writer.cpp
-  io/compare.cpp)
+  io/compare.cpp
+  reference/ray_scene.cpp
+  reference/reference_ao.cpp
+  reference/path_tracer.cpp
+  analysis/metrics.cpp
+  analysis/chart.cpp
+  analysis/sweep.cpp
+  analysis/sweep_report.cpp)
 target_include_directories(tessera_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(tessera_engine
   PUBLIC tessera_shaders glm::glm Threads::Threads
-  PRIVATE tessera_warnings TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json)
+  PRIVATE tessera_warnings TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json embree)
 
 add_executable(tessera
   cli/main.cpp
   cli/render_command.cpp
-  cli/compare_command.cpp)
+  cli/compare_command.cpp
+  cli/render_options.cpp
+  cli/reference_commands.cpp
+  cli/sweep_command.cpp)
 target_link_libraries(tessera PRIVATE tessera_engine CLI11::CLI11 tessera_warnings)

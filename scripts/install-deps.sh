@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake make g++ pkg-config git
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-  libopenimageio-dev libcli11-dev
+  libopenimageio-dev libcli11-dev libembree-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   gdb
 )

@@ -4,6 +4,7 @@ add_library(tessera_shaders STATIC
   texture.cpp
   ssao_kernel.cpp
   ssao.cpp
+  gtao.cpp
   blur.cpp
   lighting.cpp
   composite.cpp)

@@ -42,8 +42,10 @@ float ssao_fragment(int x, int y, const SsaoInputs& in, const SsaoUniforms& u) {
     const glm::vec3 frag_pos = glm::vec3(frag) * (1.0f - u.center_offset);
     const glm::vec3 normal = in.normal.at(x, y);
     // The 4x4 noise texture tiles the screen: each pixel of a 4x4 block rotates the kernel
-    // differently, and the blur pass averages the 16 rotations away.
-    const glm::vec3 random_vec = (*u.noise)[static_cast<std::size_t>((y % kNoiseSize) * kNoiseSize + x % kNoiseSize)];
+    // differently, and the blur pass averages the 16 rotations away. (At half resolution it
+    // tiles the grid of pixels AO is computed at.)
+    const int noise_x = x / u.pixel_step % kNoiseSize, noise_y = y / u.pixel_step % kNoiseSize;
+    const glm::vec3 random_vec = (*u.noise)[static_cast<std::size_t>(noise_y * kNoiseSize + noise_x)];
     const glm::mat3 tbn = ssao_tbn(normal, random_vec);
 
     const int width = in.position.width(), height = in.position.height();

@@ -20,6 +20,7 @@ struct SsaoUniforms {
     float radius = 0.5f;   // scene units (metres)
     float bias = 0.025f;   // scene units
     float center_offset = 0.0f;  // fraction of the distance to move P toward the camera
+    int pixel_step = 1;          // 1 at full resolution; 2 when AO is computed at every other pixel
 };
 
 struct SsaoInputs {

@@ -10,17 +10,18 @@ namespace {
 float lerp(float a, float b, float t) { return a + t * (b - a); }
 
 glm::vec3 kernel_sample(Pcg32& rng, int i, int n, KernelShape shape) {
-    // A random point in the box [-1,1] x [-1,1] x [0,1]: above the surface only.
+    // A random point in the box [-1,1] x [-1,1] x [0,1]: above the surface only
+    // (or, for the full-sphere kernel, [-1,1]^3).
     const float x = rng.next_float() * 2.0f - 1.0f;
     const float y = rng.next_float() * 2.0f - 1.0f;
-    const float z = rng.next_float();
+    const float z = shape == KernelShape::Sphere ? rng.next_float() * 2.0f - 1.0f : rng.next_float();
     const float random_length = rng.next_float();
     glm::vec3 sample(x, y, z);
     const float len = glm::length(sample);
     // Normalising puts it on the hemisphere (a zero vector, probability 2^-72, becomes +Z).
     sample = len > 0.0f ? sample / len : glm::vec3(0.0f, 0.0f, 1.0f);
     sample *= random_length;  // ... and a random length puts it inside.
-    if (shape == KernelShape::Biased) {
+    if (shape != KernelShape::Uniform) {
         const float t = static_cast<float>(i) / static_cast<float>(n);
         sample *= lerp(0.1f, 1.0f, t * t);
     }
@@ -46,6 +47,12 @@ NoiseTexture make_ssao_noise(int kernel_samples, std::uint64_t seed) {
         const float y = rng.next_float() * 2.0f - 1.0f;
         v = glm::vec3(x, y, 0.0f);
     }
+    return noise;
+}
+
+NoiseTexture make_constant_noise() {
+    NoiseTexture noise{};
+    noise.fill(glm::vec3(1.0f, 0.0f, 0.0f));
     return noise;
 }
 

@@ -12,6 +12,10 @@ namespace tessera::shaders {
 enum class KernelShape {
     Biased,   // lerp(0.1, 1, (i/N)^2) pulls samples toward the centre, where they matter most
     Uniform,  // scale by random(0, 1) only
+    Sphere,   // the lecture's first method (Crytek 2007): a full sphere, z in [-1, 1], centre-
+              // biased as Biased. About half
+              // its samples lie below the surface and read as occluded, so a flat open wall
+              // gets AO ~ 0.5: the waste the normal-oriented hemisphere removes.
 };
 
 // N samples in the +Z hemisphere of tangent space: x, y in [-1, 1], z in [0, 1], normalised,
@@ -25,5 +29,8 @@ std::vector<glm::vec3> make_ssao_kernel(int samples, KernelShape shape, std::uin
 constexpr int kNoiseSize = 4;
 using NoiseTexture = std::array<glm::vec3, kNoiseSize * kNoiseSize>;
 NoiseTexture make_ssao_noise(int kernel_samples, std::uint64_t seed);
+// No noise: every texel the same rotation (1, 0, 0), so every pixel uses the same kernel
+// orientation and the sampling pattern shows as banding instead of blur-able noise.
+NoiseTexture make_constant_noise();
 
 }  // namespace tessera::shaders

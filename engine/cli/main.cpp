@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
     auto add = [&](tessera::cli::Command cmd) { commands[app.get_subcommands({}).back()] = std::move(cmd); };
     add(tessera::cli::add_render_command(app));
     add(tessera::cli::add_compare_command(app));
+    add(tessera::cli::add_reference_ao_command(app));
+    add(tessera::cli::add_pathtrace_command(app));
+    add(tessera::cli::add_sweep_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,8 +1,8 @@
 // tessera render SCENE [options]: one frame through every stage, each stage's image written.
 #include <cstdio>
-#include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/render_options.hpp"
 #include "core/error.hpp"
 #include "io/frame_writer.hpp"
 #include "pipeline/renderer.hpp"
@@ -11,14 +11,9 @@
 namespace tessera::cli {
 namespace {
 
-struct RenderOptions {
-    std::string scene;
+struct RenderCommandOptions {
+    std::shared_ptr<RenderOptions> render = std::make_shared<RenderOptions>();
     std::string out = "out";
-    RenderSettings settings;
-    std::string kernel = "biased";
-    std::string blur = "box4";
-    std::string depth = "standard";
-    bool no_ssao = false;
     std::vector<std::string> outputs;
     bool quiet = false;
     std::string break_pixel;
@@ -40,17 +35,13 @@ void parse_break_pixel(const std::string& text, RenderSettings& s) {
     if (colon != std::string::npos) s.break_stage = text.substr(colon + 1);
 }
 
-int run_render(RenderOptions& o) {
-    RenderSettings& s = o.settings;
-    s.ssao.enabled = !o.no_ssao;
-    s.ssao.kernel = o.kernel == "uniform" ? shaders::KernelShape::Uniform : shaders::KernelShape::Biased;
-    s.blur = o.blur == "none" ? BlurMode::None : (o.blur == "bilateral" ? BlurMode::Bilateral : BlurMode::Box4);
-    s.depth = o.depth == "reversed" ? DepthMode::Reversed : DepthMode::Standard;
+int run_render(RenderCommandOptions& o) {
+    RenderSettings& s = o.render->settings;
     for (const auto& item : o.outputs)
         if (!item.empty()) s.outputs.push_back(item);
     if (!o.break_pixel.empty()) parse_break_pixel(o.break_pixel, s);
-    validate(s);
-    const Scene scene = load_scene(o.scene);
+    resolve_render_settings(*o.render);
+    const Scene scene = load_scene(o.render->scene);
     const FrameResult frame = render_frame(scene, s);
     const auto written = io::write_frame(o.out, frame);
     if (o.quiet) return 0;
@@ -75,44 +66,12 @@ int run_render(RenderOptions& o) {
 }  // namespace
 
 Command add_render_command(CLI::App& app) {
-    auto o = std::make_shared<RenderOptions>();
-    o->settings.threads = std::max(1u, std::thread::hardware_concurrency());
+    auto o = std::make_shared<RenderCommandOptions>();
     CLI::App* cmd = app.add_subcommand("render", "Render SCENE through G-buffer, SSAO, blur, lighting and composite");
-    cmd->add_option("scene", o->scene, "a .gltf/.glb file, or 'cornell' for the built-in Cornell box")->required();
+    add_render_options(cmd, o->render);
     cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-    cmd->add_option("--width", o->settings.width, "image width in pixels")->capture_default_str();
-    cmd->add_option("--height", o->settings.height, "image height in pixels")->capture_default_str();
-    cmd->add_option("--threads", o->settings.threads, "worker threads; 0 runs everything on the calling thread")
-        ->capture_default_str();
-    cmd->add_option("--tile", o->settings.tile, "tile edge in pixels")->capture_default_str();
-    cmd->add_option("--camera", o->settings.camera, "camera index in traversal order (default: the first)");
-    cmd->add_option("--ssao-samples", o->settings.ssao.samples, "SSAO kernel size")->capture_default_str();
-    cmd->add_option("--ssao-radius", o->settings.ssao.radius, "SSAO radius in scene units")->capture_default_str();
-    cmd->add_option("--ssao-bias", o->settings.ssao.bias, "SSAO depth bias in scene units")->capture_default_str();
-    cmd->add_option("--ssao-kernel", o->kernel, "kernel shape")->check(CLI::IsMember({"biased", "uniform"}))
-        ->capture_default_str();
-    cmd->add_option("--blur", o->blur, "AO blur: 4x4 box, depth-aware 4x4, or none")
-        ->check(CLI::IsMember({"box4", "bilateral", "none"}))
-        ->capture_default_str();
-    cmd->add_option("--depth", o->depth, "depth buffer: standard (GL) or reversed (float reversed-Z)")
-        ->check(CLI::IsMember({"standard", "reversed"}))
-        ->capture_default_str();
-    cmd->add_option("--ssao-center-offset", o->settings.ssao.center_offset,
-                    "move P toward the camera by this fraction before sampling (grazing-angle fix)")
-        ->capture_default_str();
-    cmd->add_flag("--no-camera-relative", [o](std::int64_t) { o->settings.camera_relative = false; },
-                  "compose model-view in float (shows the precision loss far from the origin)");
-    cmd->add_flag("--no-ssao", o->no_ssao, "leave out SSAO and its blur (ambient is unoccluded)");
     cmd->add_option("--outputs", o->outputs, "comma-separated outputs: depth,position,normal,albedo,ssao,ssao_blur,lighting,final")
         ->delimiter(',');
-    cmd->add_option("--seed", o->settings.ssao.seed, "seed of the SSAO kernel and noise")->capture_default_str();
-    cmd->add_option("--exposure", o->settings.exposure, "exposure multiplier before tone mapping")->capture_default_str();
-    cmd->add_option("--ambient", o->settings.ambient, "ambient term k_a")->capture_default_str();
-    cmd->add_flag("--no-cull", [o](std::int64_t) { o->settings.cull_back_faces = false; }, "draw back faces too");
-    cmd->add_option_function<std::uint64_t>(
-        "--memory-budget", [o](std::uint64_t mib) { o->settings.memory_budget = mib << 20; },
-        "refuse frames estimated to need more MiB than this (default: 3/4 of RAM, at most 8192)");
-    cmd->add_option("--max-triangles", o->settings.max_triangles, "refuse scenes with more triangles")->capture_default_str();
     cmd->add_option("--break-pixel", o->break_pixel,
                     "X,Y[:STAGE]: call tessera_debug_break() before that pixel's shader (STAGE: gbuffer, ssao, blur, lighting, composite)");
     cmd->add_flag("--quiet", o->quiet, "print nothing on success");

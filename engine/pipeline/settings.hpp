@@ -14,9 +14,17 @@ enum class BlurMode { Box4, Bilateral, None };
 // the float depth buffer, GL_GREATER; far more uniform precision (docs/numerics.md).
 enum class DepthMode { Standard, Reversed };
 
+// Kernel: the lecture's SSAO (a sample kernel compared with the depth buffer). Gtao: the
+// horizon-based method of Jimenez et al. 2016, "Practical Realtime Strategies for Accurate
+// Indirect Occlusion", as the state-of-the-art comparison.
+enum class AoMethod { Kernel, Gtao };
+
 struct SsaoSettings {
     bool enabled = true;
-    int samples = 16;
+    AoMethod method = AoMethod::Kernel;
+    int samples = 16;       // kernel samples; for GTAO the depth taps (slices x 2 x steps)
+    bool noise = true;      // the 4x4 rotation noise texture; false = one fixed rotation
+    bool half_resolution = false;  // AO at every other pixel, then upsampled by depth
     // Scene units (metres). 0.1 m suits room-sized scenes such as the Cornell box (0.56 m)
     // and matches ../shared/tools/glref's defaults, so the two can be compared directly.
     float radius = 0.1f;

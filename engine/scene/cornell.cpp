@@ -75,10 +75,10 @@ Scene make_cornell_box() {
     scene.source = "cornell";
     // Linear RGB reflectances of the box's measured spectra (as in Mitsuba's cbox scene).
     scene.materials = {
-        {"white", glm::vec4(0.725f, 0.71f, 0.68f, 1.0f), -1, glm::vec3(0.0f), false},
-        {"red", glm::vec4(0.63f, 0.065f, 0.05f, 1.0f), -1, glm::vec3(0.0f), false},
-        {"green", glm::vec4(0.14f, 0.45f, 0.091f, 1.0f), -1, glm::vec3(0.0f), false},
-        {"light", glm::vec4(0.78f, 0.78f, 0.78f, 1.0f), -1, glm::vec3(17.0f, 12.0f, 4.0f), false},
+        {"white", glm::vec4(0.725f, 0.71f, 0.68f, 1.0f), -1, glm::vec3(0.0f), -1, false},
+        {"red", glm::vec4(0.63f, 0.065f, 0.05f, 1.0f), -1, glm::vec3(0.0f), -1, false},
+        {"green", glm::vec4(0.14f, 0.45f, 0.091f, 1.0f), -1, glm::vec3(0.0f), -1, false},
+        {"light", glm::vec4(0.78f, 0.78f, 0.78f, 1.0f), -1, glm::vec3(17.0f, 12.0f, 4.0f), -1, false},
     };
     const glm::vec3 room_centre(278.0f, 274.4f, 279.6f);
     auto add_mesh = [&](const char* name, int material) -> Mesh& {

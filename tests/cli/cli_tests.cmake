@@ -19,7 +19,7 @@ tessera_cli_test(missing_buffer 2 "missing_buffer.bin" ${cli_out}/buf render ${b
 tessera_cli_test(buffer_too_short 2 "bufferViews[0].byteLength" ${cli_out}/short render ${bad}/buffer_too_short.gltf --out ${cli_out}/short)
 tessera_cli_test(width_zero 2 "--width 0" ${cli_out}/w0 render cornell --width 0 --out ${cli_out}/w0)
 tessera_cli_test(width_too_large 2 "--width 100000" ${cli_out}/wbig render cornell --width 100000 --out ${cli_out}/wbig)
-tessera_cli_test(bad_kernel 2 "--ssao-kernel" ${cli_out}/kern render cornell --ssao-kernel sphere --out ${cli_out}/kern)
+tessera_cli_test(bad_kernel 2 "--ssao-kernel" ${cli_out}/kern render cornell --ssao-kernel cone --out ${cli_out}/kern)
 tessera_cli_test(bad_camera 2 "--camera 4" ${cli_out}/cam render cornell --camera 4 --out ${cli_out}/cam)
 tessera_cli_test(bad_output 2 "unknown output 'colour'" ${cli_out}/outs render cornell --outputs depth,colour --out ${cli_out}/outs)
 tessera_cli_test(unwritable_out 2 "--out /proc/tessera" - render cornell --width 8 --height 8 --out /proc/tessera)
@@ -62,3 +62,16 @@ tessera_cli_test(break_pixel_syntax 2 "expected X,Y or X,Y:STAGE" ${cli_out}/bp3
 tessera_cli_test(break_pixel_runs 0 "frame.json" - render cornell --width 64 --height 36 --threads 2 --break-pixel 20,25 --out ${cli_out}/bp4)
 add_test(NAME cli.break_pixel_same_image COMMAND tessera compare ${cli_out}/ok/final.png ${cli_out}/bp4/final.png --fail 0)
 set_tests_properties(cli.break_pixel_same_image PROPERTIES DEPENDS "cli.render_ok;cli.break_pixel_runs" LABELS cli)
+
+# The ray-traced references and the sweep (docs/error-vs-runtime.md), at tiny sizes.
+tessera_cli_test(reference_ao_ok 0 "channels ao, ao_stderr" - reference-ao cornell --width 32 --height 24 --rays 8 --threads 2 --out ${cli_out}/ref/ao.exr)
+tessera_cli_test(reference_ao_not_exr 2 "--out ${cli_out}/ref_bad/ao.png: must be an .exr file" ${cli_out}/ref_bad reference-ao cornell --rays 8 --out ${cli_out}/ref_bad/ao.png)
+tessera_cli_test(reference_ao_rays 2 "--rays 0" ${cli_out}/ref_rays reference-ao cornell --rays 0 --out ${cli_out}/ref_rays/ao.exr)
+tessera_cli_test(pathtrace_ok 0 "pathtrace: cornell, 32x24, 4 spp" - pathtrace cornell --width 32 --height 24 --spp 4 --threads 2 --out ${cli_out}/pt/cornell.exr)
+tessera_cli_test(pathtrace_spp 2 "--spp 0" ${cli_out}/pt_bad pathtrace cornell --spp 0 --out ${cli_out}/pt_bad/x.exr)
+tessera_cli_test(pathtrace_missing_scene 2 "nonexistent.gltf: no such file" ${cli_out}/pt_missing pathtrace nonexistent.gltf --out ${cli_out}/pt_missing/x.exr)
+tessera_cli_test(sweep_missing_scene 2 "nonexistent.gltf: no such file" ${cli_out}/sweep_missing sweep nonexistent.gltf --out ${cli_out}/sweep_missing)
+tessera_cli_test(sweep_tiny 0 "Pareto:" - sweep cornell --width 40 --height 30 --threads 2 --samples 4,16 --runs 5
+                 --reference-rays 16 --converged-samples 64 --path-spp 1,4 --path-reference-spp 16 --out ${cli_out}/sweep)
+add_test(NAME cli.sweep_tiny_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep.sh ${cli_out}/sweep 12)
+set_tests_properties(cli.sweep_tiny_outputs PROPERTIES DEPENDS cli.sweep_tiny LABELS cli)

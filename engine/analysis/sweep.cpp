@@ -1,0 +1,241 @@
+#include "analysis/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "analysis/chart.hpp"
+#include "core/thread_pool.hpp"
+#include "io/atomic_file.hpp"
+#include "io/buffer_views.hpp"
+#include "io/image_io.hpp"
+#include "pipeline/renderer.hpp"
+#include "reference/path_tracer.hpp"
+#include "reference/ray_scene.hpp"
+#include "shaders_cpp/composite.hpp"
+
+namespace tessera::analysis {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+const char* kernel_name(shaders::KernelShape k) {
+    return k == shaders::KernelShape::Uniform ? "uniform" : (k == shaders::KernelShape::Sphere ? "sphere" : "biased");
+}
+const char* blur_name(BlurMode b) { return b == BlurMode::None ? "none" : (b == BlurMode::Bilateral ? "bilateral" : "box4"); }
+
+double pass_ms(const FrameReport& r, std::initializer_list<const char*> names) {
+    double ms = 0.0;
+    for (const auto& p : r.passes)
+        for (const char* n : names)
+            if (p.name == n) ms += p.ms;
+    return ms;
+}
+double frame_ms(const FrameReport& r) {
+    double ms = 0.0;
+    for (const auto& p : r.passes) ms += p.ms;
+    return ms;
+}
+
+ImageRGB32F display(const ImageRGBA8& final_image) {
+    ImageRGB32F out(final_image.width(), final_image.height());
+    for (int y = 0; y < out.height(); ++y)
+        for (int x = 0; x < out.width(); ++x) out.at(x, y) = glm::vec3(glm::vec4(final_image.at(x, y))) / 255.0f;
+    return out;
+}
+
+// The composite stage applied to path-traced radiance, so both renderers are judged on the
+// same display values.
+ImageRGB32F display(const ImageRGB32F& radiance, float exposure) {
+    ImageRGBA8 final_image(radiance.width(), radiance.height());
+    const shaders::CompositeUniforms u{exposure};
+    for (int y = 0; y < radiance.height(); ++y)
+        for (int x = 0; x < radiance.width(); ++x) final_image.at(x, y) = shaders::composite_fragment(radiance.at(x, y), u);
+    return display(final_image);
+}
+
+ImageR32F channel0(const reference::AoImage& ao) {
+    ImageR32F out(ao.width(), ao.height());
+    for (int y = 0; y < ao.height(); ++y)
+        for (int x = 0; x < ao.width(); ++x) out.at(x, y) = ao.at(x, y).x;
+    return out;
+}
+
+ImageR32F ao_of(const FrameResult& f) { return f.buffers.ssao_blur ? *f.buffers.ssao_blur : *f.buffers.ssao; }
+
+double rmse(const ImageR32F& a, const ImageR32F& b, const Mask& m) { return compare(a, b, m).rmse; }
+
+}  // namespace
+
+TimeStats time_stats(std::vector<double> ms) {
+    TimeStats t;
+    if (ms.empty()) return t;
+    std::sort(ms.begin(), ms.end());
+    const std::size_t n = ms.size();
+    t.median_ms = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    t.min_ms = ms.front();
+    t.max_ms = ms.back();
+    return t;
+}
+
+std::string SweepConfig::family() const {
+    std::string s = method == AoMethod::Gtao ? std::string("gtao") : std::string("kernel ") + kernel_name(kernel);
+    s += noise ? ", 4x4 noise" : ", no noise";
+    s += std::string(", ") + blur_name(blur);
+    s += half_resolution ? ", half" : ", full";
+    return s;
+}
+
+std::string SweepConfig::name() const { return family() + ", " + std::to_string(samples); }
+
+SsaoSettings SweepConfig::apply(SsaoSettings s) const {
+    s.enabled = true;
+    s.method = method;
+    s.kernel = kernel;
+    s.samples = samples;
+    s.noise = noise;
+    s.half_resolution = half_resolution;
+    return s;
+}
+
+std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
+    std::vector<SweepConfig> out;
+    using K = shaders::KernelShape;
+    for (K k : {K::Biased, K::Uniform, K::Sphere})
+        for (int n : counts) out.push_back({AoMethod::Kernel, k, n, true, BlurMode::Box4, false});
+    for (int n : counts) out.push_back({AoMethod::Gtao, K::Biased, n, true, BlurMode::Box4, false});
+    // The variants, at the default sample count and at the largest (or the two middle) counts.
+    std::vector<int> variant_counts;
+    for (int n : {16, 64})
+        if (std::find(counts.begin(), counts.end(), n) != counts.end()) variant_counts.push_back(n);
+    if (variant_counts.empty() && !counts.empty()) variant_counts.push_back(counts.front());
+    for (int n : variant_counts) {
+        out.push_back({AoMethod::Kernel, K::Biased, n, false, BlurMode::Box4, false});
+        out.push_back({AoMethod::Kernel, K::Biased, n, true, BlurMode::None, false});
+        out.push_back({AoMethod::Kernel, K::Biased, n, true, BlurMode::Bilateral, false});
+        out.push_back({AoMethod::Kernel, K::Biased, n, true, BlurMode::Box4, true});
+    }
+    return out;
+}
+
+SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepProgress& progress) {
+    SweepResult res;
+    res.scene = scene.source;
+    res.width = s.base.width;
+    res.height = s.base.height;
+    const int total = 1 + static_cast<int>(s.configs.size()) +
+                      (s.whole_image ? 3 + static_cast<int>(s.path_spp.size()) : 0);
+    int done = 0;
+    auto step = [&](const std::string& what) {
+        if (progress) progress(what, ++done, total);
+    };
+
+    // The ground truth, once: ray-traced AO from the G-buffer's surface points.
+    RenderSettings g = s.base;
+    g.ssao.enabled = false;
+    g.outputs = {"position", "normal"};
+    FrameResult gbuffer = render_frame(scene, g);
+    res.position = *gbuffer.buffers.position;
+    const FrameCamera camera = resolve_camera(scene, s.base);
+    ThreadPool pool(s.base.threads);
+    const reference::RayScene rays(scene);
+    reference::ReferenceAoSettings ref{s.reference_rays, s.base.ssao.radius, s.weighting, s.base.ssao.seed};
+    auto t0 = Clock::now();
+    res.ground_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, ref, pool);
+    res.ground_truth_ms = ms_since(t0);
+    const ImageR32F truth = channel0(res.ground_truth);
+    const Mask covered = coverage_mask(res.position), edges = depth_edge_mask(res.position);
+    for (std::uint8_t v : covered.texels()) res.covered += v;
+    for (std::uint8_t v : edges.texels()) res.edge_pixels += v;
+    step("ground truth");
+
+    std::map<std::string, ImageR32F> converged;
+    for (const SweepConfig& c : s.configs) {
+        RenderSettings r = s.base;
+        r.ssao = c.apply(s.base.ssao);
+        r.blur = c.blur;
+        r.outputs = {c.blur == BlurMode::None ? "ssao" : "ssao_blur"};
+        std::vector<double> times;
+        ImageR32F ao;
+        for (int run = 0; run < std::max(1, s.runs); ++run) {
+            const FrameResult f = render_frame(scene, r);
+            times.push_back(pass_ms(f.report, {"ssao_kernel", "ssao", "blur"}));
+            if (run == 0) ao = ao_of(f);
+        }
+        auto it = converged.find(c.family());
+        if (it == converged.end()) {
+            RenderSettings rc = r;
+            rc.ssao.samples = s.converged_samples;
+            it = converged.emplace(c.family(), ao_of(render_frame(scene, rc))).first;
+        }
+        SweepRow row;
+        row.config = c;
+        row.time = time_stats(times);
+        row.all = compare(ao, truth, covered);
+        row.edges = compare(ao, truth, edges);
+        row.bias_rmse = rmse(it->second, truth, covered);
+        row.variance_rmse = rmse(ao, it->second, covered);
+        res.rows.push_back(row);
+        step(c.name());
+    }
+    std::vector<ChartPoint> pts;
+    for (const SweepRow& r : res.rows) pts.push_back({r.time.median_ms, r.all.rmse, ""});
+    for (std::size_t i : pareto_front(pts)) res.rows[i].pareto = true;
+
+    if (!s.whole_image) return res;
+    // The whole image: the deferred frame against a path tracer lit by the same lights and by
+    // a sky whose radiance is the ambient term (what ambient x AO stands for).
+    res.has_whole_image = true;
+    WholeImage& w = res.whole;
+    for (bool ssao : {true, false}) {
+        RenderSettings d = s.base;
+        d.ssao.enabled = ssao && s.base.ssao.enabled;
+        d.outputs = {"final"};
+        std::vector<double> times;
+        for (int run = 0; run < std::max(1, s.runs); ++run) {
+            const FrameResult f = render_frame(scene, d);
+            times.push_back(frame_ms(f.report));
+            if (run == 0 && ssao) w.deferred_display = display(*f.buffers.final);
+            if (run == 0 && !ssao) w.path_display = display(*f.buffers.final);  // reused below
+        }
+        (ssao ? w.deferred : w.deferred_no_ssao) = time_stats(times);
+        step(ssao ? "deferred frame" : "deferred frame without SSAO");
+    }
+    const ImageRGB32F no_ssao_display = w.path_display;
+    reference::PathTraceSettings pt;
+    pt.lights = reference::PathLights::Punctual;
+    pt.environment = s.base.ambient;
+    // The reference as the mean of two independent halves: their difference measures the
+    // reference's own noise, the floor under every error measured against it.
+    pt.spp = std::max(1, s.path_reference_spp / 2);
+    t0 = Clock::now();
+    pt.seed = 1;
+    const ImageRGB32F half_a = reference::path_trace(rays, camera, s.base.width, s.base.height, pt, pool);
+    pt.seed = 3;
+    const ImageRGB32F half_b = reference::path_trace(rays, camera, s.base.width, s.base.height, pt, pool);
+    w.path_reference_ms = ms_since(t0);
+    w.path_radiance = ImageRGB32F(s.base.width, s.base.height);
+    for (std::size_t i = 0; i < half_a.texels().size(); ++i)
+        w.path_radiance.data()[i] = 0.5f * (half_a.texels()[i] + half_b.texels()[i]);
+    w.path_display = display(w.path_radiance, s.base.exposure);
+    w.path_reference_noise = 0.5 * compare(display(half_a, s.base.exposure), display(half_b, s.base.exposure), covered).rmse;
+    w.deferred_vs_path = compare(w.deferred_display, w.path_display, covered);
+    w.no_ssao_vs_path = compare(no_ssao_display, w.path_display, covered);
+    step("path-traced reference");
+    for (int spp : s.path_spp) {
+        pt.spp = spp;
+        pt.seed = 2;  // independent of the reference's paths
+        t0 = Clock::now();
+        const ImageRGB32F img = reference::path_trace(rays, camera, s.base.width, s.base.height, pt, pool);
+        const double ms = ms_since(t0);
+        w.path.push_back({spp, ms, compare(display(img, s.base.exposure), w.path_display, covered).rmse});
+        step("path tracer, " + std::to_string(spp) + " spp");
+    }
+    return res;
+}
+
+}  // namespace tessera::analysis

@@ -1,0 +1,256 @@
+#include "reference/path_tracer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "reference/sampling.hpp"
+#include "shaders_cpp/lighting.hpp"
+#include "shaders_cpp/texture.hpp"
+
+namespace tessera::reference {
+namespace {
+
+struct Emitter {
+    std::uint32_t instance, triangle;
+    float area;
+    glm::vec3 radiance;  // emissive factor (its texture is sampled at the point)
+};
+
+// Emitting triangles, picked in proportion to area x luminance (pbrt-v4's power light sampler).
+struct EmitterSampler {
+    std::vector<Emitter> emitters;
+    std::vector<float> cdf;
+    float total = 0.0f;
+
+    EmitterSampler(const RayScene& rays) {
+        const Scene& scene = rays.scene();
+        for (std::uint32_t i = 0; i < rays.meshes().size(); ++i) {
+            const WorldMesh& m = rays.meshes()[i];
+            if (m.material < 0) continue;  // the default material does not emit
+            const glm::vec3 le = scene.materials[static_cast<std::size_t>(m.material)].emissive;
+            if (!(le.x + le.y + le.z > 0.0f)) continue;
+            for (std::uint32_t t = 0; t < m.indices.size() / 3; ++t) {
+                const glm::vec3 &a = m.positions[m.indices[3 * t]], &b = m.positions[m.indices[3 * t + 1]],
+                                &c = m.positions[m.indices[3 * t + 2]];
+                const float area = 0.5f * glm::length(glm::cross(b - a, c - a));
+                const float power = area * (0.2126f * le.x + 0.7152f * le.y + 0.0722f * le.z);
+                if (!(power > 0.0f) || !std::isfinite(power)) continue;
+                emitters.push_back({i, t, area, le});
+                total += power;
+                cdf.push_back(total);
+            }
+        }
+    }
+    bool empty() const { return emitters.empty(); }
+    // Returns the emitter and the probability of having picked it.
+    const Emitter& pick(float u, float& probability) const {
+        const auto it = std::upper_bound(cdf.begin(), cdf.end(), u * total);
+        const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - cdf.begin()), cdf.size() - 1);
+        probability = (cdf[i] - (i == 0 ? 0.0f : cdf[i - 1])) / total;
+        return emitters[i];
+    }
+};
+
+struct Surface {
+    glm::vec3 albedo{1.0f}, emission{0.0f};
+    bool double_sided = false;
+};
+
+Surface surface_at(const Scene& scene, const RayHit& hit) {
+    Surface s;
+    static const Material kDefault{};  // glTF 3.9.6's default material, as Scene::material_of
+    const Material& m = hit.material < 0 ? kDefault : scene.materials[static_cast<std::size_t>(hit.material)];
+    // A texture applies only where the mesh has texture coordinates (as in the G-buffer pass).
+    auto texture = [&](int index) -> const Texture* {
+        return hit.has_uv && index >= 0 && static_cast<std::size_t>(index) < scene.textures.size()
+                   ? &scene.textures[static_cast<std::size_t>(index)]
+                   : nullptr;
+    };
+    glm::vec4 base = m.base_color;
+    if (const Texture* t = texture(m.base_color_texture)) base *= shaders::texture(*t, hit.uv);
+    s.albedo = glm::clamp(glm::vec3(base), glm::vec3(0.0f), glm::vec3(1.0f));
+    s.emission = m.emissive;
+    if (const Texture* t = texture(m.emissive_texture)) s.emission *= glm::vec3(shaders::texture(*t, hit.uv));
+    s.double_sided = m.double_sided;
+    return s;
+}
+
+// The deferred pass's lights, in world space, with the same falloffs (shaders_cpp/lighting.cpp).
+struct PunctualLight {
+    Light::Type type;
+    glm::vec3 position, direction, intensity;  // intensity: W/sr (or W/m^2 if directional)
+    float range, cos_inner, cos_outer;
+};
+
+std::vector<PunctualLight> punctual_lights(const Scene& scene, const FrameCamera& camera) {
+    std::vector<PunctualLight> out;
+    for (const Light& l : scene.lights)
+        out.push_back({l.type, l.position, glm::normalize(l.direction), l.color * l.intensity * shaders::kWattsPerLumen,
+                       l.range, std::cos(l.inner_cone), std::cos(l.outer_cone)});
+    if (out.empty()) {  // the deferred pass's headlight, fixed in view space
+        const glm::dmat3 to_world(glm::inverse(camera.view_d));
+        const glm::vec3 dir = glm::normalize(glm::vec3(to_world * glm::dvec3(-0.3, -0.4, -1.0)));
+        out.push_back({Light::Type::Directional, glm::vec3(0.0f), dir, glm::vec3(3.0f), 0.0f, 1.0f, 0.0f});
+    }
+    return out;
+}
+
+// Irradiance at normal incidence from light `l` at point p, and the unit direction to it.
+glm::vec3 light_irradiance(const PunctualLight& l, const glm::vec3& p, glm::vec3& to_light, float& dist) {
+    if (l.type == Light::Type::Directional) {
+        to_light = -l.direction;
+        dist = std::numeric_limits<float>::infinity();
+        return l.intensity;
+    }
+    const glm::vec3 d = l.position - p;
+    dist = glm::length(d);
+    const float dd = std::max(dist, 1e-3f);
+    to_light = dist > 0.0f ? d / dist : glm::vec3(0.0f, 1.0f, 0.0f);
+    float falloff = 1.0f / (dd * dd);
+    if (l.range > 0.0f) {
+        const float r = dd / l.range, w = std::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
+        falloff *= w * w;
+    }
+    if (l.type == Light::Type::Spot) {
+        const float cd = glm::dot(l.direction, -to_light);
+        const float t = std::clamp((cd - l.cos_outer) / std::max(l.cos_inner - l.cos_outer, 1e-4f), 0.0f, 1.0f);
+        falloff *= t * t;
+    }
+    return l.intensity * falloff;
+}
+
+float offset_for(const glm::vec3& p) {
+    return 1e-5f + 5e-7f * std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+}
+
+class Tracer {
+public:
+    Tracer(const RayScene& rays, const FrameCamera& camera, const PathTraceSettings& s)
+        : rays_(rays), scene_(rays.scene()), s_(s), emitters_(rays), lights_(punctual_lights(rays.scene(), camera)) {
+        area_ = s.lights == PathLights::Area || (s.lights == PathLights::Auto && !emitters_.empty());
+    }
+
+    // One path from `origin` along `dir`; `tnear` skips what lies before the near plane.
+    glm::vec3 radiance(glm::vec3 origin, glm::vec3 dir, float tnear, Pcg32& rng) const {
+        glm::vec3 result(0.0f), throughput(1.0f);
+        for (int depth = 0; depth < s_.max_depth; ++depth) {
+            const RayHit hit = rays_.intersect(origin, dir, depth == 0 ? tnear : 0.0f, std::numeric_limits<float>::infinity());
+            if (!hit.hit) {
+                if (depth > 0) result += throughput * s_.environment;
+                break;
+            }
+            const Surface surf = surface_at(scene_, hit);
+            const bool front = glm::dot(hit.geometric_normal, dir) < 0.0f;
+            // Emission is counted where the camera sees it; at later bounces next-event
+            // estimation has already counted it (and Punctual mode lights nothing with it).
+            if (depth == 0 && (front || surf.double_sided)) result += throughput * surf.emission;
+            const glm::vec3 ng = front ? hit.geometric_normal : -hit.geometric_normal;
+            glm::vec3 ns = glm::dot(hit.shading_normal, ng) < 0.0f ? -hit.shading_normal : hit.shading_normal;
+            const glm::vec3 p = hit.position + ng * offset_for(hit.position);
+            result += throughput * surf.albedo / kPi * direct_light(p, ns, ng, rng);
+            // Bounce: cosine-weighted, so throughput x (albedo/pi) x cos / pdf = albedo.
+            const glm::vec3 next = Frame(ns).to_world(cosine_hemisphere(rng.next_float(), rng.next_float()));
+            if (glm::dot(next, ng) <= 0.0f) break;
+            throughput *= surf.albedo;
+            if (depth >= 3) {
+                const float q = std::min(0.95f, std::max({throughput.x, throughput.y, throughput.z}));
+                if (rng.next_float() >= q) break;
+                throughput /= q;
+            }
+            origin = p;
+            dir = next;
+        }
+        return result;
+    }
+
+private:
+    // Incident irradiance-weighted radiance: sum over lights of E cos, one emitter sample.
+    glm::vec3 direct_light(const glm::vec3& p, const glm::vec3& n, const glm::vec3& ng, Pcg32& rng) const {
+        glm::vec3 sum(0.0f);
+        if (!area_) {
+            for (const PunctualLight& l : lights_) {
+                glm::vec3 wi;
+                float dist;
+                const glm::vec3 e = light_irradiance(l, p, wi, dist);
+                const float cos_theta = glm::dot(n, wi);
+                if (!(cos_theta > 0.0f) || glm::dot(ng, wi) <= 0.0f) continue;
+                if (!rays_.occluded(p, wi, 0.0f, std::isfinite(dist) ? dist * (1.0f - 1e-4f) : dist)) sum += e * cos_theta;
+            }
+            return sum;
+        }
+        if (emitters_.empty()) return sum;
+        float pick_probability;
+        const Emitter& em = emitters_.pick(rng.next_float(), pick_probability);
+        const WorldMesh& m = rays_.meshes()[em.instance];
+        const std::uint32_t* tri = &m.indices[3 * static_cast<std::size_t>(em.triangle)];
+        // A uniform point on the triangle (pbrt-v4's SampleUniformTriangle, sqrt form).
+        const float su = std::sqrt(rng.next_float()), v = rng.next_float();
+        const float b0 = 1.0f - su, b1 = su * (1.0f - v), b2 = su * v;
+        const glm::vec3 y = m.positions[tri[0]] * b0 + m.positions[tri[1]] * b1 + m.positions[tri[2]] * b2;
+        glm::vec3 ny = glm::normalize(glm::cross(m.positions[tri[1]] - m.positions[tri[0]], m.positions[tri[2]] - m.positions[tri[0]]));
+        const glm::vec3 d = y - p;
+        const float dist2 = glm::dot(d, d), dist = std::sqrt(dist2);
+        if (!(dist > 0.0f)) return sum;
+        const glm::vec3 wi = d / dist;
+        const Material& mat = scene_.materials[static_cast<std::size_t>(m.material)];
+        float cos_y = -glm::dot(ny, wi);
+        if (mat.double_sided) cos_y = std::fabs(cos_y);
+        const float cos_x = glm::dot(n, wi);
+        if (!(cos_y > 0.0f) || !(cos_x > 0.0f) || glm::dot(ng, wi) <= 0.0f) return sum;
+        if (rays_.occluded(p, wi, 0.0f, dist * (1.0f - 1e-4f))) return sum;
+        glm::vec3 le = em.radiance;
+        if (mat.emissive_texture >= 0 && static_cast<std::size_t>(mat.emissive_texture) < scene_.textures.size() && !m.uv0.empty()) {
+            const glm::vec2 uv = m.uv0[tri[0]] * b0 + m.uv0[tri[1]] * b1 + m.uv0[tri[2]] * b2;
+            le *= glm::vec3(shaders::texture(scene_.textures[static_cast<std::size_t>(mat.emissive_texture)], uv));
+        }
+        // Area measure to solid angle: dw = cos_y dA / r^2; pdf_A = 1 / area.
+        return le * (cos_x * cos_y / dist2) * (em.area / pick_probability);
+    }
+
+    const RayScene& rays_;
+    const Scene& scene_;
+    const PathTraceSettings& s_;
+    EmitterSampler emitters_;
+    std::vector<PunctualLight> lights_;
+    bool area_ = false;
+};
+
+}  // namespace
+
+ImageRGB32F path_trace(const RayScene& rays, const FrameCamera& camera, int width, int height,
+                       const PathTraceSettings& s, ThreadPool& pool) {
+    ImageRGB32F out(width, height, glm::vec3(0.0f));
+    const Tracer tracer(rays, camera, s);
+    const glm::dmat4 to_world = glm::inverse(camera.view_d);
+    const bool ortho = camera.projection[2][3] == 0.0f;
+    const glm::vec3 eye(to_world * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    for_each_pixel(pool, width, height, [&](int x, int y) {
+        // The ray through the pixel centre, as the rasterizer samples: NDC, then view space by
+        // the projection's x and y scales.
+        const float ndc_x = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
+        const float ndc_y = 1.0f - 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height);
+        const float vx = ndc_x / camera.projection[0][0], vy = ndc_y / camera.projection[1][1];
+        glm::vec3 origin = eye, dir;
+        float tnear;
+        if (ortho) {
+            origin = glm::vec3(to_world * glm::dvec4(vx, vy, 0.0, 1.0));
+            dir = glm::normalize(glm::vec3(glm::dmat3(to_world) * glm::dvec3(0.0, 0.0, -1.0)));
+            tnear = camera.znear;
+        } else {
+            const glm::vec3 v(vx, vy, -1.0f);
+            dir = glm::normalize(glm::vec3(glm::dmat3(to_world) * glm::dvec3(v)));
+            tnear = camera.znear * glm::length(v);  // the near plane, where the rasterizer clips
+        }
+        Pcg32 rng = pixel_rng(s.seed, x, y, width);
+        glm::vec3 sum(0.0f);
+        for (int i = 0; i < s.spp; ++i) sum += tracer.radiance(origin, dir, tnear, rng);
+        out.at(x, y) = sum / static_cast<float>(s.spp);
+    });
+    return out;
+}
+
+}  // namespace tessera::reference

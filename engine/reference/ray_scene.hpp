@@ -1,0 +1,59 @@
+#pragma once
+// The scene as Embree sees it, for the ray-traced references (ground-truth AO and the path
+// tracer). Owns the Embree device and BVH; every instance's triangles are transformed to world
+// space once, so a hit's position, normals and texture coordinates come from world data.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "scene/scene.hpp"
+
+namespace tessera::reference {
+
+struct RayHit {
+    bool hit = false;
+    float t = 0.0f;
+    glm::vec3 position{0.0f};
+    glm::vec3 geometric_normal{0.0f};  // unit, counter-clockwise front face (glTF's)
+    glm::vec3 shading_normal{0.0f};    // unit, interpolated vertex normal
+    glm::vec2 uv{0.0f};
+    bool has_uv = false;               // the mesh has TEXCOORD_0
+    int material = -1;                 // index into Scene::materials, -1 = default
+    std::uint32_t instance = 0;
+    std::uint32_t triangle = 0;
+};
+
+// One world-space triangle list per scene instance.
+struct WorldMesh {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uv0;
+    std::vector<std::uint32_t> indices;
+    int material = -1;
+};
+
+class RayScene {
+public:
+    explicit RayScene(const Scene& scene);
+    ~RayScene();
+    RayScene(const RayScene&) = delete;
+    RayScene& operator=(const RayScene&) = delete;
+
+    // The closest hit along origin + t dir, t in (tnear, tfar). Thread-safe.
+    RayHit intersect(const glm::vec3& origin, const glm::vec3& dir, float tnear, float tfar) const;
+    // Whether anything lies along origin + t dir, t in (tnear, tfar). Thread-safe.
+    bool occluded(const glm::vec3& origin, const glm::vec3& dir, float tnear, float tfar) const;
+
+    const std::vector<WorldMesh>& meshes() const { return meshes_; }
+    const Scene& scene() const { return scene_; }
+
+private:
+    struct Embree;
+    const Scene& scene_;
+    std::vector<WorldMesh> meshes_;
+    std::unique_ptr<Embree> embree_;
+};
+
+}  // namespace tessera::reference
