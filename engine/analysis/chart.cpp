@@ -16,8 +16,8 @@
 namespace tessera::analysis {
 namespace {
 
-constexpr int kWidth = 960, kHeight = 600;
-constexpr int kLeft = 90, kRight = 250, kTop = 50, kBottom = 70;
+constexpr int kWidth = 1060, kHeight = 600;
+constexpr int kLeft = 90, kRight = 350, kTop = 50, kBottom = 70;
 
 struct Rgb {
     float r, g, b;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "analysis/chart.hpp"
@@ -124,7 +125,7 @@ std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
 
 SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepProgress& progress) {
     SweepResult res;
-    res.scene = scene.source;
+    res.scene = std::filesystem::path(scene.source).filename().string();
     res.width = s.base.width;
     res.height = s.base.height;
     const int total = 1 + static_cast<int>(s.configs.size()) +
@@ -147,7 +148,11 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
     auto t0 = Clock::now();
     res.ground_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, ref, pool);
     res.ground_truth_ms = ms_since(t0);
-    const ImageR32F truth = channel0(res.ground_truth);
+    // The other estimand too: which of the two a method approximates is part of the lesson.
+    reference::ReferenceAoSettings other = ref;
+    other.weighting = s.weighting == reference::AoWeighting::Cosine ? reference::AoWeighting::Uniform : reference::AoWeighting::Cosine;
+    res.other_ground_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, other, pool);
+    const ImageR32F truth = channel0(res.ground_truth), other_truth = channel0(res.other_ground_truth);
     const Mask covered = coverage_mask(res.position), edges = depth_edge_mask(res.position);
     for (std::uint8_t v : covered.texels()) res.covered += v;
     for (std::uint8_t v : edges.texels()) res.edge_pixels += v;
@@ -179,6 +184,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
         row.edges = compare(ao, truth, edges);
         row.bias_rmse = rmse(it->second, truth, covered);
         row.variance_rmse = rmse(ao, it->second, covered);
+        row.other_weighting_rmse = rmse(ao, other_truth, covered);
         res.rows.push_back(row);
         step(c.name());
     }

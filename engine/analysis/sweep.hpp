@@ -54,6 +54,7 @@ struct SweepRow {
     ErrorMetrics all, edges;      // against the ground truth, over covered / depth-edge pixels
     double bias_rmse = 0.0;       // converged estimator vs ground truth
     double variance_rmse = 0.0;   // this configuration vs its converged estimator
+    double other_weighting_rmse = 0.0;  // against the ground truth of the other weighting
     bool pareto = false;
 };
 
@@ -79,6 +80,7 @@ struct SweepResult {
     double ground_truth_ms = 0.0;
     std::size_t covered = 0, edge_pixels = 0;
     reference::AoImage ground_truth;
+    reference::AoImage other_ground_truth;  // the other weighting (uniform if the truth is cosine)
     ImageRGBA32F position;
     std::vector<SweepRow> rows;
     bool has_whole_image = false;

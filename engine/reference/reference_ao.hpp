@@ -6,9 +6,8 @@
 //              occlusion scales light from a uniform sky, so it is what the lighting's
 //              ambient x AO term should be.
 //   uniform -- obscurance with a step falloff: the fraction of hemisphere directions (all
-//              weighted alike) that escape within `radius`. The lecture's kernel samples
-//              points in the hemisphere's volume with no cosine weight, so it sits closer to
-//              this one.
+//              weighted alike) that escape within `radius`. It counts grazing directions as
+//              much as steep ones, so it reads darker than the cosine-weighted AO.
 #include <cstdint>
 
 #include <glm/vec2.hpp>

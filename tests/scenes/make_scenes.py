@@ -8,6 +8,9 @@
                        normals), an orthographic camera, a spot light, a directional light;
                        normalized UNSIGNED_BYTE texture coordinates, a sparse accessor,
                        a non-indexed primitive, an embedded PNG texture with a sampler.
+  crevices.gltf        the AO test scene of docs/error-vs-runtime.md: slabs with gaps of
+                       1 to 8 cm, a staircase, a box against a wall, on a floor in a corner;
+                       everything in metres at the scale of the 0.1 m SSAO radius.
 
 Standard library only. Run: python3 tests/scenes/make_scenes.py
 """
@@ -167,6 +170,43 @@ def textured_ortho():
     b.write("textured_ortho.gltf")
 
 
+def crevices():
+    b = Builder()
+    white = b.material("white", [0.75, 0.75, 0.75, 1.0])
+    clay = b.material("clay", [0.7, 0.45, 0.3, 1.0])
+    fp = b.vec3([(-0.8, 0, -0.6), (0.8, 0, -0.6), (0.8, 0, 0.8), (-0.8, 0, 0.8)], True)
+    floor = b.mesh("floor", [{"attributes": {"POSITION": fp, "NORMAL": b.vec3([(0, 1, 0)] * 4)},
+                              "indices": b.indices([0, 2, 1, 0, 3, 2]), "material": white}])
+    wp = b.vec3([(-0.8, 0, -0.6), (0.8, 0, -0.6), (0.8, 0.6, -0.6), (-0.8, 0.6, -0.6)], True)
+    wall = b.mesh("back_wall", [{"attributes": {"POSITION": wp, "NORMAL": b.vec3([(0, 0, 1)] * 4)},
+                                 "indices": b.indices([0, 1, 2, 0, 2, 3]), "material": white}])
+    b.node(name="floor", mesh=floor)
+    b.node(name="back_wall", mesh=wall)
+    sp, sn, si = box(b, (0.03, 0.15, 0.2))
+    slab = b.mesh("slab", [{"attributes": {"POSITION": sp, "NORMAL": sn}, "indices": si, "material": clay}])
+    x = -0.7
+    for gap in (0.01, 0.02, 0.04, 0.08):  # the crevices between neighbouring slabs
+        b.node(name="slab_gap_%d_mm" % int(gap * 1000), mesh=slab, translation=[x, 0.15, 0.0])
+        x += 0.06 + gap
+    b.node(name="slab_last", mesh=slab, translation=[x, 0.15, 0.0])
+    tp, tn, ti = box(b, (0.06, 0.03, 0.15))
+    tread = b.mesh("step", [{"attributes": {"POSITION": tp, "NORMAL": tn}, "indices": ti, "material": white}])
+    for i in range(5):  # a staircase: every riser meets a tread in a concave edge
+        b.node(name="step_%d" % i, mesh=tread, translation=[0.15 + 0.12 * i, 0.03 + 0.06 * i, 0.25], scale=[1, 1 + 2 * i, 1])
+    cp, cn, ci = box(b, (0.1, 0.1, 0.1))
+    cube = b.mesh("cube", [{"attributes": {"POSITION": cp, "NORMAL": cn}, "indices": ci, "material": clay}])
+    b.node(name="cube_in_corner", mesh=cube, translation=[0.45, 0.1, -0.495], rotation=[0, math.sin(0.2), 0, math.cos(0.2)])
+    b.gltf["cameras"] = [{"name": "main", "type": "perspective", "perspective": {"yfov": 0.9, "znear": 0.05, "zfar": 20.0}}]
+    a = -math.atan2(0.8, 1.6)
+    b.node(name="camera", camera=0, translation=[0.05, 0.95, 1.75], rotation=[math.sin(a / 2), 0, 0, math.cos(a / 2)])
+    b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
+    b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"name": "lamp", "type": "point", "color": [1.0, 0.95, 0.85], "intensity": 3000.0}]}}
+    b.node(name="lamp", translation=[-0.6, 1.0, 0.8], extensions={"KHR_lights_punctual": {"light": 0}})
+    b.write("crevices.gltf")
+
+
 if __name__ == "__main__":
     blocks()
     textured_ortho()
+    crevices()

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Regenerates the charts and tables of docs/error-vs-runtime.md: `tessera sweep` on the Cornell
+# box, the procedural crevice scene, and a Khronos sample (Suzanne, from ../shared/ when it is
+# there, or the path given as the first argument). Takes a few minutes on 2 cores.
+#   scripts/error-vs-runtime.sh [KHRONOS_SUZANNE_GLTF]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release --target tessera -j2 >/dev/null
+tessera=build/release/engine/tessera
+suzanne=${1:-$root/../shared/assets/khronos/Suzanne/glTF/Suzanne.gltf}
+docs=docs/images/error-vs-runtime
+common=(--width 320 --height 240 --threads 2 --runs 5 --reference-rays 512 --path-spp 1,2,4,8,16,32,64 --path-reference-spp 1024)
+
+run() {  # NAME SCENE [extra options]
+  local name=$1 scene=$2
+  shift 2
+  local out=out/sweep/$name
+  "$tessera" sweep "$scene" --out "$out" "${common[@]}" "$@"
+  mkdir -p "$docs/$name"
+  for f in sweep.csv report.md error_vs_time.svg error_vs_time.png realism_vs_time.svg realism_vs_time.png \
+           ground_truth_ao.png pathtrace.png deferred_final.png final_error.png; do
+    cp "$out/$f" "$docs/$name/$f"
+  done
+}
+
+run cornell cornell
+run crevices tests/scenes/crevices.gltf
+if [[ -f "$suzanne" ]]; then
+  run suzanne "$suzanne" --ssao-radius 0.25
+else
+  echo "error-vs-runtime: $suzanne not found; skipping the Khronos sample" >&2
+fi
+# The path tracer's own convergence, with the Cornell light quad as the area light (as the Mitsuba
+# reference): RMS error of linear radiance against 4096 spp with another seed, per spp.
+pt=out/sweep/pathtrace
+mkdir -p "$pt"
+"$tessera" pathtrace cornell --width 160 --height 120 --lights area --spp 4096 --out "$pt/ref.exr" >/dev/null
+{
+  echo "spp,ms,rms_error"
+  for spp in 1 4 16 64 256; do
+    ms=$("$tessera" pathtrace cornell --width 160 --height 120 --lights area --spp $spp --path-seed 2 --out "$pt/spp$spp.exr" |
+         sed -n 's/.* spp, \([0-9.]*\) ms$/\1/p')
+    rms=$("$tessera" compare "$pt/spp$spp.exr" "$pt/ref.exr" | sed -n 's/.*RMS error \([0-9.e+-]*\),.*/\1/p' || true)
+    echo "$spp,$ms,$rms"
+  done
+} >"$docs/pathtrace_convergence.csv"
+cat "$docs/pathtrace_convergence.csv"
+
+# Beside Mitsuba 3's Cornell box (../shared/assets/cornell_references), where it is there.
+mitsuba=$root/../shared/assets/cornell_references/mitsuba_cbox/reference_render/variants_cbox_rgb.jpg
+if [[ -f "$mitsuba" ]]; then
+  "$tessera" pathtrace cornell --width 250 --height 250 --lights area --spp 256 --out "$pt/cbox.exr" >/dev/null
+  oiiotool "$pt/cbox.png" "$mitsuba" --resize 250x250 --mosaic 2x1 -o "$docs/mitsuba_side_by_side.png"
+fi
+
+# The tables in docs/error-vs-runtime.md, between <!-- sweep:NAME --> and <!-- /sweep:NAME -->.
+for name in cornell crevices suzanne; do
+  [[ -f "$docs/$name/report.md" ]] || continue
+  awk '/^\| configuration/{t=1} t&&/^$/{exit} t' "$docs/$name/report.md" >"$pt/table.md"
+  awk -v name="$name" -v table="$pt/table.md" '
+    $0 == "<!-- sweep:" name " -->" { print; while ((getline line < table) > 0) print line; skip = 1; next }
+    $0 == "<!-- /sweep:" name " -->" { skip = 0 }
+    !skip' docs/error-vs-runtime.md >"$pt/doc.md" && mv "$pt/doc.md" docs/error-vs-runtime.md
+done
+echo "wrote $docs/"
