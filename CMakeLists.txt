@@ -12,7 +12,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(TESSERA_BUILD_TESTS "Build the test suite" ON)
+# A student kit (scripts/lab.sh kit) has labs/KIT and no tests/: it builds the labs' graders only.
+if(EXISTS ${PROJECT_SOURCE_DIR}/labs/KIT OR NOT EXISTS ${PROJECT_SOURCE_DIR}/tests)
+  set(tessera_tests_default OFF)
+else()
+  set(tessera_tests_default ON)
+endif()
+option(TESSERA_BUILD_TESTS "Build the test suite" ${tessera_tests_default})
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_FUZZ "Build the libFuzzer harness (clang only)" OFF)
 
@@ -36,6 +42,7 @@ endif()
 
 add_subdirectory(shaders_cpp)
 add_subdirectory(engine)
+add_subdirectory(labs)
 
 if(TESSERA_BUILD_TESTS)
   enable_testing()

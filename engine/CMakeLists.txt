@@ -1,5 +1,7 @@
-# The engine: scene loading, the rasterizer, the pass graph, image I/O.
-add_library(tessera_engine STATIC
+# The engine: scene loading, the rasterizer, the pass graph, image I/O, the references.
+# Compiled once as an object library, so a lab grader (labs/CMakeLists.txt) can link every
+# object but the one file the lab replaces with the student's.
+add_library(tessera_engine_objects OBJECT
   core/error.cpp
   core/debug_break.cpp
   core/color.cpp
@@ -30,15 +32,21 @@ add_library(tessera_engine STATIC
   io/compare.cpp
   reference/ray_scene.cpp
   reference/reference_ao.cpp
+  reference/ao_estimator.cpp
   reference/path_tracer.cpp
   analysis/metrics.cpp
   analysis/chart.cpp
   analysis/sweep.cpp
-  analysis/sweep_report.cpp)
+  analysis/sweep_report.cpp
+  raster/coverage_rules.cpp)
+set(tessera_engine_deps glm::glm Threads::Threads TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json embree)
+target_include_directories(tessera_engine_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(tessera_engine_objects PUBLIC ${tessera_engine_deps} PRIVATE tessera_warnings)
+set(tessera_engine_deps ${tessera_engine_deps} PARENT_SCOPE)
+
+add_library(tessera_engine STATIC $<TARGET_OBJECTS:tessera_engine_objects>)
 target_include_directories(tessera_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
-target_link_libraries(tessera_engine
-  PUBLIC tessera_shaders glm::glm Threads::Threads
-  PRIVATE tessera_warnings TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json embree)
+target_link_libraries(tessera_engine PUBLIC tessera_shaders ${tessera_engine_deps})
 
 add_executable(tessera
   cli/main.cpp

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "reference/ao_estimator.hpp"
 #include "reference/sampling.hpp"
 #include "shaders_cpp/lighting.hpp"
 #include "shaders_cpp/texture.hpp"

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "reference/ao_estimator.hpp"
 #include "reference/sampling.hpp"
 
 namespace tessera::reference {
@@ -53,23 +54,9 @@ AoImage reference_ao(const RayScene& rays, const ImageRGBA32F& view_position, co
         if (vp.w == 0.0f) return;
         const SurfacePoint sp = surface_point(rays, glm::vec3(vp), view_normal.at(x, y), camera);
         const glm::vec3 origin = sp.position + sp.geometric_normal * origin_offset(sp.position, s.radius);
-        const Frame frame(sp.shading_normal);
         Pcg32 rng = pixel_rng(s.seed, x, y, w);
-        int open = 0;
-        for (int i = 0; i < s.rays; ++i) {
-            const float u1 = rng.next_float(), u2 = rng.next_float();
-            const glm::vec3 local = s.weighting == AoWeighting::Cosine ? cosine_hemisphere(u1, u2) : uniform_hemisphere(u1, u2);
-            const glm::vec3 dir = frame.to_world(local);
-            // A direction into the geometric surface (possible where the shading normal tilts
-            // away from it) is blocked by the surface itself.
-            if (glm::dot(dir, sp.geometric_normal) <= 0.0f) continue;
-            if (!rays.occluded(origin, dir, 0.0f, s.radius)) ++open;
-        }
-        const float n = static_cast<float>(s.rays);
-        const float p = static_cast<float>(open) / n;
-        // A Bernoulli mean's standard error, from the unbiased sample variance.
-        const float se = s.rays > 1 ? std::sqrt(p * (1.0f - p) / (n - 1.0f)) : 1.0f;
-        out.at(x, y) = glm::vec2(p, se);
+        const AoEstimate e = estimate_ao(rays, origin, sp.shading_normal, sp.geometric_normal, s, rng);
+        out.at(x, y) = glm::vec2(e.ao, e.stderr_);
     });
     return out;
 }

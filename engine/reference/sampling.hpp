@@ -1,6 +1,6 @@
 #pragma once
-// Monte Carlo building blocks shared by the ground-truth AO and the path tracer
-// (pbrt-v4, chapter 13 "Sampling Algorithms": cosine-weighted hemisphere by Malley's method).
+// Monte Carlo building blocks shared by the ground-truth AO and the path tracer: a basis
+// around a normal and per-pixel random streams (the hemisphere sampling is in ao_estimator.hpp).
 #include <cmath>
 #include <cstdint>
 
@@ -25,18 +25,6 @@ struct Frame {
     }
     glm::vec3 to_world(const glm::vec3& v) const { return t * v.x + b * v.y + n * v.z; }
 };
-
-// pdf = cos(theta) / pi: the directions the ambient integral weights most are drawn most.
-inline glm::vec3 cosine_hemisphere(float u1, float u2) {
-    const float r = std::sqrt(u1), phi = 2.0f * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), std::sqrt(std::fmax(0.0f, 1.0f - u1))};
-}
-
-// pdf = 1 / (2 pi).
-inline glm::vec3 uniform_hemisphere(float u1, float u2) {
-    const float z = u1, r = std::sqrt(std::fmax(0.0f, 1.0f - z * z)), phi = 2.0f * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), z};
-}
 
 // Every pixel draws from its own PCG32 stream, so its estimate is the same whichever thread
 // computes it and in whatever order (bit-identical images for any --threads).

@@ -52,7 +52,7 @@ float ssao_fragment(int x, int y, const SsaoInputs& in, const SsaoUniforms& u) {
     //   e. occluded when scene.z >= sample.z + u.bias (view-space z grows towards the camera):
     //      add 1 x range to the occlusion.
     // TODO 4: return 1 - occlusion / number of samples (1 = unoccluded).
-    (void)tbn, (void)smoothstep, (void)in, (void)u;
+    (void)tbn, (void)frag_pos, (void)smoothstep, (void)in, (void)u;
     return 1.0f;
 }
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analytic_scenes.hpp"
+#include "scene/analytic_scenes.hpp"
 #include "pipeline/renderer.hpp"
 #include "reference/ray_scene.hpp"
 #include "reference/reference_ao.hpp"

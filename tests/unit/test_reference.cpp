@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "analytic_scenes.hpp"
+#include "scene/analytic_scenes.hpp"
 #include "core/thread_pool.hpp"
 #include "image_checks.hpp"
 #include "pipeline/renderer.hpp"

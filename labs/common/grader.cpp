@@ -1,0 +1,161 @@
+#include "grader.hpp"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <stdexcept>
+
+#include <OpenImageIO/imageio.h>
+
+#include "io/image_io.hpp"
+
+namespace tessera::lab {
+namespace {
+
+FloatImage read_exr(const std::filesystem::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) throw std::runtime_error(path.string() + ": cannot read the expected image (run scripts/lab.sh expected)");
+    const OIIO::ImageSpec& spec = in->spec();
+    FloatImage img{spec.width, spec.height, spec.nchannels, {}};
+    img.data.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
+                    static_cast<std::size_t>(spec.nchannels));
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.data.data()))
+        throw std::runtime_error(path.string() + ": " + in->geterror());
+    return img;
+}
+
+void write_exr(const std::filesystem::path& path, const FloatImage& img) {
+    std::vector<std::string> names;
+    for (int c = 0; c < img.channels; ++c) names.push_back(std::string(1, "RGBA"[std::min(c, 3)]));
+    io::write_exr(path, img.width, img.height, img.channels, img.data.data(), names);
+}
+
+template <class T, int N>
+FloatImage from(const Image<T>& img, const float* (*texel)(const T&)) {
+    FloatImage out{img.width(), img.height(), N, {}};
+    out.data.reserve(img.texels().size() * N);
+    for (const T& t : img.texels())
+        for (int c = 0; c < N; ++c) out.data.push_back(texel(t)[c]);
+    return out;
+}
+
+}  // namespace
+
+std::string format(const char* fmt, ...) {
+    char buf[1024];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf, sizeof buf, fmt, args);
+    va_end(args);
+    return buf;
+}
+
+FloatImage to_float_image(const ImageR32F& img) {
+    return from<float, 1>(img, [](const float& v) -> const float* { return &v; });
+}
+FloatImage to_float_image(const ImageRGB32F& img) {
+    return from<glm::vec3, 3>(img, [](const glm::vec3& v) -> const float* { return &v.x; });
+}
+FloatImage to_float_image(const ImageRGBA32F& img) {
+    return from<glm::vec4, 4>(img, [](const glm::vec4& v) -> const float* { return &v.x; });
+}
+ImageR32F to_r32f(const FloatImage& f, int channel) {
+    ImageR32F out(f.width, f.height);
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) out.at(x, y) = f.at(x, y, channel);
+    return out;
+}
+ImageRGB32F to_rgb32f(const FloatImage& f) {
+    ImageRGB32F out(f.width, f.height);
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) out.at(x, y) = glm::vec3(f.at(x, y, 0), f.at(x, y, 1), f.at(x, y, 2));
+    return out;
+}
+ImageRGBA32F to_rgba32f(const FloatImage& f) {
+    ImageRGBA32F out(f.width, f.height);
+    for (int y = 0; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x) out.at(x, y) = glm::vec4(f.at(x, y, 0), f.at(x, y, 1), f.at(x, y, 2), f.at(x, y, 3));
+    return out;
+}
+
+Grader::Grader(std::string lab, std::string title, int argc, char** argv)
+    : lab_(std::move(lab)), out_("out/" + lab_), expected_("labs/" + lab_ + "/expected") {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--out" && i + 1 < argc) out_ = argv[++i];
+        else if (a == "--expected" && i + 1 < argc) expected_ = argv[++i];
+        else if (a == "--write-expected") write_expected_ = true;
+        else {
+            std::fprintf(stderr, "usage: %s [--out DIR] [--expected DIR] [--write-expected]\n", argv[0]);
+            std::exit(2);
+        }
+    }
+    std::filesystem::create_directories(out_);
+    if (write_expected_) std::filesystem::create_directories(expected_);
+    io::configure_image_library();
+    std::printf("%s: %s\n", lab_.c_str(), title.c_str());
+}
+
+void Grader::check(int points, const std::string& what, const std::function<std::string()>& fn) {
+    std::string failure;
+    try {
+        failure = fn();
+    } catch (const std::exception& e) {
+        failure = std::string("threw: ") + e.what();
+    }
+    points_ += points;
+    if (failure.empty()) earned_ += points;
+    else ++failed_;
+    std::printf("  [%s] %2d/%-2d %s%s%s\n", failure.empty() ? "PASS" : "FAIL", failure.empty() ? points : 0, points,
+                what.c_str(), failure.empty() ? "" : "\n              ", failure.c_str());
+    std::fflush(stdout);
+}
+
+FloatImage Grader::input(const std::string& name, const std::function<FloatImage()>& make) {
+    const auto path = expected_ / (name + ".exr");
+    if (write_expected_) write_exr(path, make());
+    return read_exr(path);
+}
+
+void Grader::compare(int points, const std::string& what, const FloatImage& got, const std::string& name, float tolerance,
+                     float max_fraction) {
+    const auto path = expected_ / (name + ".exr");
+    if (write_expected_) write_exr(path, got);
+    check(points, what, [&]() -> std::string {
+        const FloatImage want = read_exr(path);
+        if (want.width != got.width || want.height != got.height || want.channels != got.channels)
+            return format("%s is %dx%d with %d channel(s), the reference %dx%d with %d", name.c_str(), got.width, got.height,
+                          got.channels, want.width, want.height, want.channels);
+        std::size_t bad = 0, pixels = static_cast<std::size_t>(got.width) * static_cast<std::size_t>(got.height);
+        float worst = 0.0f;
+        int wx = 0, wy = 0;
+        ImageRGBA8 diff(got.width, got.height, glm::u8vec4(0, 0, 0, 255));
+        for (int y = 0; y < got.height; ++y)
+            for (int x = 0; x < got.width; ++x) {
+                float d = 0.0f;
+                for (int c = 0; c < got.channels; ++c) {
+                    const float e = std::fabs(got.at(x, y, c) - want.at(x, y, c));
+                    d = std::isnan(e) ? INFINITY : std::fmax(d, e);
+                }
+                if (d > tolerance) ++bad;
+                if (d > worst) worst = d, wx = x, wy = y;
+                const float t = std::fmin(d / (4.0f * tolerance), 1.0f);
+                diff.at(x, y) = d > tolerance ? glm::u8vec4(255, static_cast<std::uint8_t>(255 * (1 - t)), 0, 255)
+                                              : glm::u8vec4(static_cast<std::uint8_t>(80 * d / tolerance), 0, 0, 255);
+            }
+        const double fraction = static_cast<double>(bad) / static_cast<double>(pixels);
+        if (fraction <= max_fraction) return "";
+        const auto diff_path = out_ / (name + "_diff.png");
+        io::write_png(diff_path, diff);
+        write_exr(out_ / (name + ".exr"), got);
+        return format("%s differs from the reference on %.1f %% of pixels by more than %g (worst %.3g at pixel %d,%d); "
+                      "see %s", name.c_str(), 100.0 * fraction, tolerance, worst, wx, wy, diff_path.string().c_str());
+    });
+}
+
+int Grader::finish() {
+    std::printf("score: %d/%d%s\n", earned_, points_, failed_ ? "" : " -- every check passed");
+    return failed_ ? 1 : 0;
+}
+
+}  // namespace tessera::lab

@@ -1,0 +1,68 @@
+#pragma once
+// What every lab grader shares: named checks with points and a specific message on failure,
+// comparisons with the reference's expected images (writing a diff image where they differ),
+// and the score. Property checks come first in each grader (they say what is wrong); the
+// golden-image comparisons second (they say how much).
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/image.hpp"
+
+namespace tessera::lab {
+
+struct FloatImage {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> data;
+    float at(int x, int y, int c = 0) const {
+        return data[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) *
+                        static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
+    }
+};
+
+FloatImage to_float_image(const ImageR32F& img);
+FloatImage to_float_image(const ImageRGB32F& img);
+FloatImage to_float_image(const ImageRGBA32F& img);
+ImageR32F to_r32f(const FloatImage& img, int channel = 0);
+ImageRGB32F to_rgb32f(const FloatImage& img);
+ImageRGBA32F to_rgba32f(const FloatImage& img);
+
+class Grader {
+public:
+    // Reads --out DIR (default out/<lab>), --expected DIR (default labs/<lab>/expected) and
+    // --write-expected (the solution grader regenerates the expected files instead).
+    Grader(std::string lab, std::string title, int argc, char** argv);
+
+    // A check worth `points`: `check` returns "" when it passes, else what is wrong. An
+    // exception thrown by the student's code fails the check with its message.
+    void check(int points, const std::string& what, const std::function<std::string()>& check);
+
+    // The reference's image `name` (an .exr in the expected folder) against `got`: it passes
+    // when at most `max_fraction` of the pixels differ by more than `tolerance` in some channel.
+    // With --write-expected, `got` becomes the expected image.
+    void compare(int points, const std::string& what, const FloatImage& got, const std::string& name, float tolerance,
+                 float max_fraction = 0.0f);
+
+    // An expected image, for inputs (the stage's inputs come from files, never from another
+    // lab's code, so a lab can be graded before the others are done). With --write-expected,
+    // `make` computes it and it is written first.
+    FloatImage input(const std::string& name, const std::function<FloatImage()>& make);
+
+    bool writing_expected() const { return write_expected_; }
+    const std::filesystem::path& out_dir() const { return out_; }
+
+    // Prints the score; the exit status: 0 when every check passed, 1 otherwise.
+    int finish();
+
+private:
+    std::string lab_;
+    std::filesystem::path out_, expected_;
+    bool write_expected_ = false;
+    int points_ = 0, earned_ = 0, failed_ = 0;
+};
+
+// printf-style formatting for messages.
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
+}  // namespace tessera::lab

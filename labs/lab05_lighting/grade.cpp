@@ -1,0 +1,146 @@
+// Lab 5 grader: deferred lighting (Lambert + Blinn-Phong per light, ambient x AO, emission).
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "../common/lab_inputs.hpp"
+#include "shaders_cpp/lighting.hpp"
+
+using namespace tessera;
+using lab::format;
+using shaders::ViewLight;
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+shaders::LightingUniforms no_ambient(ViewLight light) {
+    shaders::LightingUniforms u;
+    u.lights = {light};
+    u.ambient = glm::vec3(0.0f);
+    u.specular = 0.0f;
+    return u;
+}
+
+ViewLight sun(glm::vec3 shines_towards, float e) {
+    ViewLight l;
+    l.type = ViewLight::Type::Directional;
+    l.direction = glm::normalize(shines_towards);
+    l.intensity = glm::vec3(e);
+    return l;
+}
+
+ViewLight point(glm::vec3 at, float intensity) {
+    ViewLight l;
+    l.type = ViewLight::Type::Point;
+    l.position = at;
+    l.intensity = glm::vec3(intensity);
+    return l;
+}
+
+shaders::LightingInputs surface(float ao = 1.0f) {
+    return {glm::vec3(0, 0, -2), glm::vec3(0, 0, 1), glm::vec3(0.5f), glm::vec3(0.0f), ao};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    lab::Grader g("lab05_lighting", "deferred lighting: lights, ambient x AO, emission", argc, argv);
+
+    g.check(2, "Lambert: a light straight on gives albedo / pi x irradiance", []() -> std::string {
+        const glm::vec3 c = shaders::lighting_fragment(surface(), no_ambient(sun({0, 0, -1}, 2.0f)));
+        const float want = 0.5f / kPi * 2.0f;
+        return std::fabs(c.x - want) < 1e-4f ? "" : format("got %.4f, expected albedo / pi x E = %.4f", c.x, want);
+    });
+    g.check(2, "the cosine law: at 60 degrees, half the light", []() -> std::string {
+        const float straight = shaders::lighting_fragment(surface(), no_ambient(sun({0, 0, -1}, 2.0f))).x;
+        const float tilted = shaders::lighting_fragment(surface(), no_ambient(sun({std::sqrt(3.0f), 0, -1}, 2.0f))).x;
+        return std::fabs(tilted - 0.5f * straight) < 1e-4f ? "" : format("at 60 degrees %.4f, straight on %.4f: should be half", tilted, straight);
+    });
+    g.check(1, "no light from behind the surface", []() -> std::string {
+        const glm::vec3 c = shaders::lighting_fragment(surface(), no_ambient(sun({0, 0, 1}, 5.0f)));
+        return c == glm::vec3(0.0f) ? "" : format("a light behind the surface gave (%.3f, %.3f, %.3f)", c.x, c.y, c.z);
+    });
+    g.check(2, "point lights fall off with the inverse square of the distance", []() -> std::string {
+        const float near = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, -1}, 1.0f))).x;
+        const float far = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, 0}, 1.0f))).x;
+        if (!(near > 0.0f)) return "a point light 1 m in front of the surface lights nothing";
+        return std::fabs(far / near - 0.25f) < 1e-3f ? "" : format("twice as far gives %.3f of the light; expected 1/4", far / near);
+    });
+    g.check(2, "AO darkens the ambient term, and only the ambient term", []() -> std::string {
+        shaders::LightingUniforms u = no_ambient(sun({0, 0, -1}, 2.0f));
+        u.ambient = glm::vec3(0.4f);
+        const float open = shaders::lighting_fragment(surface(1.0f), u).x, half = shaders::lighting_fragment(surface(0.5f), u).x;
+        const float direct = shaders::lighting_fragment(surface(1.0f), no_ambient(sun({0, 0, -1}, 2.0f))).x;
+        if (std::fabs(open - (direct + 0.4f * 0.5f)) > 1e-4f) return format("with ambient 0.4: %.4f, expected direct + ambient x albedo x AO = %.4f", open, direct + 0.2f);
+        return std::fabs(open - half - 0.4f * 0.5f * 0.5f) < 1e-4f ? "" : "halving AO should remove half the ambient term and nothing else";
+    });
+    g.check(1, "emission is added", []() -> std::string {
+        shaders::LightingInputs in = surface();
+        in.emissive = glm::vec3(3.0f, 2.0f, 1.0f);
+        const glm::vec3 c = shaders::lighting_fragment(in, no_ambient(sun({0, 0, 1}, 1.0f)));
+        return c == in.emissive ? "" : "an emissive surface with no light on it should show its emission";
+    });
+    g.check(1, "a spot light lights inside its cone and not outside", []() -> std::string {
+        ViewLight l = point({0, 0, 0}, 1.0f);
+        l.type = ViewLight::Type::Spot;
+        l.direction = glm::vec3(0, 0, -1);
+        l.cos_inner = std::cos(0.2f), l.cos_outer = std::cos(0.3f);
+        const float inside = shaders::lighting_fragment(surface(), no_ambient(l)).x;
+        l.direction = glm::normalize(glm::vec3(1, 0, -1));  // 45 degrees away
+        const float outside = shaders::lighting_fragment(surface(), no_ambient(l)).x;
+        const float plain = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, 0}, 1.0f))).x;
+        if (std::fabs(inside - plain) > 1e-5f) return "inside the inner cone a spot light should act as a point light";
+        return outside == 0.0f ? "" : "45 degrees off a 0.3 rad cone, the spot light still lights the surface";
+    });
+    g.check(1, "nothing beyond a light's range", []() -> std::string {
+        ViewLight l = point({0, 0, 0}, 1.0f);
+        l.range = 1.5f;
+        return shaders::lighting_fragment(surface(), no_ambient(l)) == glm::vec3(0.0f) ? "" : "a light with range 1.5 m lights a surface 2 m away";
+    });
+    g.check(1, "Blinn-Phong: the highlight at the mirror direction", []() -> std::string {
+        shaders::LightingUniforms u = no_ambient(sun({0, 0, -1}, 1.0f));
+        u.specular = 0.04f;
+        shaders::LightingInputs in = surface();
+        in.view_position = glm::vec3(0, 0, -2);  // the eye straight above: h = n
+        in.albedo = glm::vec3(0.0f);
+        const float want = 0.04f * (32.0f + 8.0f) / (8.0f * kPi);
+        const float got = shaders::lighting_fragment(in, u).x;
+        return std::fabs(got - want) < 1e-4f ? "" : format("specular peak %.5f, expected s (n+8)/(8 pi) = %.5f", got, want);
+    });
+    g.check(1, "an absurdly bright light gives a finite colour", []() -> std::string {
+        const glm::vec3 c = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, -1.9999f}, 3e38f)));
+        return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) ? "" : "Inf or NaN reached the output";
+    });
+
+    // Golden image: the Cornell box lit by its light, from the reference G-buffer and AO.
+    const FrameResult ref = lab::cornell_gbuffer();
+    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*ref.buffers.position); }));
+    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*ref.buffers.normal); }));
+    const ImageRGBA32F albedo = lab::to_rgba32f(g.input("albedo", [&] { return lab::albedo_image(*ref.buffers.albedo); }));
+    const ImageR32F ao = lab::to_r32f(g.input("ao", [] {
+        RenderSettings s = lab::cornell_settings();
+        s.outputs = {"ssao_blur"};
+        return lab::to_float_image(*render_frame(make_cornell_box(), s).buffers.ssao_blur);
+    }));
+    const Scene cornell = make_cornell_box();
+    const FrameCamera cam = resolve_camera(cornell, lab::cornell_settings());
+    shaders::LightingUniforms u;
+    u.ambient = glm::vec3(0.5f);
+    for (const Light& l : cornell.lights) {
+        ViewLight v = point(glm::vec3(cam.view * glm::vec4(l.position, 1.0f)), 1.0f);
+        v.intensity = l.color * l.intensity * shaders::kWattsPerLumen;
+        u.lights.push_back(v);
+    }
+    ImageRGB32F lit(position.width(), position.height(), glm::vec3(0.0f));
+    for (int y = 0; y < lit.height(); ++y)
+        for (int x = 0; x < lit.width(); ++x) {
+            if (position.at(x, y).w == 0.0f) continue;
+            // The albedo image holds sRGB-encoded values; the shader wants linear ones.
+            glm::vec3 a(albedo.at(x, y));
+            for (int c = 0; c < 3; ++c) a[c] = a[c] <= 0.04045f ? a[c] / 12.92f : std::pow((a[c] + 0.055f) / 1.055f, 2.4f);
+            lit.at(x, y) = shaders::lighting_fragment({glm::vec3(position.at(x, y)), normal.at(x, y), a, glm::vec3(0.0f), ao.at(x, y)}, u);
+        }
+    g.compare(3, "Cornell box: lighting equals the reference", lab::to_float_image(lit), "lighting", 1e-3f, 0.002f);
+    return g.finish();
+}

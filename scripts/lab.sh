@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# The labs (labs/README.md).
+#   scripts/lab.sh list                      the labs, and the file each one has you write
+#   scripts/lab.sh grade LAB [--solution]    build and grade your file (or the reference solution)
+#   scripts/lab.sh expected [LAB...]         instructors: rewrite labs/*/expected from the solutions
+#   scripts/lab.sh kit DIR                   instructors: a student kit in DIR, without solutions
+# LAB is a number (3), a short name (lab03) or the folder name (lab03_ssao).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+labs() { grep -E '^lab' labs/labs.txt; }
+resolve() {  # LAB -> folder name
+  local want=$1
+  [[ $want =~ ^[0-9]+$ ]] && want=$(printf 'lab%02d' "$want")
+  local name
+  name=$(labs | awk -v w="$want" '$1 == w || index($1, w "_") == 1 { print $1 }' | head -1)
+  [[ -n $name ]] || { echo "lab.sh: no lab '$1' (scripts/lab.sh list)" >&2; exit 2; }
+  echo "$name"
+}
+student_file() {  # folder -> the file the student edits
+  local lab=$1 real
+  real=$(labs | awk -v l="$lab" '$1 == l { print $2 }')
+  if [[ -f labs/KIT ]]; then echo "$real"; else echo "labs/$lab/$(basename "$real")"; fi
+}
+build() {  # targets...
+  scripts/install-deps.sh
+  cmake --preset release >/dev/null
+  cmake --build --preset release -j2 --target "$@" >/dev/null
+}
+
+cmd=${1:-}
+shift || true
+case $cmd in
+  list)
+    labs | while read -r lab real; do printf '%-20s %s\n' "$lab" "$(student_file "$lab")"; done ;;
+  grade)
+    [[ $# -ge 1 ]] || { echo "usage: scripts/lab.sh grade LAB [--solution]" >&2; exit 2; }
+    lab=$(resolve "$1")
+    target=${lab}_grader
+    if [[ ${2:-} == --solution ]]; then
+      [[ -f labs/KIT ]] && { echo "lab.sh: a student kit has no solutions" >&2; exit 2; }
+      target=${lab}_grader_solution
+      echo "grading the reference solution of $lab"
+    else
+      echo "grading $(student_file "$lab")"
+    fi
+    build "$target"
+    exec "build/release/labs/$target" --out "out/$lab" --expected "labs/$lab/expected" ;;
+  expected)
+    [[ -f labs/KIT ]] && { echo "lab.sh: a student kit has no solutions" >&2; exit 2; }
+    names=()
+    if [[ $# -eq 0 ]]; then mapfile -t names < <(labs | awk '{ print $1 }'); else for l in "$@"; do names+=("$(resolve "$l")"); done; fi
+    build "${names[@]/%/_grader_solution}"
+    for lab in "${names[@]}"; do
+      rm -rf "labs/$lab/expected"
+      "build/release/labs/${lab}_grader_solution" --out "out/$lab" --expected "labs/$lab/expected" --write-expected >/dev/null
+      echo "wrote labs/$lab/expected/"
+    done ;;
+  kit)
+    [[ $# -eq 1 ]] || { echo "usage: scripts/lab.sh kit DIR" >&2; exit 2; }
+    dest=$1
+    [[ -e $dest ]] && { echo "lab.sh: $dest exists; give a new directory" >&2; exit 2; }
+    mkdir -p "$dest"
+    # The committed tree (not your working copy's edits), without the tests: they hold the
+    # reference rasterizer and golden images of the finished pipeline.
+    git archive HEAD | tar -x -C "$dest"
+    rm -rf "$dest/tests" "$dest/.ci"
+    labs | while read -r lab real; do
+      # The starter takes the solution's place: the student edits the real file.
+      cp "labs/$lab/$(basename "$real")" "$dest/$real"
+      rm "$dest/labs/$lab/$(basename "$real")"
+    done
+    echo "Student kit: the lab files are at their place in the engine; see labs/README.md." >"$dest/labs/KIT"
+    # Nothing in the kit may still hold a solution.
+    labs | while read -r lab real; do
+      cmp -s "$real" "$dest/$real" && { echo "lab.sh: $dest/$real is still the solution" >&2; exit 1; }
+      true
+    done
+    echo "wrote a student kit to $dest (labs: $(labs | wc -l)); build and grade there with scripts/lab.sh grade LAB" ;;
+  *)
+    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    [[ -z $cmd ]] && exit 0 || exit 2 ;;
+esac
