@@ -38,7 +38,10 @@ add_library(tessera_engine_objects OBJECT
   analysis/chart.cpp
   analysis/sweep.cpp
   analysis/sweep_report.cpp
-  raster/coverage_rules.cpp)
+  raster/coverage_rules.cpp
+  debug/pixel_trace.cpp
+  debug/fragment_history.cpp
+  debug/trace_output.cpp)
 set(tessera_engine_deps glm::glm Threads::Threads TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json embree)
 target_include_directories(tessera_engine_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(tessera_engine_objects PUBLIC ${tessera_engine_deps} PRIVATE tessera_warnings)
@@ -54,5 +57,6 @@ add_executable(tessera
   cli/compare_command.cpp
   cli/render_options.cpp
   cli/reference_commands.cpp
-  cli/sweep_command.cpp)
+  cli/sweep_command.cpp
+  cli/trace_command.cpp)
 target_link_libraries(tessera PRIVATE tessera_engine CLI11::CLI11 tessera_warnings)

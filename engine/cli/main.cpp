@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     add(tessera::cli::add_reference_ao_command(app));
     add(tessera::cli::add_pathtrace_command(app));
     add(tessera::cli::add_sweep_command(app));
+    add(tessera::cli::add_trace_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -75,3 +75,9 @@ tessera_cli_test(sweep_tiny 0 "Pareto:" - sweep cornell --width 40 --height 30 -
                  --reference-rays 16 --converged-samples 64 --path-spp 1,4 --path-reference-spp 16 --out ${cli_out}/sweep)
 add_test(NAME cli.sweep_tiny_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep.sh ${cli_out}/sweep 12)
 set_tests_properties(cli.sweep_tiny_outputs PROPERTIES DEPENDS cli.sweep_tiny LABELS cli)
+
+# tessera trace: every SSAO sample of the pixel, in text and in JSON.
+tessera_cli_test(trace_ok 0 "sample 15:" - trace cornell --width 64 --height 48 --pixel 20,40 --json ${cli_out}/trace.json)
+add_test(NAME cli.trace_json COMMAND sh -c "test $(grep -c '\"kernel\"' ${cli_out}/trace.json) -eq 16 && grep -q '\"outcome\": \"passed\"' ${cli_out}/trace.json")
+set_tests_properties(cli.trace_json PROPERTIES DEPENDS cli.trace_ok LABELS cli)
+tessera_cli_test(trace_outside 2 "--pixel 64,2: outside the 64x48 image" - trace cornell --width 64 --height 48 --pixel 64,2)

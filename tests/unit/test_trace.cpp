@@ -1,0 +1,76 @@
+// tessera trace: the fragment history names every fragment and why it lost, and the traced
+// SSAO samples add up to the AO the shader wrote.
+#include <gtest/gtest.h>
+
+#include "debug/pixel_trace.hpp"
+#include "scene/analytic_scenes.hpp"
+#include "scene/cornell.hpp"
+
+namespace tessera {
+namespace {
+
+RenderSettings small() {
+    RenderSettings s;
+    s.width = 64;
+    s.height = 48;
+    s.threads = 2;
+    return s;
+}
+
+TEST(Trace, EverySsaoSampleIsListedAndAddsUpToTheShadersAo) {
+    const Scene scene = make_cornell_box();
+    for (auto [x, y] : {std::pair{20, 40}, std::pair{32, 24}, std::pair{50, 45}, std::pair{1, 1}}) {
+        const debug::PixelTrace t = debug::trace_pixel(scene, small(), x, y);
+        if (!t.covered) continue;
+        EXPECT_EQ(t.samples.size(), 16u) << x << "," << y;
+        EXPECT_NEAR(t.ao_traced, t.ao_shader, 1e-6f) << x << "," << y;
+        EXPECT_TRUE(t.mismatches.empty()) << x << "," << y << ": " << (t.mismatches.empty() ? "" : t.mismatches[0]);
+        EXPECT_EQ(t.taps.size(), 16u);
+        int passed = 0;
+        for (const auto& f : t.fragments) passed += f.outcome == "passed";
+        EXPECT_EQ(passed, 1) << "exactly one fragment wrote pixel " << x << "," << y;
+    }
+}
+
+TEST(Trace, NamesDepthLossesAndBackFaces) {
+    // Two quads facing the camera, one behind the other, and a back-facing one.
+    Scene s;
+    s.source = "layers";
+    test::add_quad(s, {-1, -1, -1}, {2, 0, 0}, {0, 2, 0});      // front, z = -1
+    test::add_quad(s, {-1, -1, -2}, {2, 0, 0}, {0, 2, 0});      // behind it
+    test::add_quad(s, {-1, -1, -0.5f}, {0, 2, 0}, {2, 0, 0});   // facing away
+    s.cameras.push_back(test::look_at({0, 0, 1}, {0, 0, -1}));
+    const debug::PixelTrace t = debug::trace_pixel(s, small(), 32, 24);
+    ASSERT_EQ(t.fragments.size(), 3u);
+    EXPECT_EQ(t.fragments[0].outcome, "passed");
+    EXPECT_EQ(t.fragments[1].outcome, "depth");
+    EXPECT_EQ(t.fragments[2].outcome, "culled");
+}
+
+TEST(Trace, NamesTheFillRuleTie) {
+    // Two triangles sharing the diagonal of a quad; with an orthographic camera the diagonal
+    // runs through pixel centres of a square image.
+    Scene s;
+    s.source = "diagonal";
+    test::add_quad(s, {-1, -1, -1}, {2, 0, 0}, {0, 2, 0});
+    Camera c;
+    c.type = Camera::Type::Orthographic;
+    c.xmag = c.ymag = 1.0f;
+    c.znear = 0.1f;
+    c.zfar = 10.0f;
+    s.cameras.push_back(c);
+    RenderSettings r = small();
+    r.width = r.height = 64;
+    int ties = 0;
+    for (int i = 0; i < 64; ++i) {
+        const debug::PixelTrace t = debug::trace_pixel(s, r, i, 63 - i);
+        for (const auto& f : t.fragments) ties += f.outcome == "fill-rule tie";
+        int passed = 0;
+        for (const auto& f : t.fragments) passed += f.outcome == "passed";
+        EXPECT_EQ(passed, 1) << "pixel " << i << "," << 63 - i;
+    }
+    EXPECT_GT(ties, 0) << "no pixel centre fell exactly on the shared diagonal";
+}
+
+}  // namespace
+}  // namespace tessera
