@@ -30,6 +30,7 @@ add_library(tessera_engine_objects OBJECT
   io/buffer_views.cpp
   io/frame_writer.cpp
   io/compare.cpp
+  io/viewer.cpp
   reference/ray_scene.cpp
   reference/reference_ao.cpp
   reference/ao_estimator.cpp

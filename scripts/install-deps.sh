@@ -9,6 +9,7 @@ packages=(
   libopenimageio-dev libcli11-dev libembree-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev
   gdb
+  chromium
 )
 
 missing=()

@@ -73,3 +73,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   endforeach()
 endif()
 include(labs/lab_tests.cmake)
+
+# The stage viewer, clicked in headless Chromium (Debian's chromium, installed by
+# scripts/install-deps.sh).
+find_program(TESSERA_CHROMIUM NAMES chromium chromium-browser)
+if(TESSERA_CHROMIUM)
+  add_test(NAME viewer.click_shows_values
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/check_viewer.sh $<TARGET_FILE:tessera> ${TESSERA_CHROMIUM} ${CMAKE_CURRENT_BINARY_DIR}/viewer_out)
+  set_tests_properties(viewer.click_shows_values PROPERTIES LABELS viewer TIMEOUT 300)
+else()
+  message(WARNING "chromium not found: the stage viewer's browser test is not registered (scripts/install-deps.sh installs it)")
+endif()

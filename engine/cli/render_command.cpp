@@ -5,6 +5,7 @@
 #include "cli/render_options.hpp"
 #include "core/error.hpp"
 #include "io/frame_writer.hpp"
+#include "io/viewer.hpp"
 #include "pipeline/renderer.hpp"
 #include "scene/scene_source.hpp"
 
@@ -16,6 +17,7 @@ struct RenderCommandOptions {
     std::string out = "out";
     std::vector<std::string> outputs;
     bool quiet = false;
+    bool viewer = false;
     std::string break_pixel;
 };
 
@@ -43,7 +45,8 @@ int run_render(RenderCommandOptions& o) {
     resolve_render_settings(*o.render);
     const Scene scene = load_scene(o.render->scene);
     const FrameResult frame = render_frame(scene, s);
-    const auto written = io::write_frame(o.out, frame);
+    auto written = io::write_frame(o.out, frame);
+    if (o.viewer) written.push_back(io::write_viewer(o.out, frame));
     if (o.quiet) return 0;
     double total = 0.0;
     std::printf("tessera: %s, %dx%d, %u thread(s), %dx%d tiles, camera '%s'\n", scene.source.c_str(), s.width, s.height,
@@ -74,6 +77,7 @@ Command add_render_command(CLI::App& app) {
         ->delimiter(',');
     cmd->add_option("--break-pixel", o->break_pixel,
                     "X,Y[:STAGE]: call tessera_debug_break() before that pixel's shader (STAGE: gbuffer, ssao, blur, lighting, composite)");
+    cmd->add_flag("--viewer", o->viewer, "also write index.html: every stage, zoom, and every buffer's value at the pixel under the mouse");
     cmd->add_flag("--quiet", o->quiet, "print nothing on success");
     return [o] { return run_render(*o); };
 }

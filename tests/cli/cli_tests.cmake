@@ -78,6 +78,6 @@ set_tests_properties(cli.sweep_tiny_outputs PROPERTIES DEPENDS cli.sweep_tiny LA
 
 # tessera trace: every SSAO sample of the pixel, in text and in JSON.
 tessera_cli_test(trace_ok 0 "sample 15:" - trace cornell --width 64 --height 48 --pixel 20,40 --json ${cli_out}/trace.json)
-add_test(NAME cli.trace_json COMMAND sh -c "test $(grep -c '\"kernel\"' ${cli_out}/trace.json) -eq 16 && grep -q '\"outcome\": \"passed\"' ${cli_out}/trace.json")
+add_test(NAME cli.trace_json COMMAND sh -c "test $(grep -cF '\"kernel\": [' ${cli_out}/trace.json) -eq 16 && grep -q '\"outcome\": \"passed\"' ${cli_out}/trace.json")
 set_tests_properties(cli.trace_json PROPERTIES DEPENDS cli.trace_ok LABELS cli)
 tessera_cli_test(trace_outside 2 "--pixel 64,2: outside the 64x48 image" - trace cornell --width 64 --height 48 --pixel 64,2)

@@ -1,0 +1,189 @@
+#include "io/viewer.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <glm/gtc/packing.hpp>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/frame_writer.hpp"
+
+namespace tessera::io {
+namespace {
+
+std::string base64(const void* data, std::size_t n) {
+    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const auto* p = static_cast<const unsigned char*>(data);
+    std::string out;
+    out.reserve((n + 2) / 3 * 4);
+    for (std::size_t i = 0; i < n; i += 3) {
+        const unsigned v = (p[i] << 16) | (i + 1 < n ? p[i + 1] << 8 : 0) | (i + 2 < n ? p[i + 2] : 0);
+        out += k[(v >> 18) & 63];
+        out += k[(v >> 12) & 63];
+        out += i + 1 < n ? k[(v >> 6) & 63] : '=';
+        out += i + 2 < n ? k[v & 63] : '=';
+    }
+    return out;
+}
+
+std::string file_base64(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path.string() + ": cannot read it back for the viewer");
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return base64(bytes.data(), bytes.size());
+}
+
+// A buffer's values as JSON for the page: float32 where precision matters (depth), half
+// floats elsewhere (a third of the size; 3 significant digits), bytes for 8-bit buffers.
+template <class T>
+std::string buffer_json(const char* name, const Image<T>& img, int channels, const char* type) {
+    std::string data;
+    const float* f = reinterpret_cast<const float*>(img.data());
+    const std::size_t n = img.texels().size() * static_cast<std::size_t>(channels);
+    if (std::string(type) == "f16") {
+        std::vector<std::uint16_t> half(n);
+        for (std::size_t i = 0; i < n; ++i) half[i] = glm::packHalf1x16(f[i]);
+        data = base64(half.data(), n * 2);
+    } else if (std::string(type) == "u8") {
+        data = base64(img.data(), n);
+    } else {
+        data = base64(f, n * 4);
+    }
+    return std::string("\"") + name + "\":{\"channels\":" + std::to_string(channels) + ",\"type\":\"" + type + "\",\"data\":\"" + data + "\"}";
+}
+
+const char* kPage = R"HTML(<!doctype html>
+<html><head><meta charset="utf-8"><title>Tessera stage viewer</title>
+<style>
+body { font: 14px sans-serif; margin: 0; display: flex; height: 100vh; }
+#side { width: 330px; padding: 10px; background: #f3f3f3; overflow: auto; }
+#main { flex: 1; overflow: auto; background: #333; }
+canvas { image-rendering: pixelated; cursor: crosshair; display: block; }
+button { margin: 2px; } button.on { background: #4a7; color: white; }
+pre { font-size: 12px; white-space: pre-wrap; }
+</style></head><body>
+<div id="side">
+<h3>Tessera stage viewer</h3>
+<div id="meta"></div>
+<div id="stages"></div>
+<div>zoom <button id="zout">-</button><span id="zoom">1</span>x<button id="zin">+</button></div>
+<p>Hover for a pixel's values in every buffer; click to pin it.</p>
+<pre id="values">(no pixel selected)</pre>
+</div>
+<div id="main"><canvas id="canvas"></canvas></div>
+<script>
+const FRAME = %FRAME%;
+const IMAGES = %IMAGES%;
+const BUFFERS = {%BUFFERS%};
+const W = FRAME.width, H = FRAME.height;
+function decode(b) {
+  const bin = atob(b.data), bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+  if (b.type === 'f32') return new Float32Array(bytes.buffer);
+  if (b.type === 'u8') return bytes;
+  const h = new Uint16Array(bytes.buffer), f = new Float32Array(h.length);
+  for (let i = 0; i < h.length; ++i) {
+    const s = h[i] >> 15, e = (h[i] >> 10) & 31, m = h[i] & 1023;
+    f[i] = (s ? -1 : 1) * (e === 0 ? m / 1024 * Math.pow(2, -14) : e === 31 ? (m ? NaN : Infinity) : (1 + m / 1024) * Math.pow(2, e - 15));
+  }
+  return f;
+}
+const values = {};
+for (const name in BUFFERS) values[name] = {channels: BUFFERS[name].channels, type: BUFFERS[name].type, data: decode(BUFFERS[name])};
+const canvas = document.getElementById('canvas'), ctx = canvas.getContext('2d');
+let zoom = Math.max(1, Math.floor(900 / W)), stage = Object.keys(IMAGES).includes('final.png') ? 'final.png' : Object.keys(IMAGES)[0];
+let pinned = null;
+const img = new Image();
+function draw() {
+  canvas.width = W * zoom; canvas.height = H * zoom;
+  ctx.imageSmoothingEnabled = false;
+  ctx.drawImage(img, 0, 0, W * zoom, H * zoom);
+  if (pinned) { ctx.strokeStyle = '#ff0'; ctx.strokeRect(pinned[0] * zoom, pinned[1] * zoom, zoom, zoom); }
+  document.getElementById('zoom').textContent = zoom;
+}
+function show(name) {
+  stage = name;
+  for (const b of document.querySelectorAll('#stages button')) b.className = b.dataset.name === name ? 'on' : '';
+  img.onload = draw; img.src = IMAGES[name];
+}
+function fmt(v, type) { return type === 'u8' ? String(v) : (Number.isFinite(v) ? v.toFixed(type === 'f32' ? 6 : 4) : String(v)); }
+function pixelText(x, y) {
+  let t = 'pixel (' + x + ', ' + y + ')\n';
+  for (const name in values) {
+    const b = values[name], i = (y * W + x) * b.channels, parts = [];
+    for (let c = 0; c < b.channels; ++c) parts.push(fmt(b.data[i + c], b.type));
+    t += name + ': ' + (parts.length === 1 ? parts[0] : '(' + parts.join(', ') + ')') + '\n';
+  }
+  return t;
+}
+function at(ev) { return [Math.min(W - 1, Math.floor(ev.offsetX / zoom)), Math.min(H - 1, Math.floor(ev.offsetY / zoom))]; }
+canvas.addEventListener('mousemove', ev => { if (!pinned) { const p = at(ev); document.getElementById('values').textContent = pixelText(p[0], p[1]); } });
+canvas.addEventListener('click', ev => { pinned = at(ev); document.getElementById('values').textContent = pixelText(pinned[0], pinned[1]); draw(); });
+document.getElementById('zin').onclick = () => { zoom = Math.min(64, zoom * 2); draw(); };
+document.getElementById('zout').onclick = () => { zoom = Math.max(1, zoom / 2); draw(); };
+const stages = document.getElementById('stages');
+for (const name in IMAGES) {
+  const b = document.createElement('button'); b.textContent = name.replace('.png', ''); b.dataset.name = name;
+  b.onclick = () => show(name); stages.appendChild(b);
+}
+document.getElementById('meta').textContent = FRAME.scene + ', ' + W + 'x' + H + ', camera ' + FRAME.camera;
+show(stage);
+// #click=X,Y: click that pixel once the image is drawn (for links and for tests).
+const m = /click=(\d+),(\d+)/.exec(location.hash);
+if (m) img.addEventListener('load', () => {
+  const x = +m[1], y = +m[2], r = canvas.getBoundingClientRect();
+  canvas.dispatchEvent(new MouseEvent('click', {clientX: r.left + (x + 0.5) * zoom, clientY: r.top + (y + 0.5) * zoom, bubbles: true}));
+}, {once: true});
+</script></body></html>
+)HTML";
+
+void replace(std::string& s, const std::string& key, const std::string& value) {
+    const auto at = s.find(key);
+    if (at != std::string::npos) s.replace(at, key.size(), value);
+}
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (c == '<') { out += "\\u003c"; continue; }
+        out += c;
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
+std::filesystem::path write_viewer(const std::filesystem::path& dir, const FrameResult& frame) {
+    const FrameBuffers& b = frame.buffers;
+    const FrameReport& r = frame.report;
+    std::string images = "{";
+    for (const char* png : {"final.png", "albedo.png", "normal.png", "position.png", "depth.png", "ssao.png", "ssao_blur.png", "lighting.png"}) {
+        if (!std::filesystem::exists(dir / png)) continue;
+        if (images.size() > 1) images += ",";
+        images += std::string("\"") + png + "\":\"data:image/png;base64," + file_base64(dir / png) + "\"";
+    }
+    images += "}";
+    std::vector<std::string> parts;
+    if (b.depth) parts.push_back(buffer_json("depth", *b.depth, 1, "f32"));
+    if (b.position) parts.push_back(buffer_json("position", *b.position, 4, "f16"));
+    if (b.normal) parts.push_back(buffer_json("normal", *b.normal, 3, "f16"));
+    if (b.albedo) parts.push_back(buffer_json("albedo", *b.albedo, 4, "u8"));
+    if (b.emissive) parts.push_back(buffer_json("emissive", *b.emissive, 3, "f16"));
+    if (b.ssao) parts.push_back(buffer_json("ssao", *b.ssao, 1, "f16"));
+    if (b.ssao_blur) parts.push_back(buffer_json("ssao_blur", *b.ssao_blur, 1, "f16"));
+    if (b.lighting) parts.push_back(buffer_json("lighting", *b.lighting, 3, "f16"));
+    if (b.final) parts.push_back(buffer_json("final", *b.final, 4, "u8"));
+    std::string buffers;
+    for (std::size_t i = 0; i < parts.size(); ++i) buffers += (i ? "," : "") + parts[i];
+    std::string page = kPage;
+    replace(page, "%FRAME%", "{\"scene\":" + json_string(r.scene) + ",\"camera\":" + json_string(r.camera) + ",\"width\":" +
+                                 std::to_string(r.width) + ",\"height\":" + std::to_string(r.height) + "}");
+    replace(page, "%IMAGES%", images);
+    replace(page, "%BUFFERS%", buffers);
+    write_text_atomically(dir / "index.html", page);
+    return dir / "index.html";
+}
+
+}  // namespace tessera::io
