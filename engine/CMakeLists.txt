@@ -19,6 +19,7 @@ add_library(tessera_engine_objects OBJECT
   pipeline/settings.cpp
   pipeline/frame_graph.cpp
   pipeline/renderer.cpp
+  pipeline/frame_checks.cpp
   pipeline/passes/gbuffer_pass.cpp
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp

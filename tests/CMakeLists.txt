@@ -71,6 +71,9 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/debugger/gdb_break_in_shader.sh $<TARGET_FILE:tessera> ${stage} ${shader} ${args})
     set_tests_properties(debugger.break_in_${shader} PROPERTIES LABELS debugger)
   endforeach()
+  add_test(NAME debugger.pretty_printers
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/debugger/gdb_pretty_printers.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tessera>)
+  set_tests_properties(debugger.pretty_printers PROPERTIES LABELS debugger)
 endif()
 include(labs/lab_tests.cmake)
 
@@ -84,3 +87,7 @@ if(TESSERA_CHROMIUM)
 else()
   message(WARNING "chromium not found: the stage viewer's browser test is not registered (scripts/install-deps.sh installs it)")
 endif()
+
+# docs/lecture-to-code.md points at lines that still say what it quotes.
+add_test(NAME docs.lecture_map COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_lecture_map.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.lecture_map PROPERTIES LABELS docs)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "pipeline/frame_checks.hpp"
 #include "pipeline/frame_graph.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "raster/setup.hpp"
@@ -117,6 +118,7 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     frame.report.memory_estimate = estimate;
     run_plan(plan, frame);
     frame.report.buffers = allocated_buffers(frame.buffers);
+    if (const auto failure = check_frame(frame.buffers, scene, settings)) warn(failure->message);
     return {std::move(frame.buffers), std::move(frame.report)};
 }
 

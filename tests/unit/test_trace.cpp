@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "debug/pixel_trace.hpp"
+#include "pipeline/frame_checks.hpp"
+#include "pipeline/renderer.hpp"
 #include "scene/analytic_scenes.hpp"
 #include "scene/cornell.hpp"
 
@@ -70,6 +72,29 @@ TEST(Trace, NamesTheFillRuleTie) {
         EXPECT_EQ(passed, 1) << "pixel " << i << "," << 63 - i;
     }
     EXPECT_GT(ties, 0) << "no pixel centre fell exactly on the shared diagonal";
+}
+
+TEST(FrameChecks, AFailedCheckSaysHowToReproduceThatPixel) {
+    const Scene scene = make_cornell_box();
+    RenderSettings s = small();
+    s.ssao.samples = 8;
+    FrameResult f = render_frame(scene, s);
+    EXPECT_FALSE(check_frame(f.buffers, scene, s).has_value()) << "a correct frame fails its checks";
+    f.buffers.ssao->at(3, 4) = NAN;
+    const auto failure = check_frame(f.buffers, scene, s);
+    ASSERT_TRUE(failure.has_value());
+    EXPECT_EQ(failure->buffer, "ssao");
+    EXPECT_EQ(failure->x, 3);
+    EXPECT_EQ(failure->y, 4);
+    EXPECT_NE(failure->message.find("tessera trace cornell --width 64 --height 48 --ssao-samples 8 --pixel 3,4"), std::string::npos)
+        << failure->message;
+    EXPECT_NE(failure->message.find("--break-pixel 3,4:ssao"), std::string::npos) << failure->message;
+    f.buffers.ssao->at(3, 4) = 0.5f;
+    f.buffers.normal->at(10, 20) = glm::vec3(0.0f, 2.0f, 0.0f);
+    const auto normal = check_frame(f.buffers, scene, s);
+    ASSERT_TRUE(normal.has_value());
+    EXPECT_EQ(normal->buffer, "normal");
+    EXPECT_NE(normal->message.find(":gbuffer"), std::string::npos);
 }
 
 }  // namespace

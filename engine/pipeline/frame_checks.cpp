@@ -1,0 +1,91 @@
+#include "pipeline/frame_checks.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace tessera {
+namespace {
+
+// The stage whose shader wrote each buffer, for --break-pixel.
+const char* stage_of(const std::string& buffer) {
+    if (buffer == "ssao") return "ssao";
+    if (buffer == "ssao_blur") return "blur";
+    if (buffer == "lighting") return "lighting";
+    return "gbuffer";
+}
+
+template <class T, class Bad>
+bool first_bad(const std::optional<Image<T>>& img, const Bad& bad, int& x, int& y, std::string& problem) {
+    if (!img) return false;
+    for (y = 0; y < img->height(); ++y)
+        for (x = 0; x < img->width(); ++x)
+            if (bad(img->at(x, y), problem)) return true;
+    return false;
+}
+
+bool nonfinite(float v) { return !std::isfinite(v); }
+
+}  // namespace
+
+std::string settings_as_options(const RenderSettings& s) {
+    const RenderSettings d;
+    std::ostringstream o;
+    o << " --width " << s.width << " --height " << s.height;
+    if (s.camera >= 0) o << " --camera " << s.camera;
+    if (s.ssao.method == AoMethod::Gtao) o << " --ssao-method gtao";
+    if (!s.ssao.enabled) o << " --no-ssao";
+    if (s.ssao.samples != d.ssao.samples) o << " --ssao-samples " << s.ssao.samples;
+    if (s.ssao.radius != d.ssao.radius) o << " --ssao-radius " << s.ssao.radius;
+    if (s.ssao.bias != d.ssao.bias) o << " --ssao-bias " << s.ssao.bias;
+    if (s.ssao.kernel == shaders::KernelShape::Uniform) o << " --ssao-kernel uniform";
+    if (s.ssao.kernel == shaders::KernelShape::Sphere) o << " --ssao-kernel sphere";
+    if (!s.ssao.noise) o << " --ssao-noise none";
+    if (s.ssao.half_resolution) o << " --ssao-resolution half";
+    if (s.ssao.center_offset != d.ssao.center_offset) o << " --ssao-center-offset " << s.ssao.center_offset;
+    if (s.ssao.seed != d.ssao.seed) o << " --seed " << s.ssao.seed;
+    if (s.blur == BlurMode::None) o << " --blur none";
+    if (s.blur == BlurMode::Bilateral) o << " --blur bilateral";
+    if (s.depth == DepthMode::Reversed) o << " --depth reversed";
+    if (!s.camera_relative) o << " --no-camera-relative";
+    if (!s.cull_back_faces) o << " --no-cull";
+    if (s.exposure != d.exposure) o << " --exposure " << s.exposure;
+    if (s.ambient != d.ambient) o << " --ambient " << s.ambient;
+    return o.str();
+}
+
+std::optional<FrameCheckFailure> check_frame(const FrameBuffers& b, const Scene& scene, const RenderSettings& settings) {
+    FrameCheckFailure f;
+    bool failed = false;
+    auto check = [&](const char* name, auto& img, auto bad) {
+        if (failed) return;
+        if (first_bad(img, bad, f.x, f.y, f.problem)) failed = true, f.buffer = name;
+    };
+    check("position", b.position, [](const glm::vec4& p, std::string& why) {
+        return (nonfinite(p.x) || nonfinite(p.y) || nonfinite(p.z)) && (why = "is not finite", true);
+    });
+    check("normal", b.normal, [](const glm::vec3& n, std::string& why) {
+        if (nonfinite(n.x) || nonfinite(n.y) || nonfinite(n.z)) return why = "is not finite", true;
+        const float len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+        return std::fabs(len - 1.0f) > 1e-3f && len != 0.0f && (why = "is not unit length (" + std::to_string(len) + ")", true);
+    });
+    for (const char* name : {"ssao", "ssao_blur"}) {
+        const auto& img = std::string(name) == "ssao" ? b.ssao : b.ssao_blur;
+        check(name, img, [](float v, std::string& why) {
+            return !(v >= 0.0f && v <= 1.0f) && (why = "is " + std::to_string(v) + ", outside [0, 1]", true);
+        });
+    }
+    check("lighting", b.lighting, [](const glm::vec3& c, std::string& why) {
+        return (nonfinite(c.x) || nonfinite(c.y) || nonfinite(c.z)) && (why = "is not finite", true);
+    });
+    if (!failed) return std::nullopt;
+    const std::string options = settings_as_options(settings);
+    std::ostringstream m;
+    m << "internal check failed: " << f.buffer << " at pixel (" << f.x << ", " << f.y << ") " << f.problem << ".\n"
+      << "  explain this one pixel:  tessera trace " << scene.source << options << " --pixel " << f.x << "," << f.y << "\n"
+      << "  stop in its shader:      gdb -x scripts/gdb/tessera.gdb --args build/debug/engine/tessera render " << scene.source << options
+      << " --threads 0 --break-pixel " << f.x << "," << f.y << ":" << stage_of(f.buffer);
+    f.message = m.str();
+    return f;
+}
+
+}  // namespace tessera

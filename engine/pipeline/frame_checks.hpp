@@ -1,0 +1,24 @@
+#pragma once
+// Checks every finished frame for values no correct pipeline produces (NaN or Inf anywhere,
+// AO outside [0, 1], a normal that is not unit length), and for the first bad pixel prints
+// how to reproduce it for that one pixel, as pbrt's --debugstart does: the `tessera trace`
+// command that explains it and the --break-pixel run that stops a debugger in its shader.
+#include <optional>
+#include <string>
+
+#include "pipeline/frame.hpp"
+
+namespace tessera {
+
+struct FrameCheckFailure {
+    std::string buffer, problem;
+    int x = 0, y = 0;
+    std::string message;  // the whole report, with the commands to reproduce it
+};
+
+std::optional<FrameCheckFailure> check_frame(const FrameBuffers& buffers, const Scene& scene, const RenderSettings& settings);
+
+// The options that reproduce `settings` on the command line (those that differ from the defaults).
+std::string settings_as_options(const RenderSettings& settings);
+
+}  // namespace tessera
