@@ -6,6 +6,7 @@ add_library(tessera_engine_objects OBJECT
   core/debug_break.cpp
   core/color.cpp
   core/thread_pool.cpp
+  core/allocator.cpp
   scene/scene.cpp
   scene/cornell.cpp
   scene/gltf_accessor.cpp
@@ -60,5 +61,6 @@ add_executable(tessera
   cli/render_options.cpp
   cli/reference_commands.cpp
   cli/sweep_command.cpp
-  cli/trace_command.cpp)
+  cli/trace_command.cpp
+  cli/bench_command.cpp)
 target_link_libraries(tessera PRIVATE tessera_engine CLI11::CLI11 tessera_warnings)

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "cli/commands.hpp"
+#include "core/allocator.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
@@ -11,6 +12,7 @@
 int main(int argc, char** argv) {
     CLI::App app{"Tessera: a tile-based software rasterizer for teaching the deferred SSAO pipeline"};
     app.require_subcommand(1);
+    tessera::keep_freed_memory_for_reuse();
     tessera::io::configure_image_library();
     tessera::io::remove_temporaries_on_signal();
     std::map<CLI::App*, tessera::cli::Command> commands;
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
     add(tessera::cli::add_pathtrace_command(app));
     add(tessera::cli::add_sweep_command(app));
     add(tessera::cli::add_trace_command(app));
+    add(tessera::cli::add_bench_command(app));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,107 @@
+// tessera bench SCENE: per-pass timings over many frames (docs/performance.md). The JSON
+// names are read by other tools: passes[].name/median_ms/min_ms/max_ms, frame, triangles_per_s,
+// peak_rss_bytes.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/sweep.hpp"
+#include "cli/commands.hpp"
+#include "cli/render_options.hpp"
+#include "core/error.hpp"
+#include "pipeline/renderer.hpp"
+#include "scene/scene_source.hpp"
+
+namespace tessera::cli {
+namespace {
+
+struct BenchOptions {
+    std::shared_ptr<RenderOptions> render = std::make_shared<RenderOptions>();
+    int frames = 10;
+    int warmup = 3;
+    bool json = false;
+};
+
+// The frame report's passes folded into the five stages of the lecture (the kernel and noise
+// are SSAO's CPU side).
+const char* stage_of(const std::string& pass) { return pass == "ssao_kernel" ? "ssao" : pass.c_str(); }
+
+int run_bench(BenchOptions& o) {
+    if (o.frames < 1 || o.frames > 100000) throw InputError("--frames: must be in [1, 100000]");
+    if (o.warmup < 0 || o.warmup > 100000) throw InputError("--warmup: must be in [0, 100000]");
+    const RenderSettings s = resolve_render_settings(*o.render);
+    const Scene scene = load_scene(o.render->scene);
+    std::map<std::string, std::vector<double>> per_stage;
+    std::vector<std::string> order;
+    std::vector<double> frame_ms;
+    std::uint64_t triangles = 0;
+    for (int i = 0; i < o.warmup + o.frames; ++i) {
+        const FrameResult f = render_frame(scene, s);
+        if (i < o.warmup) continue;
+        std::map<std::string, double> sums;
+        double total = 0.0;
+        for (const auto& p : f.report.passes) {
+            const std::string stage = stage_of(p.name);
+            if (!sums.count(stage) && std::find(order.begin(), order.end(), stage) == order.end()) order.push_back(stage);
+            sums[stage] += p.ms;
+            total += p.ms;
+        }
+        for (const auto& [stage, ms] : sums) per_stage[stage].push_back(ms);
+        frame_ms.push_back(total);
+        triangles = f.report.triangles.submitted;
+    }
+    struct rusage usage {};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const auto peak = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024u;  // Linux reports KiB
+    const analysis::TimeStats frame = analysis::time_stats(frame_ms);
+    const analysis::TimeStats geometry = analysis::time_stats(per_stage["gbuffer"]);
+    const double tris_per_s = geometry.median_ms > 0.0 ? static_cast<double>(triangles) / (geometry.median_ms * 1e-3) : 0.0;
+    if (o.json) {
+        nlohmann::ordered_json j;
+        j["scene"] = scene.source;
+        j["width"] = s.width;
+        j["height"] = s.height;
+        j["threads"] = s.threads;
+        j["frames"] = o.frames;
+        j["warmup"] = o.warmup;
+        j["passes"] = nlohmann::ordered_json::array();
+        for (const std::string& stage : order) {
+            const analysis::TimeStats t = analysis::time_stats(per_stage[stage]);
+            j["passes"].push_back({{"name", stage}, {"median_ms", t.median_ms}, {"min_ms", t.min_ms}, {"max_ms", t.max_ms}});
+        }
+        j["frame"] = {{"median_ms", frame.median_ms}, {"min_ms", frame.min_ms}, {"max_ms", frame.max_ms}};
+        j["triangles"] = triangles;
+        j["triangles_per_s"] = tris_per_s;
+        j["peak_rss_bytes"] = peak;
+        std::puts(j.dump(2).c_str());
+        return 0;
+    }
+    std::printf("bench: %s, %dx%d, %u thread(s), %d frames after %d warm-up\n", scene.source.c_str(), s.width, s.height, s.threads,
+                o.frames, o.warmup);
+    std::printf("  %-10s %10s %10s %10s\n", "pass", "median ms", "min ms", "max ms");
+    for (const std::string& stage : order) {
+        const analysis::TimeStats t = analysis::time_stats(per_stage[stage]);
+        std::printf("  %-10s %10.2f %10.2f %10.2f\n", stage.c_str(), t.median_ms, t.min_ms, t.max_ms);
+    }
+    std::printf("  %-10s %10.2f %10.2f %10.2f\n", "frame", frame.median_ms, frame.min_ms, frame.max_ms);
+    std::printf("  %.3g triangles/s in the G-buffer pass; peak resident memory %.1f MiB\n", tris_per_s, static_cast<double>(peak) / (1 << 20));
+    return 0;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+    auto o = std::make_shared<BenchOptions>();
+    CLI::App* cmd = app.add_subcommand("bench", "Time every pass over many frames: median, min, max, triangles/s, peak memory");
+    add_render_options(cmd, o->render);
+    cmd->add_option("--frames", o->frames, "timed frames")->capture_default_str();
+    cmd->add_option("--warmup", o->warmup, "untimed frames first")->capture_default_str();
+    cmd->add_flag("--json", o->json, "print JSON (passes[], frame, triangles_per_s, peak_rss_bytes) instead of a table");
+    return [o] { return run_bench(*o); };
+}
+
+}  // namespace tessera::cli
