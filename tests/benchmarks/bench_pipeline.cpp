@@ -5,6 +5,8 @@
 #include "pipeline/renderer.hpp"
 #include "raster/binner.hpp"
 #include "raster/setup.hpp"
+#include "raster/tile_raster.hpp"
+#include "core/rng.hpp"
 #include "scene/cornell.hpp"
 #include "shaders_cpp/blur.hpp"
 #include "shaders_cpp/ssao.hpp"
@@ -46,6 +48,51 @@ void BM_TriangleSetup(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_TriangleSetup);
+
+// Random small triangles over a 1280x720 viewport, set up once.
+std::vector<raster::SetupTriangle> random_triangles(int count, float size) {
+    Pcg32 rng(5);
+    std::vector<raster::SetupTriangle> tris;
+    while (static_cast<int>(tris.size()) < count) {
+        const glm::vec2 c(rng.next_float() * 2 - 1, rng.next_float() * 2 - 1);
+        auto v = [&] { return glm::vec4(c.x + (rng.next_float() - 0.5f) * size, c.y + (rng.next_float() - 0.5f) * size, 0.5f, 1.0f); };
+        raster::SetupTriangle t;
+        int order[3];
+        if (raster::setup_triangle(v(), v(), v(), {1280, 720}, raster::CullMode::None, t, order) == raster::SetupResult::Ok) {
+            t.varyings = 0;
+            t.draw = 0;
+            t.primitive = static_cast<std::uint32_t>(tris.size());
+            tris.push_back(t);
+        }
+    }
+    return tris;
+}
+
+void BM_Binning(benchmark::State& state) {
+    const auto tris = random_triangles(static_cast<int>(state.range(0)), 0.05f);
+    const raster::TileGrid grid{1280, 720, 64};
+    for (auto _ : state) benchmark::DoNotOptimize(raster::bin_triangles(tris, grid));
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_Binning)->Arg(1000)->Arg(100000);
+
+void BM_TileRaster(benchmark::State& state) {
+    const auto tris = random_triangles(2000, 0.2f);
+    std::vector<std::uint32_t> list(tris.size());
+    for (std::uint32_t i = 0; i < list.size(); ++i) list[i] = i;
+    const std::vector<float> varyings(4, 0.0f);
+    ImageR32F depth(1280, 720, 1.0f);
+    const raster::TileRect rect{576, 296, 640, 360};  // one 64x64 tile near the centre
+    std::uint64_t fragments = 0;
+    for (auto _ : state) {
+        for (int y = rect.y0; y < rect.y1; ++y)
+            for (int x = rect.x0; x < rect.x1; ++x) depth.at(x, y) = 1.0f;
+        raster::rasterize_tile(rect, list, tris, varyings, 0, raster::DepthFunc::Less, depth, [&](const raster::Fragment&) { ++fragments; });
+    }
+    benchmark::DoNotOptimize(fragments);
+    state.counters["fragments/iter"] = static_cast<double>(fragments) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_TileRaster)->Unit(benchmark::kMicrosecond);
 
 void BM_SsaoFragment(benchmark::State& state) {
     const Scene scene = make_cornell_box();
