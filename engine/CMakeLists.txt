@@ -21,6 +21,7 @@ add_library(tessera_engine_objects OBJECT
   pipeline/frame_graph.cpp
   pipeline/renderer.cpp
   pipeline/frame_checks.cpp
+  pipeline/view_lights.cpp
   pipeline/passes/gbuffer_pass.cpp
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp

@@ -15,7 +15,6 @@
 #include "pipeline/renderer.hpp"
 #include "reference/path_tracer.hpp"
 #include "reference/ray_scene.hpp"
-#include "shaders_cpp/composite.hpp"
 
 namespace tessera::analysis {
 namespace {
@@ -51,13 +50,7 @@ ImageRGB32F display(const ImageRGBA8& final_image) {
 
 // The composite stage applied to path-traced radiance, so both renderers are judged on the
 // same display values.
-ImageRGB32F display(const ImageRGB32F& radiance, float exposure) {
-    ImageRGBA8 final_image(radiance.width(), radiance.height());
-    const shaders::CompositeUniforms u{exposure};
-    for (int y = 0; y < radiance.height(); ++y)
-        for (int x = 0; x < radiance.width(); ++x) final_image.at(x, y) = shaders::composite_fragment(radiance.at(x, y), u);
-    return display(final_image);
-}
+ImageRGB32F display(const ImageRGB32F& radiance, float exposure) { return display(io::tone_mapped(radiance, exposure)); }
 
 ImageR32F channel0(const reference::AoImage& ao) {
     ImageR32F out(ao.width(), ao.height());

@@ -46,7 +46,7 @@ int run_bench(BenchOptions& o) {
         double total = 0.0;
         for (const auto& p : f.report.passes) {
             const std::string stage = stage_of(p.name);
-            if (!sums.count(stage) && std::find(order.begin(), order.end(), stage) == order.end()) order.push_back(stage);
+            if (std::find(order.begin(), order.end(), stage) == order.end()) order.push_back(stage);
             sums[stage] += p.ms;
             total += p.ms;
         }

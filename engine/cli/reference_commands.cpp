@@ -8,12 +8,12 @@
 #include "core/error.hpp"
 #include "core/thread_pool.hpp"
 #include "io/atomic_file.hpp"
+#include "io/buffer_views.hpp"
 #include "io/image_io.hpp"
 #include "pipeline/renderer.hpp"
 #include "reference/path_tracer.hpp"
 #include "reference/reference_ao.hpp"
 #include "scene/scene_source.hpp"
-#include "shaders_cpp/composite.hpp"
 
 namespace tessera::cli {
 namespace {
@@ -91,12 +91,9 @@ int run_pathtrace(PathTraceOptions& o) {
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     io::write_exr(o.out, img);
     // A tone-mapped picture beside it, through the same composite stage as `tessera render`.
-    ImageRGBA8 display(img.width(), img.height());
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) display.at(x, y) = shaders::composite_fragment(img.at(x, y), {s.exposure});
     std::filesystem::path png(o.out);
     png.replace_extension(".png");
-    io::write_png(png, display);
+    io::write_png(png, io::tone_mapped(img, s.exposure));
     std::printf("pathtrace: %s, %dx%d, %d spp, %.0f ms\nwrote %s and %s\n", scene.source.c_str(), s.width, s.height, o.pt.spp, ms,
                 o.out.c_str(), png.string().c_str());
     return 0;

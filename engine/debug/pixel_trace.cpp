@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "debug/fragment_history.hpp"
 #include "pipeline/renderer.hpp"
+#include "pipeline/view_lights.hpp"
 #include "shaders_cpp/composite.hpp"
 #include "shaders_cpp/lighting.hpp"
 #include "shaders_cpp/ssao.hpp"
@@ -93,26 +94,8 @@ void trace_lighting(const FrameResult& f, const Scene& scene, const FrameCamera&
     glm::vec3 sum = t.ambient + t.emissive;
     const glm::vec3 v = glm::normalize(-t.position);
     std::vector<std::pair<std::string, shaders::ViewLight>> lights;
-    for (const Light& l : scene.lights) {
-        shaders::ViewLight vl;
-        vl.type = l.type == Light::Type::Directional ? shaders::ViewLight::Type::Directional
-                  : l.type == Light::Type::Spot      ? shaders::ViewLight::Type::Spot
-                                                     : shaders::ViewLight::Type::Point;
-        vl.position = glm::vec3(cam.view * glm::vec4(l.position, 1.0f));
-        vl.direction = glm::normalize(glm::vec3(cam.view * glm::vec4(l.direction, 0.0f)));
-        vl.intensity = l.color * l.intensity * shaders::kWattsPerLumen;
-        vl.range = l.range;
-        vl.cos_inner = std::cos(l.inner_cone);
-        vl.cos_outer = std::cos(l.outer_cone);
-        lights.emplace_back(l.name, vl);
-    }
-    if (lights.empty()) {
-        shaders::ViewLight head;
-        head.type = shaders::ViewLight::Type::Directional;
-        head.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
-        head.intensity = glm::vec3(3.0f);
-        lights.emplace_back("headlight (the scene has no lights)", head);
-    }
+    for (const Light& l : scene.lights) lights.emplace_back(l.name, to_view_light(l, cam.view));
+    if (lights.empty()) lights.emplace_back("headlight (the scene has no lights)", headlight());
     for (const auto& [name, light] : lights) {
         // Each light's share, from the shader itself: one light, no ambient, no emission.
         shaders::LightingUniforms one;

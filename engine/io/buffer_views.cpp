@@ -6,6 +6,7 @@
 #include <glm/common.hpp>
 
 #include "core/color.hpp"
+#include "shaders_cpp/composite.hpp"
 
 namespace tessera::io {
 
@@ -77,6 +78,14 @@ ImageRGBA8 view_linear(const ImageRGB32F& radiance) {
                             unorm8(linear_to_srgb(std::clamp(c.g, 0.0f, 1.0f))),
                             unorm8(linear_to_srgb(std::clamp(c.b, 0.0f, 1.0f))), 255};
         }
+    return out;
+}
+
+ImageRGBA8 tone_mapped(const ImageRGB32F& radiance, float exposure) {
+    ImageRGBA8 out(radiance.width(), radiance.height());
+    const shaders::CompositeUniforms u{exposure};
+    for (int y = 0; y < radiance.height(); ++y)
+        for (int x = 0; x < radiance.width(); ++x) out.at(x, y) = shaders::composite_fragment(radiance.at(x, y), u);
     return out;
 }
 

@@ -9,5 +9,7 @@ ImageRGBA8 view_position(const ImageRGBA32F& position);  // xyz mapped over the 
 ImageRGBA8 view_depth(const ImageR32F& depth, float background);  // stretched over the covered range
 ImageRGBA8 view_scalar(const ImageR32F& value);          // [0, 1] as grey
 ImageRGBA8 view_linear(const ImageRGB32F& radiance);     // clamp, sRGB-encode (no tone map)
+// Linear radiance through the composite stage (exposure, ACES, sRGB), as `final` is made.
+ImageRGBA8 tone_mapped(const ImageRGB32F& radiance, float exposure);
 
 }  // namespace tessera::io

@@ -1,13 +1,11 @@
 #include "io/viewer.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include <glm/gtc/packing.hpp>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include "io/frame_writer.hpp"
 
 namespace tessera::io {
 namespace {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "pipeline/view_lights.hpp"
 #include "reference/ao_estimator.hpp"
 #include "reference/sampling.hpp"
 #include "shaders_cpp/lighting.hpp"
@@ -80,29 +81,22 @@ Surface surface_at(const Scene& scene, const RayHit& hit) {
     return s;
 }
 
-// The deferred pass's lights, in world space, with the same falloffs (shaders_cpp/lighting.cpp).
-struct PunctualLight {
-    Light::Type type;
-    glm::vec3 position, direction, intensity;  // intensity: W/sr (or W/m^2 if directional)
-    float range, cos_inner, cos_outer;
-};
-
-std::vector<PunctualLight> punctual_lights(const Scene& scene, const FrameCamera& camera) {
-    std::vector<PunctualLight> out;
-    for (const Light& l : scene.lights)
-        out.push_back({l.type, l.position, glm::normalize(l.direction), l.color * l.intensity * shaders::kWattsPerLumen,
-                       l.range, std::cos(l.inner_cone), std::cos(l.outer_cone)});
-    if (out.empty()) {  // the deferred pass's headlight, fixed in view space
+// The deferred pass's lights (pipeline/view_lights.hpp), in world space.
+std::vector<shaders::ViewLight> punctual_lights(const Scene& scene, const FrameCamera& camera) {
+    std::vector<shaders::ViewLight> out;
+    for (const Light& l : scene.lights) out.push_back(to_view_light(l, glm::mat4(1.0f)));
+    if (out.empty()) {  // the headlight is fixed in view space: turn it into world space
+        shaders::ViewLight head = headlight();
         const glm::dmat3 to_world(glm::inverse(camera.view_d));
-        const glm::vec3 dir = glm::normalize(glm::vec3(to_world * glm::dvec3(-0.3, -0.4, -1.0)));
-        out.push_back({Light::Type::Directional, glm::vec3(0.0f), dir, glm::vec3(3.0f), 0.0f, 1.0f, 0.0f});
+        head.direction = glm::normalize(glm::vec3(to_world * glm::dvec3(head.direction)));
+        out.push_back(head);
     }
     return out;
 }
 
 // Irradiance at normal incidence from light `l` at point p, and the unit direction to it.
-glm::vec3 light_irradiance(const PunctualLight& l, const glm::vec3& p, glm::vec3& to_light, float& dist) {
-    if (l.type == Light::Type::Directional) {
+glm::vec3 light_irradiance(const shaders::ViewLight& l, const glm::vec3& p, glm::vec3& to_light, float& dist) {
+    if (l.type == shaders::ViewLight::Type::Directional) {
         to_light = -l.direction;
         dist = std::numeric_limits<float>::infinity();
         return l.intensity;
@@ -116,7 +110,7 @@ glm::vec3 light_irradiance(const PunctualLight& l, const glm::vec3& p, glm::vec3
         const float r = dd / l.range, w = std::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
         falloff *= w * w;
     }
-    if (l.type == Light::Type::Spot) {
+    if (l.type == shaders::ViewLight::Type::Spot) {
         const float cd = glm::dot(l.direction, -to_light);
         const float t = std::clamp((cd - l.cos_outer) / std::max(l.cos_inner - l.cos_outer, 1e-4f), 0.0f, 1.0f);
         falloff *= t * t;
@@ -173,7 +167,7 @@ private:
     glm::vec3 direct_light(const glm::vec3& p, const glm::vec3& n, const glm::vec3& ng, Pcg32& rng) const {
         glm::vec3 sum(0.0f);
         if (!area_) {
-            for (const PunctualLight& l : lights_) {
+            for (const shaders::ViewLight& l : lights_) {
                 glm::vec3 wi;
                 float dist;
                 const glm::vec3 e = light_irradiance(l, p, wi, dist);
@@ -216,7 +210,7 @@ private:
     const Scene& scene_;
     const PathTraceSettings& s_;
     EmitterSampler emitters_;
-    std::vector<PunctualLight> lights_;
+    std::vector<shaders::ViewLight> lights_;
     bool area_ = false;
 };
 

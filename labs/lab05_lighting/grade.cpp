@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include "../common/lab_inputs.hpp"
+#include "pipeline/view_lights.hpp"
 #include "shaders_cpp/lighting.hpp"
 
 using namespace tessera;
@@ -127,11 +128,7 @@ int main(int argc, char** argv) {
     const FrameCamera cam = resolve_camera(cornell, lab::cornell_settings());
     shaders::LightingUniforms u;
     u.ambient = glm::vec3(0.5f);
-    for (const Light& l : cornell.lights) {
-        ViewLight v = point(glm::vec3(cam.view * glm::vec4(l.position, 1.0f)), 1.0f);
-        v.intensity = l.color * l.intensity * shaders::kWattsPerLumen;
-        u.lights.push_back(v);
-    }
+    for (const Light& l : cornell.lights) u.lights.push_back(to_view_light(l, cam.view));
     ImageRGB32F lit(position.width(), position.height(), glm::vec3(0.0f));
     for (int y = 0; y < lit.height(); ++y)
         for (int x = 0; x < lit.width(); ++x) {

@@ -1,10 +1,7 @@
 // Deferred lighting: every covered pixel of the G-buffer, every light, plus ambient x AO.
-#include <cmath>
-
-#include <glm/geometric.hpp>
-
 #include "core/color.hpp"
 #include "pipeline/passes/passes.hpp"
+#include "pipeline/view_lights.hpp"
 #include "shaders_cpp/lighting.hpp"
 
 namespace tessera {
@@ -14,30 +11,6 @@ namespace {
 const char* ao_input(const RenderSettings& s) {
     if (!s.ssao.enabled) return nullptr;
     return s.blur == BlurMode::None ? "ssao" : "ssao_blur";
-}
-
-shaders::ViewLight to_view(const Light& l, const glm::mat4& view) {
-    shaders::ViewLight v;
-    v.type = l.type == Light::Type::Directional ? shaders::ViewLight::Type::Directional
-             : l.type == Light::Type::Spot      ? shaders::ViewLight::Type::Spot
-                                                : shaders::ViewLight::Type::Point;
-    v.position = glm::vec3(view * glm::vec4(l.position, 1.0f));
-    v.direction = glm::normalize(glm::vec3(view * glm::vec4(l.direction, 0.0f)));
-    v.intensity = l.color * l.intensity * shaders::kWattsPerLumen;
-    v.range = l.range;
-    v.cos_inner = std::cos(l.inner_cone);
-    v.cos_outer = std::cos(l.outer_cone);
-    return v;
-}
-
-// A scene without lights still needs to be seen: a directional "headlight" from above and
-// behind the camera's right shoulder, 3 W/m^2 (docs/pipeline.md, "Default light").
-shaders::ViewLight headlight() {
-    shaders::ViewLight v;
-    v.type = shaders::ViewLight::Type::Directional;
-    v.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
-    v.intensity = glm::vec3(3.0f);
-    return v;
 }
 
 class LightingPass final : public Pass {
@@ -53,7 +26,7 @@ public:
         const int w = frame.settings.width, h = frame.settings.height;
         b.lighting.emplace(w, h, glm::vec3(0.0f));
         shaders::LightingUniforms u;
-        for (const Light& l : frame.scene.lights) u.lights.push_back(to_view(l, frame.camera.view));
+        for (const Light& l : frame.scene.lights) u.lights.push_back(to_view_light(l, frame.camera.view));
         if (u.lights.empty()) u.lights.push_back(headlight());
         u.ambient = glm::vec3(frame.settings.ambient);
         const char* ao_name = ao_input(frame.settings);

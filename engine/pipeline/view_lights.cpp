@@ -1,0 +1,31 @@
+#include "pipeline/view_lights.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace tessera {
+
+shaders::ViewLight to_view_light(const Light& l, const glm::mat4& view) {
+    shaders::ViewLight v;
+    v.type = l.type == Light::Type::Directional ? shaders::ViewLight::Type::Directional
+             : l.type == Light::Type::Spot      ? shaders::ViewLight::Type::Spot
+                                                : shaders::ViewLight::Type::Point;
+    v.position = glm::vec3(view * glm::vec4(l.position, 1.0f));
+    v.direction = glm::normalize(glm::vec3(view * glm::vec4(l.direction, 0.0f)));
+    v.intensity = l.color * l.intensity * shaders::kWattsPerLumen;
+    v.range = l.range;
+    v.cos_inner = std::cos(l.inner_cone);
+    v.cos_outer = std::cos(l.outer_cone);
+    return v;
+}
+
+shaders::ViewLight headlight() {
+    shaders::ViewLight v;
+    v.type = shaders::ViewLight::Type::Directional;
+    v.direction = glm::normalize(glm::vec3(-0.3f, -0.4f, -1.0f));
+    v.intensity = glm::vec3(3.0f);
+    return v;
+}
+
+}  // namespace tessera
