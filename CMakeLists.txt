@@ -34,6 +34,11 @@ find_package(embree 3 REQUIRED)
 # without OpenCV, so OpenImageIO is found through its pkg-config file instead.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+# No fused multiply-add contraction anywhere: a*b+c rounds twice, as written, whatever the
+# compiler flags or CPU, so the vectorised paths (engine/simd/) reproduce the scalar shaders
+# bit for bit and an image does not change with -march.
+add_compile_options(-ffp-contract=off)
+
 add_library(tessera_warnings INTERFACE)
 target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(TESSERA_WERROR)

@@ -8,6 +8,7 @@ add_executable(tessera_unit_tests
   unit/test_raster_conformance.cpp
   unit/test_raster_watertight.cpp
   unit/test_ssao.cpp
+  unit/test_ssao_wide.cpp
   unit/test_pipeline.cpp
   unit/test_reference.cpp
   unit/test_metrics.cpp

@@ -12,6 +12,8 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
     cmd->add_option("--threads", o->settings.threads, "worker threads; 0 runs everything on the calling thread")
         ->capture_default_str();
     cmd->add_option("--tile", o->settings.tile, "tile edge in pixels")->capture_default_str();
+    cmd->add_flag("--scalar-shaders", o->settings.scalar_shaders,
+                  "run only the scalar shaders of shaders_cpp/ (the same image; slower)");
     cmd->add_option("--camera", o->settings.camera, "camera index in traversal order (default: the first)");
     cmd->add_option("--ssao-method", o->method, "kernel: the lecture's SSAO; gtao: horizon-based (Jimenez 2016)")
         ->check(CLI::IsMember({"kernel", "gtao"}))

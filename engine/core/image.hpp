@@ -3,6 +3,9 @@
 // Pixel (x, y) covers [x, x+1) x [y, y+1) in window coordinates; its centre is (x+1/2, y+1/2).
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -10,12 +13,42 @@
 
 namespace tessera {
 
+// std::allocator, except that a vector resized without a value default-initialises its
+// elements (leaves a float indeterminate) instead of zeroing them: a full-screen buffer that a
+// pass overwrites tile by tile, in parallel, need not first be cleared on one thread.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    DefaultInitAllocator() = default;
+    template <class U>
+    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        std::allocator_traits<std::allocator<T>>::construct(static_cast<std::allocator<T>&>(*this), p, std::forward<Args>(args)...);
+    }
+};
+
+// Asks an Image for storage whose texels the caller will write before anything reads them.
+struct Uninitialized {};
+
 template <class Texel>
 class Image {
 public:
+    using Storage = std::vector<Texel, DefaultInitAllocator<Texel>>;
+
     Image() = default;
     Image(int width, int height, Texel fill = Texel{})
         : width_(width), height_(height), texels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill) {}
+    Image(int width, int height, Uninitialized) : width_(width), height_(height) {
+        texels_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    }
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -33,7 +66,7 @@ public:
 
     Texel* data() { return texels_.data(); }
     const Texel* data() const { return texels_.data(); }
-    const std::vector<Texel>& texels() const { return texels_; }
+    const Storage& texels() const { return texels_; }
 
 private:
     std::size_t index(int x, int y) const {
@@ -41,7 +74,7 @@ private:
     }
     int width_ = 0;
     int height_ = 0;
-    std::vector<Texel> texels_;
+    Storage texels_;
 };
 
 using ImageR32F = Image<float>;

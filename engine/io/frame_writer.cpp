@@ -30,6 +30,8 @@ std::string frame_report_json(const FrameReport& r) {
     j["buffer_bytes_total"] = total;
     j["memory_estimate_bytes"] = r.memory_estimate;
     j["varyings"] = r.varyings;
+    j["shader_paths"] = nlohmann::ordered_json::object();
+    for (const auto& [stage, path] : r.shader_paths) j["shader_paths"][stage] = path;
     j["triangles"] = {{"submitted", r.triangles.submitted},
                       {"culled", r.triangles.culled},
                       {"clipped", r.triangles.clipped},

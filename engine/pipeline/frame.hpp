@@ -4,6 +4,7 @@
 // that does not use a buffer never allocates it.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct FrameBuffers {
     std::optional<ImageRGB32F> emissive;   // only for scenes with emissive materials
     std::optional<std::vector<glm::vec3>> ssao_kernel;
     std::optional<shaders::NoiseTexture> ssao_noise;
+    // Scratch of the vectorised SSAO: view-space z, -infinity for background.
+    std::optional<ImageR32F> ssao_view_z;
     std::optional<ImageR32F> ssao;         // raw AO, 1 = unoccluded
     std::optional<ImageR32F> ssao_blur;
     std::optional<ImageRGB32F> lighting;   // linear HDR radiance
@@ -58,6 +61,8 @@ struct FrameReport {
     std::vector<SkippedPass> skipped;
     std::vector<BufferInfo> buffers;
     std::vector<std::string> varyings;
+    // Per stage with more than one implementation, the one that ran ("scalar", "avx512x16").
+    std::vector<std::pair<std::string, std::string>> shader_paths;
     TriangleCounts triangles;
     unsigned threads = 0;
     int tile = 0;

@@ -45,6 +45,7 @@ std::vector<BufferInfo> allocated_buffers(const FrameBuffers& b) {
     add("emissive", "rgb32f", b.emissive);
     if (b.ssao_kernel) out.push_back({"ssao_kernel", "rgb32f", b.ssao_kernel->size() * sizeof(glm::vec3)});
     if (b.ssao_noise) out.push_back({"ssao_noise", "rgb32f", sizeof(shaders::NoiseTexture)});
+    add("ssao_view_z", "r32f", b.ssao_view_z);
     add("ssao", "r32f", b.ssao);
     add("ssao_blur", "r32f", b.ssao_blur);
     add("lighting", "rgb32f", b.lighting);

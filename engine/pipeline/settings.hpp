@@ -56,6 +56,10 @@ struct RenderSettings {
     std::uint64_t memory_budget = 0;
     // Scenes with more triangles (counting every instance) are refused.
     std::uint64_t max_triangles = 200'000'000;
+    // Run only the scalar shaders of shaders_cpp/, never the engine's vectorised copies
+    // (engine/simd/). Off, the vectorised SSAO runs where it applies; it gives the same image
+    // bit for bit and is checked against the scalar shader on every frame.
+    bool scalar_shaders = false;
     // --break-pixel: stop a debugger at this pixel's shader in this stage ("" = every stage).
     int break_x = -1, break_y = -1;
     std::string break_stage;

@@ -13,6 +13,7 @@
 #include "raster/binner.hpp"
 #include "raster/setup.hpp"
 #include "raster/tile_raster.hpp"
+#include "raster/tile_visibility.hpp"
 
 namespace tessera::raster {
 
@@ -51,6 +52,13 @@ public:
     template <class Sink>
     void execute(ImageR32F& depth, const Sink& sink);
 
+    // As execute, but shades each covered pixel once, for its visible fragment
+    // (tile_visibility.hpp), and clears as it goes: each tile first sets its part of `depth`
+    // to depth_clear and calls prepare(rect), on the tile's thread, to clear the pass's own
+    // targets. `depth` (and the targets) may therefore come uninitialised.
+    template <class Prepare, class Sink>
+    void execute_visible(ImageR32F& depth, float depth_clear, const Prepare& prepare, const Sink& sink);
+
     void set_depth_func(DepthFunc f) { depth_func_ = f; }
     const RasterStats& stats() const { return stats_; }
     int varying_count() const { return varying_count_; }
@@ -76,6 +84,21 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
         const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
                             std::min((ty + 1) * grid_.tile, viewport_.height)};
         rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink);
+    });
+}
+
+template <class Prepare, class Sink>
+void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Prepare& prepare, const Sink& sink) {
+    const Bins bins = bin_triangles(triangles_, grid_);
+    stats_.bin_references = bins.references;
+    const int cols = grid_.cols();
+    pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
+        const int tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
+        const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
+                            std::min((ty + 1) * grid_.tile, viewport_.height)};
+        for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
+        prepare(rect);
+        rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink);
     });
 }
 

@@ -53,11 +53,22 @@ public:
         const bool want_position = out.count("position") > 0, want_normal = out.count("normal") > 0;
         const bool want_albedo = out.count("albedo") > 0, want_emissive = out.count("emissive") > 0;
         const bool reversed = frame.camera.reversed_depth;
-        b.depth.emplace(w, h, reversed ? 0.0f : 1.0f);
-        if (want_position) b.position.emplace(w, h, glm::vec4(0.0f));
-        if (want_normal) b.normal.emplace(w, h, glm::vec3(0.0f));
-        if (want_albedo) b.albedo.emplace(w, h, glm::u8vec4(0));
-        if (want_emissive) b.emissive.emplace(w, h, glm::vec3(0.0f));
+        const float depth_clear = reversed ? 0.0f : 1.0f;
+        // Allocated uninitialised: each tile clears its own part, in parallel (clear_tile).
+        b.depth.emplace(w, h, Uninitialized{});
+        if (want_position) b.position.emplace(w, h, Uninitialized{});
+        if (want_normal) b.normal.emplace(w, h, Uninitialized{});
+        if (want_albedo) b.albedo.emplace(w, h, Uninitialized{});
+        if (want_emissive) b.emissive.emplace(w, h, Uninitialized{});
+        auto clear_tile = [&](const raster::TileRect& r) {
+            for (int y = r.y0; y < r.y1; ++y) {
+                const auto n = static_cast<std::size_t>(r.x1 - r.x0);
+                if (want_position) std::fill_n(&b.position->at(r.x0, y), n, glm::vec4(0.0f));
+                if (want_normal) std::fill_n(&b.normal->at(r.x0, y), n, glm::vec3(0.0f));
+                if (want_albedo) std::fill_n(&b.albedo->at(r.x0, y), n, glm::u8vec4(0));
+                if (want_emissive) std::fill_n(&b.emissive->at(r.x0, y), n, glm::vec3(0.0f));
+            }
+        };
 
         VaryingLayout layout;
         if (want_position) layout.add(layout.position, 3, "view_position");
@@ -87,12 +98,8 @@ public:
             warn(frame.scene.source + ": " + std::to_string(stats.nonfinite) +
                  " triangle(s) with a NaN or infinite vertex position were dropped");
         frame.report.triangles = {stats.submitted, stats.culled, stats.clipped, stats.binned, stats.nonfinite};
-        if (!shade) {
-            rasterizer.execute(*b.depth, [](const raster::Fragment&) {});
-            return;
-        }
         const BreakAt stop = break_at(frame.settings, "gbuffer");
-        rasterizer.execute(*b.depth, [&](const raster::Fragment& f) {
+        auto fragment = [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
             const shaders::GBufferFragmentInput in{layout.unpack(f.varyings), f.front_facing};
             const shaders::GBufferFragmentOutput o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment(in, u));
@@ -102,7 +109,18 @@ public:
                 b.albedo->at(f.x, f.y) = glm::u8vec4(unorm8(linear_to_srgb(o.albedo.r)), unorm8(linear_to_srgb(o.albedo.g)),
                                                      unorm8(linear_to_srgb(o.albedo.b)), unorm8(o.albedo.a));
             if (want_emissive) b.emissive->at(f.x, f.y) = o.emissive;
-        });
+        };
+        if (!shade) {
+            rasterizer.execute_visible(*b.depth, depth_clear, clear_tile, [](const raster::Fragment&) {});
+        } else if (stop.x >= 0) {
+            // --break-pixel: shade every fragment that passes the depth test, in order, as a GPU
+            // does, so the debugger stops at each one the pixel sees, overdraw included.
+            for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.depth->at(x, y) = depth_clear; });
+            clear_tile({0, 0, w, h});
+            rasterizer.execute(*b.depth, fragment);
+        } else {
+            rasterizer.execute_visible(*b.depth, depth_clear, clear_tile, fragment);
+        }
     }
 
 private:

@@ -1,10 +1,20 @@
 // Screen-space ambient occlusion: the SSAO (or GTAO) shader for every pixel of the G-buffer,
 // or, at half resolution, for every other pixel and then upsampled by depth.
+//
+// The kernel SSAO has two implementations: the scalar shader (shaders_cpp/ssao.cpp), which is
+// what --threads 0, --break-pixel, --scalar-shaders and the labs run, and the engine's
+// vectorised copy (engine/simd/), 16 pixels at a time on AVX-512, which reproduces it bit
+// for bit. Every frame re-runs the scalar shader on a sample of pixels and compares: if they
+// differ (shaders_cpp/ssao.cpp was edited), the frame is redone with the scalar shader.
 #include <cmath>
+#include <cstring>
+#include <limits>
 
+#include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
+#include "simd/ssao_wide.hpp"
 
 namespace tessera {
 namespace {
@@ -29,11 +39,59 @@ float upsample_nearest_depth(int x, int y, const ImageR32F& low, const ImageRGBA
     return best;
 }
 
+// The instruction set the vectorised SSAO runs on for this frame, or none for the scalar shader.
+std::optional<simd::Isa> vector_isa(const RenderSettings& s) {
+    if (s.scalar_shaders || s.threads == 0 || s.ssao.method != AoMethod::Kernel || break_at(s, "ssao").x >= 0) return {};
+    // The gathers address the position buffer with 32-bit offsets.
+    if (static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height) * 4 >= (1ull << 31)) return {};
+    return simd::available_isas().front();
+}
+
+simd::SsaoWideFrame wide_frame(const FrameBuffers& b, const shaders::SsaoUniforms& u, ImageR32F& out) {
+    simd::SsaoWideFrame f;
+    f.position = &b.position->data()->x;
+    f.normal = &b.normal->data()->x;
+    f.view_z = b.ssao_view_z->data();
+    f.width = b.position->width();
+    f.height = b.position->height();
+    f.kernel = &u.kernel->front().x;
+    f.kernel_size = static_cast<int>(u.kernel->size());
+    f.noise = &u.noise->front().x;
+    std::memcpy(f.projection, &u.projection[0][0], sizeof(f.projection));
+    f.radius = u.radius;
+    f.bias = u.bias;
+    f.center_offset = u.center_offset;
+    f.pixel_step = u.pixel_step;
+    f.out = out.data();
+    f.out_width = out.width();
+    f.out_height = out.height();
+    return f;
+}
+
+// The first of `count` pixels, spread over the image by a fixed low-discrepancy walk, where
+// the vectorised result differs from the scalar shader's in any bit; -1 if none does.
+int first_mismatch(const ImageR32F& ao, const shaders::SsaoInputs& in, const shaders::SsaoUniforms& u, int count) {
+    const auto n = static_cast<std::uint64_t>(ao.width()) * static_cast<std::uint64_t>(ao.height());
+    for (int k = 0; k < count; ++k) {
+        // Weyl sequence with the golden ratio: every pixel of small images, well spread on large ones.
+        const std::uint64_t i = (static_cast<std::uint64_t>(k) * 0x9E3779B97F4A7C15ull >> 11) % n;
+        const int x = static_cast<int>(i % static_cast<std::uint64_t>(ao.width()));
+        const int y = static_cast<int>(i / static_cast<std::uint64_t>(ao.width()));
+        const float scalar = shaders::ssao_fragment(x * u.pixel_step, y * u.pixel_step, in, u);
+        if (std::memcmp(&scalar, &ao.at(x, y), sizeof(float)) != 0) return static_cast<int>(i);
+    }
+    return -1;
+}
+
 class SsaoPass final : public Pass {
 public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"ssao", {"position", "normal", "ssao_noise"}, {{"ssao", "r32f"}}, {}};
         if (frame.settings.ssao.method == AoMethod::Kernel) d.inputs.emplace_back("ssao_kernel");
+        if (vector_isa(frame.settings)) {
+            d.outputs.push_back({"ssao_view_z", "r32f"});
+            d.always_written.emplace_back("ssao_view_z");
+        }
         return d;
     }
     std::string skip_reason(const FrameContext& frame) const override {
@@ -66,6 +124,18 @@ public:
         };
         b.ssao.emplace(w, h, 1.0f);
         ImageR32F& ao = *b.ssao;
+        if (const auto isa = vector_isa(frame.settings)) {
+            if (step == 1) {
+                if (run_vectorised(frame, *isa, u, in, ao)) return;
+            } else {
+                ImageR32F low((w + 1) / 2, (h + 1) / 2, 1.0f);
+                if (run_vectorised(frame, *isa, u, in, low)) {
+                    for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = upsample_nearest_depth(x, y, low, *b.position); });
+                    return;
+                }
+            }
+        }
+        frame.report.shader_paths.emplace_back("ssao", "scalar");
         if (step == 1) {
             for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = shade(x, y); });
             return;
@@ -73,6 +143,41 @@ public:
         ImageR32F low((w + 1) / 2, (h + 1) / 2, 1.0f);
         for_each_pixel(frame.pool, low.width(), low.height(), [&](int i, int j) { low.at(i, j) = shade(2 * i, 2 * j); });
         for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = upsample_nearest_depth(x, y, low, *b.position); });
+    }
+
+private:
+    // AO into `out` (full or half resolution) by the vectorised path; false, with a warning,
+    // if it disagrees with the scalar shader, and the caller then runs the scalar shader.
+    static bool run_vectorised(FrameContext& frame, simd::Isa isa, const shaders::SsaoUniforms& u,
+                               const shaders::SsaoInputs& in, ImageR32F& out) {
+        FrameBuffers& b = frame.buffers;
+        const int w = b.position->width(), h = b.position->height();
+        b.ssao_view_z.emplace(w, h);
+        constexpr int kBand = 8;
+        const auto bands = [](int rows) { return static_cast<std::size_t>((rows + kBand - 1) / kBand); };
+        frame.pool.parallel_for(bands(h), [&](std::size_t band) {
+            const int y1 = std::min(h, static_cast<int>(band + 1) * kBand);
+            for (int y = static_cast<int>(band) * kBand; y < y1; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const glm::vec4 p = b.position->at(x, y);
+                    b.ssao_view_z->at(x, y) = p.w == 0.0f ? -std::numeric_limits<float>::infinity() : p.z;
+                }
+        });
+        const simd::SsaoWideFrame f = wide_frame(b, u, out);
+        frame.pool.parallel_for(bands(out.height()), [&](std::size_t band) {
+            const int j0 = static_cast<int>(band) * kBand;
+            simd::ssao_wide_rows(isa, f, j0, std::min(out.height(), j0 + kBand));
+        });
+        constexpr int kChecked = 256;
+        if (const int i = first_mismatch(out, in, u, kChecked); i >= 0) {
+            const int x = i % out.width() * u.pixel_step, y = i / out.width() * u.pixel_step;
+            warn("ssao: the vectorised SSAO (engine/simd/) differs from shaders_cpp/ssao.cpp at pixel (" +
+                 std::to_string(x) + ", " + std::to_string(y) +
+                 "), (was the shader edited?); this frame uses the scalar shader (--scalar-shaders skips the check)");
+            return false;
+        }
+        frame.report.shader_paths.emplace_back("ssao", simd::isa_name(isa));
+        return true;
     }
 };
 

@@ -1,0 +1,104 @@
+#pragma once
+// The per-tile loop in two phases, for passes whose fragment shader has no side effects
+// beyond writing its own pixel (the G-buffer): first visibility, then shading.
+//
+//  1. Visibility: every triangle binned to the tile, in submission order, is tested for
+//     coverage and depth exactly as rasterize_tile does, but a fragment that passes only
+//     records which triangle now owns the pixel.
+//  2. Shading: each pixel the tile covers runs the sink once, for its final owner, with the
+//     barycentrics and varyings rasterize_tile would have computed for that fragment.
+//
+// The sink therefore sees exactly the last fragment rasterize_tile would have passed at each
+// pixel, with the same bits, and never the fragments overdraw would have overwritten. This is
+// the "visibility buffer" idea (Burns & Hunt 2013) confined to one tile, whose owner indices
+// stay in cache. The integer edge values are recomputed from the pixel's coordinates, which
+// gives the same values the incremental walk reaches (integer sums are exact).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "raster/tile_raster.hpp"
+
+namespace tessera::raster {
+
+// The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it.
+inline Fragment shade_point(const SetupTriangle& t, int x, int y, float depth, const float* v, std::size_t nv,
+                            float* interpolated) {
+    const double inv_area = 1.0 / static_cast<double>(t.area);
+    const std::int64_t px = x * kSubpixelScale + kHalfPixel, py = y * kSubpixelScale + kHalfPixel;
+    const double b0 = static_cast<double>(edge_value(t, 0, px, py)) * inv_area,
+                 b1 = static_cast<double>(edge_value(t, 1, px, py)) * inv_area,
+                 b2 = static_cast<double>(edge_value(t, 2, px, py)) * inv_area;
+    const double p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
+    const double inv = 1.0 / (p0 + p1 + p2);
+    const float w0 = static_cast<float>(p0 * inv), w1 = static_cast<float>(p1 * inv), w2 = static_cast<float>(p2 * inv);
+    for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
+    Fragment f;
+    f.x = x;
+    f.y = y;
+    f.depth = depth;
+    f.barycentric[0] = w0;
+    f.barycentric[1] = w1;
+    f.barycentric[2] = w2;
+    f.varyings = interpolated;
+    f.draw = t.draw;
+    f.primitive = t.primitive;
+    f.front_facing = t.front_facing;
+    return f;
+}
+
+// Phase 1 for one triangle: coverage and depth test over its part of the tile; the pixels it
+// wins get `owner` = index.
+inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_t index, DepthFunc depth_func,
+                             ImageR32F& depth, std::uint32_t* owner) {
+    const int x0 = std::max(t.min_x, rect.x0), x1 = std::min(t.max_x + 1, rect.x1);
+    const int y0 = std::max(t.min_y, rect.y0), y1 = std::min(t.max_y + 1, rect.y1);
+    if (x0 >= x1 || y0 >= y1) return;
+    const double inv_area = 1.0 / static_cast<double>(t.area);
+    std::int64_t step[3];
+    for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;
+    const int stride = rect.x1 - rect.x0;
+    for (int y = y0; y < y1; ++y) {
+        const std::int64_t py = y * kSubpixelScale + kHalfPixel;
+        const std::int64_t px0 = x0 * kSubpixelScale + kHalfPixel;
+        std::int64_t e[3] = {edge_value(t, 0, px0, py), edge_value(t, 1, px0, py), edge_value(t, 2, px0, py)};
+        float* depth_row = &depth.at(0, y);
+        std::uint32_t* owner_row = owner + static_cast<std::ptrdiff_t>(y - rect.y0) * stride - rect.x0;
+        for (int x = x0; x < x1; ++x, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
+            if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
+            const double b0 = static_cast<double>(e[0]) * inv_area, b1 = static_cast<double>(e[1]) * inv_area,
+                         b2 = static_cast<double>(e[2]) * inv_area;
+            const auto z = static_cast<float>(b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2]);
+            float& stored = depth_row[x];
+            if (depth_func == DepthFunc::Less && !(z < stored)) continue;
+            if (depth_func == DepthFunc::Greater && !(z > stored)) continue;
+            stored = z;
+            owner_row[x] = index;
+        }
+    }
+}
+
+template <class Sink>
+void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_t>& list,
+                            const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
+                            int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink) {
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    const int stride = rect.x1 - rect.x0;
+    thread_local std::vector<std::uint32_t> owner;
+    owner.assign(static_cast<std::size_t>(stride) * static_cast<std::size_t>(rect.y1 - rect.y0), kNone);
+    for (const std::uint32_t index : list) resolve_triangle(rect, triangles[index], index, depth_func, depth, owner.data());
+
+    float interpolated[kMaxVaryings];
+    const auto nv = static_cast<std::size_t>(varying_count);
+    for (int y = rect.y0; y < rect.y1; ++y) {
+        const std::uint32_t* owner_row = owner.data() + static_cast<std::ptrdiff_t>(y - rect.y0) * stride;
+        for (int x = rect.x0; x < rect.x1; ++x) {
+            const std::uint32_t index = owner_row[x - rect.x0];
+            if (index == kNone) continue;
+            const SetupTriangle& t = triangles[index];
+            sink(shade_point(t, x, y, depth.at(x, y), varying_pool.data() + t.varyings, nv, interpolated));
+        }
+    }
+}
+
+}  // namespace tessera::raster

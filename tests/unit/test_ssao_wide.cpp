@@ -1,0 +1,162 @@
+// The vectorised SSAO (engine/simd/) against the scalar shader it copies
+// (shaders_cpp/ssao.cpp): the same value, bit for bit, for every pixel, on every instruction
+// set this CPU has, including the cases the scalar shader special-cases (background, samples
+// behind the camera or off the screen, a normal parallel to the noise, NaN normals, huge
+// coordinates) and row tails shorter than the lane count.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+#include "pipeline/renderer.hpp"
+#include "scene/cornell.hpp"
+#include "shaders_cpp/ssao.hpp"
+#include "simd/ssao_wide.hpp"
+
+namespace tessera {
+namespace {
+
+struct Case {
+    const char* name;
+    int width, height, samples, step;
+    float center_offset;
+    bool constant_noise;
+};
+
+// A wavy surface in front of a perspective camera, with holes, and a pixel of each edge case.
+struct GBuffer {
+    ImageRGBA32F position;
+    ImageRGB32F normal;
+    GBuffer(int w, int h, std::uint64_t seed) : position(w, h), normal(w, h) {
+        Pcg32 rng(seed);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float u = (x + 0.5f) / w * 2 - 1, v = 1 - (y + 0.5f) / h * 2;
+                const float z = -1.5f - 0.4f * std::sin(7 * u) * std::cos(5 * v) - 0.3f * rng.next_float();
+                const bool hole = rng.next_float() < 0.08f;
+                position.at(x, y) = hole ? glm::vec4(0.0f) : glm::vec4(u * -z, v * -z * 0.75f, z, 1.0f);
+                normal.at(x, y) = glm::normalize(glm::vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, 1.0f));
+            }
+        auto put = [&](int x, int y, glm::vec4 p, glm::vec3 n) {
+            if (x < w && y < h) position.at(x, y) = p, normal.at(x, y) = n;
+        };
+        const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+        put(1, 1, {0.0f, 0.0f, -0.05f, 1.0f}, {0, 0, 1});               // samples behind the camera
+        put(2, 1, {1e30f, -1e30f, -1e30f, 1.0f}, {0, 0, 1});            // projections overflow
+        put(3, 1, {0.1f, 0.1f, -1.0f, 1.0f}, {0, 0, -1});               // the other branch of the fallback basis
+        put(4, 1, {0.1f, 0.1f, -1.0f, 1.0f}, {nan, nan, nan});          // a NaN normal
+        put(5, 1, {0.1f, 0.1f, -1.0f, 1.0f}, {0, 0, 0});                // a zero normal
+        put(6, 1, {0.1f, 0.1f, -1.0f, 1.0f}, {1, 0, 0});                // parallel to a noise vector
+        put(7, 1, {-3.0f, 2.0f, -1.0f, 1.0f}, {0, 0, 1});               // far off the screen
+        put(8, 1, {0.1f, 0.1f, -inf, 1.0f}, {0, 0, 1});                 // infinitely far
+        put(9, 1, {0.0f, 0.0f, -1.0f, 0.0f}, {0, 0, 1});                // background
+    }
+};
+
+void expect_same_as_scalar(const Case& c, simd::Isa isa) {
+    SCOPED_TRACE(std::string(c.name) + " on " + simd::isa_name(isa));
+    const GBuffer g(c.width, c.height, 7);
+    const auto kernel = shaders::make_ssao_kernel(c.samples, shaders::KernelShape::Biased, 3);
+    const shaders::NoiseTexture noise = c.constant_noise ? shaders::make_constant_noise() : shaders::make_ssao_noise(c.samples, 3);
+    // The parallel-to-noise pixel needs a noise vector exactly along x.
+    shaders::NoiseTexture noise_x = noise;
+    noise_x[1] = glm::vec3(1, 0, 0);
+    shaders::SsaoUniforms u;
+    u.kernel = &kernel;
+    u.noise = &noise_x;
+    u.projection = glm::perspective(glm::radians(60.0f), static_cast<float>(c.width) / c.height, 0.1f, 100.0f);
+    u.radius = 0.3f;
+    u.bias = 0.0025f;
+    u.center_offset = c.center_offset;
+    u.pixel_step = c.step;
+
+    ImageR32F view_z(c.width, c.height);
+    for (int y = 0; y < c.height; ++y)
+        for (int x = 0; x < c.width; ++x)
+            view_z.at(x, y) = g.position.at(x, y).w == 0.0f ? -std::numeric_limits<float>::infinity() : g.position.at(x, y).z;
+    ImageR32F out((c.width + c.step - 1) / c.step, (c.height + c.step - 1) / c.step, -7.0f);
+    simd::SsaoWideFrame f;
+    f.position = &g.position.data()->x;
+    f.normal = &g.normal.data()->x;
+    f.view_z = view_z.data();
+    f.width = c.width;
+    f.height = c.height;
+    f.kernel = &kernel.front().x;
+    f.kernel_size = c.samples;
+    f.noise = &noise_x.front().x;
+    std::memcpy(f.projection, &u.projection[0][0], sizeof(f.projection));
+    f.radius = u.radius;
+    f.bias = u.bias;
+    f.center_offset = u.center_offset;
+    f.pixel_step = c.step;
+    f.out = out.data();
+    f.out_width = out.width();
+    f.out_height = out.height();
+    // In two calls, so a row range that does not start at 0 is covered too.
+    simd::ssao_wide_rows(isa, f, 0, out.height() / 2);
+    simd::ssao_wide_rows(isa, f, out.height() / 2, out.height());
+
+    const shaders::SsaoInputs in{g.position, g.normal};
+    int differing = 0, occluded = 0;
+    for (int j = 0; j < out.height(); ++j)
+        for (int i = 0; i < out.width(); ++i) {
+            const float scalar = shaders::ssao_fragment(i * c.step, j * c.step, in, u);
+            const float wide = out.at(i, j);
+            occluded += scalar < 1.0f;
+            if (std::memcmp(&scalar, &wide, sizeof(float)) != 0 && ++differing <= 5)
+                ADD_FAILURE() << "pixel (" << i * c.step << ", " << j * c.step << "): scalar " << scalar << ", vectorised " << wide;
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(occluded, out.width() * out.height() / 10) << "the scene should be occluded in places, or it tests little";
+}
+
+class SsaoWide : public testing::TestWithParam<Case> {};
+
+TEST_P(SsaoWide, EqualsTheScalarShaderBitForBit) {
+    for (simd::Isa isa : simd::available_isas()) expect_same_as_scalar(GetParam(), isa);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, SsaoWide,
+                         testing::Values(Case{"full_16", 67, 41, 16, 1, 0.0f, false}, Case{"full_1", 35, 19, 1, 1, 0.0f, false},
+                                         Case{"full_64", 50, 30, 64, 1, 0.0f, false},
+                                         Case{"tail_only", 3, 12, 16, 1, 0.0f, false},
+                                         Case{"half_res", 61, 37, 16, 2, 0.0f, false},
+                                         Case{"center_offset", 45, 29, 32, 1, 0.02f, false},
+                                         Case{"constant_noise", 40, 25, 16, 1, 0.0f, true}),
+                         [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+TEST(SsaoWidePath, TheBaselineIsAlwaysAvailable) {
+    const auto isas = simd::available_isas();
+    ASSERT_FALSE(isas.empty());
+    EXPECT_EQ(isas.back(), simd::Isa::Sse2x4);
+}
+
+// The frame says which SSAO ran, and the two give the same buffer.
+TEST(SsaoWidePath, TheFrameReportNamesThePathAndBothPathsAgree) {
+    RenderSettings s;
+    s.width = 83;
+    s.height = 47;
+    s.threads = 2;
+    s.outputs = {"ssao"};
+    const Scene scene = make_cornell_box();
+    const FrameResult wide = render_frame(scene, s);
+    s.scalar_shaders = true;
+    const FrameResult scalar = render_frame(scene, s);
+    ASSERT_EQ(wide.report.shader_paths.size(), 1u);
+    EXPECT_EQ(wide.report.shader_paths[0].first, "ssao");
+    EXPECT_EQ(wide.report.shader_paths[0].second, simd::isa_name(simd::available_isas().front()));
+    ASSERT_EQ(scalar.report.shader_paths.size(), 1u);
+    EXPECT_EQ(scalar.report.shader_paths[0].second, "scalar");
+    EXPECT_TRUE(wide.buffers.ssao_view_z.has_value()) << "the vectorised path's scratch is reported";
+    EXPECT_FALSE(scalar.buffers.ssao_view_z.has_value()) << "the scalar path needs no scratch";
+    ASSERT_EQ(wide.buffers.ssao->texels().size(), scalar.buffers.ssao->texels().size());
+    EXPECT_EQ(std::memcmp(wide.buffers.ssao->data(), scalar.buffers.ssao->data(), wide.buffers.ssao->bytes()), 0);
+}
+
+}  // namespace
+}  // namespace tessera
