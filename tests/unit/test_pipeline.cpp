@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <gtest/gtest.h>
 
+#include "core/color.hpp"
 #include "core/error.hpp"
 #include "image_checks.hpp"
 #include "pipeline/renderer.hpp"
@@ -214,6 +216,38 @@ TEST(Settings, BadValuesNameTheOption) {
     s = small();
     s.camera = 3;
     expect_bad(s, "--camera 3");
+}
+
+}  // namespace
+}  // namespace tessera
+
+namespace tessera {
+namespace {
+
+// The G-buffer's table-driven sRGB encoding must give exactly the codes of the formula: on
+// every 256th float in [0, 1], on the floats around every step, and on the edge cases.
+TEST(Srgb, TableEncodingEqualsTheFormulaBitForBit) {
+    auto bits = [](float f) { std::uint32_t b; std::memcpy(&b, &f, 4); return b; };
+    auto from = [](std::uint32_t b) { float f; std::memcpy(&f, &b, 4); return f; };
+    int checked = 0;
+    for (std::uint32_t b = 0; b <= bits(1.0f); b += 256, ++checked) {
+        const float c = from(b);
+        ASSERT_EQ(linear_to_srgb8(c), unorm8(linear_to_srgb(c))) << "at " << c;
+    }
+    for (int k = 1; k < 256; ++k) {
+        // Find the step to code k by the formula, then check 64 floats either side of it.
+        std::uint32_t lo = 0, hi = bits(1.0f);
+        while (hi - lo > 1) {
+            const std::uint32_t mid = lo + (hi - lo) / 2;
+            (unorm8(linear_to_srgb(from(mid))) >= k ? hi : lo) = mid;
+        }
+        for (std::uint32_t b = hi - 64; b <= hi + 64; ++b, ++checked)
+            ASSERT_EQ(linear_to_srgb8(from(b)), unorm8(linear_to_srgb(from(b)))) << "near the step to " << k;
+    }
+    for (float c : {0.0f, -0.0f, -1.0f, 1.0f, 2.0f, std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
+                    std::numeric_limits<float>::denorm_min()})
+        EXPECT_EQ(linear_to_srgb8(c), unorm8(linear_to_srgb(c))) << c;
+    EXPECT_GT(checked, 4000000);
 }
 
 }  // namespace

@@ -106,8 +106,8 @@ public:
             if (want_position) b.position->at(f.x, f.y) = glm::vec4(o.view_position, 1.0f);
             if (want_normal) b.normal->at(f.x, f.y) = o.view_normal;
             if (want_albedo)
-                b.albedo->at(f.x, f.y) = glm::u8vec4(unorm8(linear_to_srgb(o.albedo.r)), unorm8(linear_to_srgb(o.albedo.g)),
-                                                     unorm8(linear_to_srgb(o.albedo.b)), unorm8(o.albedo.a));
+                b.albedo->at(f.x, f.y) = glm::u8vec4(linear_to_srgb8(o.albedo.r), linear_to_srgb8(o.albedo.g),
+                                                     linear_to_srgb8(o.albedo.b), unorm8(o.albedo.a));
             if (want_emissive) b.emissive->at(f.x, f.y) = o.emissive;
         };
         if (!shade) {
