@@ -25,10 +25,11 @@ add_library(tessera_engine_objects OBJECT
   pipeline/passes/gbuffer_pass.cpp
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp
-  simd/ssao_wide.cpp
-  simd/ssao_wide_sse2.cpp
-  simd/ssao_wide_avx2.cpp
-  simd/ssao_wide_avx512.cpp
+  simd/dispatch.cpp
+  simd/lighting_wide_inputs.cpp
+  simd/kernels_sse2.cpp
+  simd/kernels_avx2.cpp
+  simd/kernels_avx512.cpp
   pipeline/passes/blur_pass.cpp
   pipeline/passes/lighting_pass.cpp
   pipeline/passes/composite_pass.cpp
@@ -53,8 +54,8 @@ add_library(tessera_engine_objects OBJECT
 # The vectorised fast paths (engine/simd/), one file per instruction set, picked at run time.
 # Only x86-64 has the wider ones; elsewhere all three files build the portable 4-lane code.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(simd/ssao_wide_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(simd/ssao_wide_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+  set_source_files_properties(simd/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(simd/kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
 set(tessera_engine_deps glm::glm Threads::Threads TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json embree)
 target_include_directories(tessera_engine_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})

@@ -16,7 +16,8 @@ glm::vec3 tone_map_aces(glm::vec3 x) {
 
 glm::u8vec4 composite_fragment(const glm::vec3& hdr, const CompositeUniforms& u) {
     const glm::vec3 mapped = tone_map_aces(hdr * u.exposure);
-    return {unorm8(linear_to_srgb(mapped.r)), unorm8(linear_to_srgb(mapped.g)), unorm8(linear_to_srgb(mapped.b)), 255};
+    // The 8-bit sRGB code of each channel: unorm8(linear_to_srgb(c)), looked up (core/color.hpp).
+    return {linear_to_srgb8(mapped.r), linear_to_srgb8(mapped.g), linear_to_srgb8(mapped.b), 255};
 }
 
 }  // namespace tessera::shaders

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <vector>
 
 namespace tessera {
 
@@ -31,29 +32,48 @@ std::uint32_t to_bits(float f) {
     return b;
 }
 
-// thresholds[k]: the smallest positive float whose code is > k.
-const std::array<float, 255>& srgb8_thresholds() {
-    static const std::array<float, 255> t = [] {
-        std::array<float, 255> out{};
+// The 255 linear values where the 8-bit code steps up: threshold[k] is the smallest positive
+// float whose code exceeds k (found by bisection over float bit patterns, exact because the
+// encoding is monotonic).
+//
+// To find a value's place among them without a search, floats are grouped into buckets by
+// their top bits (exponent and 8 mantissa bits, so a bucket spans at most 2^-8 of its value).
+// Near 1 one code step spans 0.9 % of the value and everywhere else more, so a bucket holds
+// at most one threshold: the code is the bucket's first code, plus one past that threshold.
+struct Srgb8Encoder {
+    static constexpr int kShift = 15;
+    std::array<float, 255> threshold{};
+    std::uint32_t first_bucket = 0;
+    std::vector<std::uint8_t> bucket_code;  // the code of the smallest float of each bucket
+
+    Srgb8Encoder() {
         for (int k = 0; k < 255; ++k) {
             std::uint32_t lo = 0, hi = to_bits(1.0f);  // code(lo) <= k < code(hi)
             while (hi - lo > 1) {
                 const std::uint32_t mid = lo + (hi - lo) / 2;
                 (unorm8(linear_to_srgb(from_bits(mid))) > k ? hi : lo) = mid;
             }
-            out[static_cast<std::size_t>(k)] = from_bits(hi);
+            threshold[static_cast<std::size_t>(k)] = from_bits(hi);
         }
-        return out;
-    }();
-    return t;
-}
+        first_bucket = to_bits(threshold[0]) >> kShift;
+        const std::uint32_t last_bucket = to_bits(1.0f) >> kShift;
+        for (std::uint32_t b = first_bucket; b <= last_bucket; ++b) {
+            const float smallest = from_bits(b << kShift);
+            bucket_code.push_back(static_cast<std::uint8_t>(std::upper_bound(threshold.begin(), threshold.end(), smallest) - threshold.begin()));
+        }
+    }
+};
+
+const Srgb8Encoder kSrgb8;
 
 }  // namespace
 
 std::uint8_t linear_to_srgb8(float c) {
-    if (!(c > 0.0f)) return 0;  // NaN, zero and negatives, as unorm8 maps them
-    const auto& t = srgb8_thresholds();
-    return static_cast<std::uint8_t>(std::upper_bound(t.begin(), t.end(), c) - t.begin());
+    if (!(c >= kSrgb8.threshold[0])) return 0;  // NaN, negatives, zero and up to the first step
+    if (c >= 1.0f) return 255;
+    unsigned code = kSrgb8.bucket_code[(to_bits(c) >> Srgb8Encoder::kShift) - kSrgb8.first_bucket];
+    while (code < 255 && c >= kSrgb8.threshold[code]) ++code;  // at most once (see above)
+    return static_cast<std::uint8_t>(code);
 }
 
 }  // namespace tessera

@@ -10,6 +10,7 @@
 // bit for bit. Include this header only from files compiled for one ISA (engine/simd/*_isa.cpp)
 // and keep everything they define internal: an inline function compiled for AVX-512 must
 // never be the copy the linker picks for the rest of the program.
+#include <cstddef>
 #include <cstdint>
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -94,6 +95,26 @@ inline F<W> gather(const float* base, I<W> index) {
 #endif
     F<W> r{};
     for (int l = 0; l < W; ++l) r[l] = base[index[l]];
+    return r;
+}
+
+// The 32-bit words at byte offsets 4 * index[l] from base (e.g. RGBA8 texels), as integers.
+template <int W>
+inline I<W> gather_words(const void* base, I<W> index) {
+#if defined(__AVX512F__)
+    if constexpr (W == 16)
+        return reinterpret_cast<I<W>>(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(index), base, 4));
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 8)
+        return reinterpret_cast<I<W>>(_mm256_i32gather_epi32(static_cast<const int*>(base), reinterpret_cast<__m256i>(index), 4));
+#endif
+    I<W> r{};
+    for (int l = 0; l < W; ++l) {
+        std::int32_t word;
+        __builtin_memcpy(&word, static_cast<const unsigned char*>(base) + 4 * static_cast<std::ptrdiff_t>(index[l]), sizeof word);
+        r[l] = word;
+    }
     return r;
 }
 

@@ -5,19 +5,11 @@
 // pixels of every frame, so an edited shaders_cpp/ssao.cpp is never silently bypassed.
 //
 // Plain arrays only: the implementation is compiled once per instruction set
-// (ssao_wide_isa.hpp), and nothing it shares with the rest of the program may be an inline
+// (ssao_wide_isa.hpp, instantiated by kernels_<isa>.cpp), and nothing it shares with the rest of the program may be an inline
 // function compiled for a newer ISA than the CPU has.
-#include <cstdint>
-#include <string>
-#include <vector>
+#include "simd/isa.hpp"
 
 namespace tessera::simd {
-
-enum class Isa { Sse2x4, Avx2x8, Avx512x16 };
-
-// Instruction sets this build has a path for and this CPU runs, widest first.
-std::vector<Isa> available_isas();
-std::string isa_name(Isa isa);  // "sse2x4", "avx2x8", "avx512x16"
 
 struct SsaoWideFrame {
     const float* position = nullptr;  // RGBA32F, view space; w = 0 for background
@@ -37,8 +29,9 @@ struct SsaoWideFrame {
     int out_width = 0, out_height = 0;
 };
 
-// AO for output rows [row_begin, row_end): out[j][i] = ssao_fragment(i * step, j * step).
-// Needs width * height * 4 < 2^31 (32-bit gather offsets); the caller checks.
-void ssao_wide_rows(Isa isa, const SsaoWideFrame& f, int row_begin, int row_end);
+// A block of the output grid: out[j][i] = ssao_fragment(i * step, j * step) for i in
+// [i_begin, i_end), j in [j_begin, j_end). Small blocks keep the depth their samples read in
+// cache. Needs width * height * 4 < 2^31 (32-bit gather offsets); the caller checks.
+void ssao_wide_block(Isa isa, const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
 
 }  // namespace tessera::simd

@@ -67,18 +67,26 @@ inline Tbn<W> tbn_of(const Vec3<W>& normal, const Vec3<W>& noise) {
     return {t, b, normal};
 }
 
+// static_cast<int>(std::floor(glm::clamp(v, 0.0f, last))) for every v the scalar shader
+// converts (finite), and a valid index (0) for NaN. Equal to glm::clamp except that NaN and
+// -0 become +0, which truncate to the same index.
+template <int W>
+inline I<W> pixel_index(F<W> v, float last) {
+    return to_int<W>(min<W>(select<W>(v > 0.0f, v, splat<W>(0.0f)), splat<W>(last)));
+}
+
 template <int W>
 inline F<W> smoothstep01(F<W> x) {
     const F<W> t = clamp<W>(x, splat<W>(0.0f), splat<W>(1.0f));
     return t * t * (3.0f - 2.0f * t);
 }
 
-// AO for the W grid points (i0 + lane, j) that lie in the output.
+// AO for the W grid points (i0 + lane, j) with i0 + lane < i_end.
 template <int W>
-inline void ssao_lanes(const SsaoWideFrame& f, int i0, int j) {
+inline void ssao_lanes(const SsaoWideFrame& f, int i0, int i_end, int j) {
     const I<W> i_raw = lane_index<W>() + i0;
-    const I<W> inside = i_raw < f.out_width;
-    const I<W> i = select<W>(inside, i_raw, splat_int<W>(f.out_width - 1));
+    const I<W> inside = i_raw < i_end;
+    const I<W> i = select<W>(inside, i_raw, splat_int<W>(i_end - 1));
     const I<W> x = i * f.pixel_step;
     const int y = j * f.pixel_step;
     const I<W> pixel = x + y * f.width;
@@ -103,12 +111,11 @@ inline void ssao_lanes(const SsaoWideFrame& f, int i0, int j) {
         const F<W> ox = (P[0] * sample.x + P[4] * sample.y) + (P[8] * sample.z + P[12]);
         const F<W> oy = (P[1] * sample.x + P[5] * sample.y) + (P[9] * sample.z + P[13]);
         const F<W> ow = (P[3] * sample.x + P[7] * sample.y) + (P[11] * sample.z + P[15]);
-        F<W> ndc_x = ox / ow, ndc_y = oy / ow;
+        const F<W> ndc_x = ox / ow, ndc_y = oy / ow;
         const I<W> valid = (ow > 0.0f) & is_finite<W>(ndc_x) & is_finite<W>(ndc_y);
-        ndc_x = select<W>(valid, ndc_x, splat<W>(0.0f));
-        ndc_y = select<W>(valid, ndc_y, splat<W>(0.0f));
-        const I<W> sx = to_int<W>(clamp<W>((ndc_x * 0.5f + 0.5f) * width, splat<W>(0.0f), splat<W>(width - 1.0f)));
-        const I<W> sy = to_int<W>(clamp<W>((0.5f - ndc_y * 0.5f) * height, splat<W>(0.0f), splat<W>(height - 1.0f)));
+        // Invalid lanes add nothing below, but still read: pixel_index keeps them in the image.
+        const I<W> sx = pixel_index<W>((ndc_x * 0.5f + 0.5f) * width, width - 1.0f);
+        const I<W> sy = pixel_index<W>((0.5f - ndc_y * 0.5f) * height, height - 1.0f);
         const F<W> sample_depth = gather<W>(f.view_z, sy * f.width + sx);
         const F<W> range = smoothstep01<W>(f.radius / fmax<W>(abs<W>(frag_pos.z - sample_depth), splat<W>(1e-30f)));
         const F<W> occluded = select<W>(sample_depth >= sample.z + f.bias, splat<W>(1.0f), splat<W>(0.0f));
@@ -121,9 +128,9 @@ inline void ssao_lanes(const SsaoWideFrame& f, int i0, int j) {
 }
 
 template <int W>
-void ssao_rows(const SsaoWideFrame& f, int row_begin, int row_end) {
-    for (int j = row_begin; j < row_end; ++j)
-        for (int i0 = 0; i0 < f.out_width; i0 += W) ssao_lanes<W>(f, i0, j);
+void ssao_block(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end) {
+    for (int j = j_begin; j < j_end; ++j)
+        for (int i0 = i_begin; i0 < i_end; i0 += W) ssao_lanes<W>(f, i0, i_end, j);
 }
 
 }  // namespace

@@ -1,6 +1,10 @@
 // Google Benchmark micro-benchmarks of the pipeline's stages on the Cornell box. They measure;
 // they assert nothing. Run: build/release/tests/tessera_benchmarks [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
+#include <cstring>
+#include <limits>
+
+#include "simd/ssao_wide.hpp"
 
 #include "pipeline/renderer.hpp"
 #include "raster/binner.hpp"
@@ -115,6 +119,55 @@ void BM_SsaoFragment(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_SsaoFragment)->Arg(16)->Arg(64);
+
+// The vectorised SSAO on each instruction set this CPU has (the second argument: 0 = the
+// widest): one 64 x 16 block of the Cornell box at 256 x 256 per iteration, radius 0.1
+// (items = pixels).
+void BM_SsaoWide(benchmark::State& state) {
+    const Scene scene = make_cornell_box();
+    RenderSettings s = settings(0);
+    s.width = 256;
+    s.height = 256;
+    s.outputs = {"position", "normal"};
+    const FrameResult f = render_frame(scene, s);
+    const auto kernel = shaders::make_ssao_kernel(static_cast<int>(state.range(0)), shaders::KernelShape::Biased, 1);
+    const auto noise = shaders::make_ssao_noise(static_cast<int>(state.range(0)), 1);
+    const glm::mat4 projection = resolve_camera(scene, s).projection;
+    ImageR32F view_z(s.width, s.height), out(s.width, s.height);
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const glm::vec4 p = f.buffers.position->at(x, y);
+            view_z.at(x, y) = p.w == 0.0f ? -std::numeric_limits<float>::infinity() : p.z;
+        }
+    simd::SsaoWideFrame w;
+    w.position = &f.buffers.position->data()->x;
+    w.normal = &f.buffers.normal->data()->x;
+    w.view_z = view_z.data();
+    w.width = s.width;
+    w.height = s.height;
+    w.kernel = &kernel.front().x;
+    w.kernel_size = static_cast<int>(kernel.size());
+    w.noise = &noise.front().x;
+    std::memcpy(w.projection, &projection[0][0], sizeof(w.projection));
+    w.radius = 0.1f;
+    w.bias = 0.0025f;
+    w.out = out.data();
+    w.out_width = s.width;
+    w.out_height = s.height;
+    const auto isas = simd::available_isas();
+    if (state.range(1) >= static_cast<std::int64_t>(isas.size())) {
+        state.SkipWithError("no such instruction set on this CPU");
+        return;
+    }
+    const simd::Isa isa = isas[static_cast<std::size_t>(state.range(1))];
+    for (auto _ : state) {
+        simd::ssao_wide_block(isa, w, 96, 160, 120, 136);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * 64 * 16);
+    state.SetLabel(simd::isa_name(isa));
+}
+BENCHMARK(BM_SsaoWide)->ArgsProduct({{16, 64}, {0, 1, 2}});
 
 }  // namespace
 

@@ -97,9 +97,12 @@ void expect_same_as_scalar(const Case& c, simd::Isa isa) {
     f.out = out.data();
     f.out_width = out.width();
     f.out_height = out.height();
-    // In two calls, so a row range that does not start at 0 is covered too.
-    simd::ssao_wide_rows(isa, f, 0, out.height() / 2);
-    simd::ssao_wide_rows(isa, f, out.height() / 2, out.height());
+    // In four blocks, so ranges that start past 0 and end short of the image are covered too.
+    const int mi = out.width() / 3, mj = out.height() / 2;
+    simd::ssao_wide_block(isa, f, 0, mi, 0, mj);
+    simd::ssao_wide_block(isa, f, mi, out.width(), 0, mj);
+    simd::ssao_wide_block(isa, f, 0, mi, mj, out.height());
+    simd::ssao_wide_block(isa, f, mi, out.width(), mj, out.height());
 
     const shaders::SsaoInputs in{g.position, g.normal};
     int differing = 0, occluded = 0;

@@ -12,7 +12,7 @@ public:
     }
     void run(FrameContext& frame, const std::set<std::string>&) override {
         const int w = frame.settings.width, h = frame.settings.height;
-        frame.buffers.final.emplace(w, h, glm::u8vec4(0, 0, 0, 255));
+        frame.buffers.final.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         const shaders::CompositeUniforms u{frame.settings.exposure};
         const ImageRGB32F& hdr = *frame.buffers.lighting;
         ImageRGBA8& out = *frame.buffers.final;

@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
+#include "pipeline/passes/vector_path.hpp"
 #include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
 #include "simd/ssao_wide.hpp"
@@ -40,11 +41,11 @@ float upsample_nearest_depth(int x, int y, const ImageR32F& low, const ImageRGBA
 }
 
 // The instruction set the vectorised SSAO runs on for this frame, or none for the scalar shader.
-std::optional<simd::Isa> vector_isa(const RenderSettings& s) {
-    if (s.scalar_shaders || s.threads == 0 || s.ssao.method != AoMethod::Kernel || break_at(s, "ssao").x >= 0) return {};
+std::optional<simd::Isa> ssao_isa(const RenderSettings& s) {
+    if (s.ssao.method != AoMethod::Kernel) return {};
     // The gathers address the position buffer with 32-bit offsets.
     if (static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height) * 4 >= (1ull << 31)) return {};
-    return simd::available_isas().front();
+    return vector_isa(s, "ssao");
 }
 
 simd::SsaoWideFrame wide_frame(const FrameBuffers& b, const shaders::SsaoUniforms& u, ImageR32F& out) {
@@ -68,27 +69,12 @@ simd::SsaoWideFrame wide_frame(const FrameBuffers& b, const shaders::SsaoUniform
     return f;
 }
 
-// The first of `count` pixels, spread over the image by a fixed low-discrepancy walk, where
-// the vectorised result differs from the scalar shader's in any bit; -1 if none does.
-int first_mismatch(const ImageR32F& ao, const shaders::SsaoInputs& in, const shaders::SsaoUniforms& u, int count) {
-    const auto n = static_cast<std::uint64_t>(ao.width()) * static_cast<std::uint64_t>(ao.height());
-    for (int k = 0; k < count; ++k) {
-        // Weyl sequence with the golden ratio: every pixel of small images, well spread on large ones.
-        const std::uint64_t i = (static_cast<std::uint64_t>(k) * 0x9E3779B97F4A7C15ull >> 11) % n;
-        const int x = static_cast<int>(i % static_cast<std::uint64_t>(ao.width()));
-        const int y = static_cast<int>(i / static_cast<std::uint64_t>(ao.width()));
-        const float scalar = shaders::ssao_fragment(x * u.pixel_step, y * u.pixel_step, in, u);
-        if (std::memcmp(&scalar, &ao.at(x, y), sizeof(float)) != 0) return static_cast<int>(i);
-    }
-    return -1;
-}
-
 class SsaoPass final : public Pass {
 public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"ssao", {"position", "normal", "ssao_noise"}, {{"ssao", "r32f"}}, {}};
         if (frame.settings.ssao.method == AoMethod::Kernel) d.inputs.emplace_back("ssao_kernel");
-        if (vector_isa(frame.settings)) {
+        if (ssao_isa(frame.settings)) {
             d.outputs.push_back({"ssao_view_z", "r32f"});
             d.always_written.emplace_back("ssao_view_z");
         }
@@ -122,9 +108,9 @@ public:
         auto shade = [&](int x, int y) {
             return (TESSERA_BREAK(stop, x, y), gtao ? shaders::gtao_fragment(x, y, in, g) : shaders::ssao_fragment(x, y, in, u));
         };
-        b.ssao.emplace(w, h, 1.0f);
+        b.ssao.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         ImageR32F& ao = *b.ssao;
-        if (const auto isa = vector_isa(frame.settings)) {
+        if (const auto isa = ssao_isa(frame.settings)) {
             if (step == 1) {
                 if (run_vectorised(frame, *isa, u, in, ao)) return;
             } else {
@@ -152,7 +138,7 @@ private:
                                const shaders::SsaoInputs& in, ImageR32F& out) {
         FrameBuffers& b = frame.buffers;
         const int w = b.position->width(), h = b.position->height();
-        b.ssao_view_z.emplace(w, h);
+        b.ssao_view_z.emplace(w, h, Uninitialized{});
         constexpr int kBand = 8;
         const auto bands = [](int rows) { return static_cast<std::size_t>((rows + kBand - 1) / kBand); };
         frame.pool.parallel_for(bands(h), [&](std::size_t band) {
@@ -164,13 +150,18 @@ private:
                 }
         });
         const simd::SsaoWideFrame f = wide_frame(b, u, out);
-        frame.pool.parallel_for(bands(out.height()), [&](std::size_t band) {
-            const int j0 = static_cast<int>(band) * kBand;
-            simd::ssao_wide_rows(isa, f, j0, std::min(out.height(), j0 + kBand));
+        // Blocks of 64 x 16 AO values: the depth their samples read (a radius around the block)
+        // then stays in the core's cache, where whole rows of the screen would not.
+        constexpr int kBlockW = 64, kBlockH = 16;
+        const int cols = (out.width() + kBlockW - 1) / kBlockW, rows = (out.height() + kBlockH - 1) / kBlockH;
+        frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
+            const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
+            const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
+            simd::ssao_wide_block(isa, f, i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH));
         });
-        constexpr int kChecked = 256;
-        if (const int i = first_mismatch(out, in, u, kChecked); i >= 0) {
-            const int x = i % out.width() * u.pixel_step, y = i / out.width() * u.pixel_step;
+        const auto scalar_at = [&](int i, int j) { return shaders::ssao_fragment(i * u.pixel_step, j * u.pixel_step, in, u); };
+        if (const std::int64_t i = first_mismatch(out, kVectorPathChecks, scalar_at); i >= 0) {
+            const auto x = i % out.width() * u.pixel_step, y = i / out.width() * u.pixel_step;
             warn("ssao: the vectorised SSAO (engine/simd/) differs from shaders_cpp/ssao.cpp at pixel (" +
                  std::to_string(x) + ", " + std::to_string(y) +
                  "), (was the shader edited?); this frame uses the scalar shader (--scalar-shaders skips the check)");

@@ -1,0 +1,65 @@
+// Which vectorised path this CPU runs: each is compiled for three instruction sets
+// (kernels_<isa>.cpp) and chosen here, at run time.
+#include "simd/blur_wide.hpp"
+#include "simd/lighting_wide.hpp"
+#include "simd/ssao_wide.hpp"
+
+namespace tessera::simd {
+
+void ssao_wide_block_sse2(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
+void ssao_wide_block_avx2(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
+void ssao_wide_block_avx512(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
+void lighting_wide_rows_sse2(const LightingWideFrame& f, int row_begin, int row_end);
+void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_end);
+void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int row_end);
+void box_blur4_rows_sse2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
+void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
+void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end);
+
+std::vector<Isa> available_isas() {
+    std::vector<Isa> isas;
+#if defined(__x86_64__)
+    if (__builtin_cpu_supports("avx512f")) isas.push_back(Isa::Avx512x16);
+    if (__builtin_cpu_supports("avx2")) isas.push_back(Isa::Avx2x8);
+#endif
+    isas.push_back(Isa::Sse2x4);
+    return isas;
+}
+
+std::string isa_name(Isa isa) {
+    switch (isa) {
+        case Isa::Avx512x16: return "avx512x16";
+        case Isa::Avx2x8: return "avx2x8";
+        case Isa::Sse2x4: break;
+    }
+    return "sse2x4";
+}
+
+void ssao_wide_block(Isa isa, const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end) {
+    switch (isa) {
+        case Isa::Avx512x16: return ssao_wide_block_avx512(f, i_begin, i_end, j_begin, j_end);
+        case Isa::Avx2x8: return ssao_wide_block_avx2(f, i_begin, i_end, j_begin, j_end);
+        case Isa::Sse2x4: break;
+    }
+    ssao_wide_block_sse2(f, i_begin, i_end, j_begin, j_end);
+}
+
+void box_blur4_interior_rows(Isa isa, const float* ao, int width, int height, float* out, int row_begin, int row_end) {
+    switch (isa) {
+        case Isa::Avx512x16: return box_blur4_rows_avx512(ao, width, height, out, row_begin, row_end);
+        case Isa::Avx2x8: return box_blur4_rows_avx2(ao, width, height, out, row_begin, row_end);
+        case Isa::Sse2x4: break;
+    }
+    box_blur4_rows_sse2(ao, width, height, out, row_begin, row_end);
+}
+
+void lighting_wide_rows(Isa isa, const LightingWideFrame& f, int row_begin, int row_end) {
+    switch (isa) {
+        case Isa::Avx512x16: return lighting_wide_rows_avx512(f, row_begin, row_end);
+        case Isa::Avx2x8: return lighting_wide_rows_avx2(f, row_begin, row_end);
+        case Isa::Sse2x4: break;
+    }
+    lighting_wide_rows_sse2(f, row_begin, row_end);
+}
+
+}  // namespace tessera::simd

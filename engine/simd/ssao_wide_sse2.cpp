@@ -1,8 +1,0 @@
-// The vectorised SSAO compiled for sse2, 4 lanes (the compile flags are set in engine/CMakeLists.txt).
-#include "simd/ssao_wide_isa.hpp"
-
-namespace tessera::simd {
-
-void ssao_wide_rows_sse2(const SsaoWideFrame& f, int row_begin, int row_end) { ssao_rows<4>(f, row_begin, row_end); }
-
-}  // namespace tessera::simd

@@ -1,0 +1,106 @@
+// The vectorised lighting (engine/simd/) against the shader it copies
+// (shaders_cpp/lighting.cpp): bit for bit on every pixel, for every instruction set this CPU
+// has, with point lights (with and without a range), spot and directional lights, emissive
+// and AO inputs, background, grazing and back-facing normals, and a light at the surface.
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "core/color.hpp"
+#include "core/rng.hpp"
+#include "shaders_cpp/lighting.hpp"
+#include "simd/lighting_wide_inputs.hpp"
+
+namespace tessera {
+namespace {
+
+shaders::LightingUniforms lights_of_every_kind() {
+    shaders::LightingUniforms u;
+    shaders::ViewLight point;
+    point.position = {0.2f, 0.5f, -1.0f};
+    point.intensity = {2.0f, 1.5f, 1.0f};
+    u.lights.push_back(point);
+    point.position = {-0.4f, 0.1f, -1.6f};
+    point.range = 0.9f;
+    u.lights.push_back(point);
+    shaders::ViewLight spot;
+    spot.type = shaders::ViewLight::Type::Spot;
+    spot.position = {0.0f, 0.0f, -0.5f};
+    spot.direction = glm::normalize(glm::vec3(0.1f, -0.2f, -1.0f));
+    spot.intensity = {3.0f, 3.0f, 3.0f};
+    spot.cos_inner = 0.95f;
+    spot.cos_outer = 0.8f;
+    u.lights.push_back(spot);
+    shaders::ViewLight sun;
+    sun.type = shaders::ViewLight::Type::Directional;
+    sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.2f));
+    sun.intensity = {0.8f, 0.8f, 0.9f};
+    u.lights.push_back(sun);
+    u.ambient = glm::vec3(0.3f, 0.25f, 0.2f);
+    return u;
+}
+
+void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd::Isa isa) {
+    SCOPED_TRACE(simd::isa_name(isa) + " " + std::to_string(w) + "x" + std::to_string(h));
+    Pcg32 rng(static_cast<std::uint64_t>(w * 7 + h));
+    ImageRGBA32F position(w, h);
+    ImageRGB32F normal(w, h), emissive(w, h), out(w, h, glm::vec3(-1.0f));
+    ImageRGBA8 albedo(w, h);
+    ImageR32F ao(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const bool background = rng.next_float() < 0.1f;
+            position.at(x, y) = background ? glm::vec4(0.0f)
+                                           : glm::vec4(rng.next_float() - 0.5f, rng.next_float() - 0.5f, -1.0f - rng.next_float(), 1.0f);
+            normal.at(x, y) = glm::normalize(glm::vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.3f));
+            albedo.at(x, y) = glm::u8vec4(rng.next_u32() & 255, rng.next_u32() & 255, rng.next_u32() & 255, 255);
+            emissive.at(x, y) = rng.next_float() < 0.2f ? glm::vec3(rng.next_float()) : glm::vec3(0.0f);
+            ao.at(x, y) = rng.next_float();
+        }
+    if (w > 3) {
+        position.at(1, 0) = glm::vec4(0.2f, 0.5f, -1.0f, 1.0f);  // exactly at the first light
+        normal.at(2, 0) = glm::vec3(0.0f, 0.0f, 0.0f);           // a zero normal
+        normal.at(3, 0) = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+    }
+    const shaders::LightingUniforms u = lights_of_every_kind();
+    std::vector<simd::LightWide> lights;
+    const simd::LightingWideFrame f = simd::lighting_wide_frame(
+        {position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr, out}, u, lights);
+    simd::lighting_wide_rows(isa, f, 0, h / 2);
+    simd::lighting_wide_rows(isa, f, h / 2, h);
+
+    const float* srgb = srgb8_to_linear_table();
+    int differing = 0, lit = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            glm::vec3 scalar(0.0f);
+            if (position.at(x, y).w != 0.0f) {
+                const glm::u8vec4 a = albedo.at(x, y);
+                const shaders::LightingInputs in{glm::vec3(position.at(x, y)), normal.at(x, y), glm::vec3(srgb[a.r], srgb[a.g], srgb[a.b]),
+                                                 with_emissive ? emissive.at(x, y) : glm::vec3(0.0f), with_ao ? ao.at(x, y) : 1.0f};
+                scalar = shaders::lighting_fragment(in, u);
+            }
+            lit += scalar.r > 0.0f;
+            if (std::memcmp(&scalar, &out.at(x, y), sizeof scalar) != 0 && ++differing <= 5)
+                ADD_FAILURE() << "pixel (" << x << ", " << y << "): scalar " << scalar.r << " " << scalar.g << " " << scalar.b
+                              << ", vectorised " << out.at(x, y).r << " " << out.at(x, y).g << " " << out.at(x, y).b;
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(lit, w * h / 2) << "most pixels should be lit, or the test checks little";
+}
+
+TEST(LightingWide, EqualsTheScalarShaderBitForBit) {
+    for (simd::Isa isa : simd::available_isas()) {
+        expect_same_as_scalar(53, 21, true, true, isa);
+        expect_same_as_scalar(16, 3, false, true, isa);
+        expect_same_as_scalar(7, 5, true, false, isa);
+        expect_same_as_scalar(1, 1, false, false, isa);
+    }
+}
+
+}  // namespace
+}  // namespace tessera
