@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace tessera {
@@ -42,7 +43,7 @@ std::uint32_t to_bits(float f) {
 // at most one threshold: the code is the bucket's first code, plus one past that threshold.
 struct Srgb8Encoder {
     static constexpr int kShift = 15;
-    std::array<float, 255> threshold{};
+    std::array<float, 256> threshold{};  // [255] = +infinity: code 255 never steps up
     std::uint32_t first_bucket = 0;
     std::vector<std::uint8_t> bucket_code;  // the code of the smallest float of each bucket
 
@@ -55,18 +56,24 @@ struct Srgb8Encoder {
             }
             threshold[static_cast<std::size_t>(k)] = from_bits(hi);
         }
+        threshold[255] = std::numeric_limits<float>::infinity();
         first_bucket = to_bits(threshold[0]) >> kShift;
         const std::uint32_t last_bucket = to_bits(1.0f) >> kShift;
         for (std::uint32_t b = first_bucket; b <= last_bucket; ++b) {
             const float smallest = from_bits(b << kShift);
-            bucket_code.push_back(static_cast<std::uint8_t>(std::upper_bound(threshold.begin(), threshold.end(), smallest) - threshold.begin()));
+            bucket_code.push_back(static_cast<std::uint8_t>(std::upper_bound(threshold.begin(), threshold.end() - 1, smallest) - threshold.begin()));
         }
+        bucket_code.insert(bucket_code.end(), 3, 0);  // so a 4-byte gather of the last bucket stays inside
     }
 };
 
 const Srgb8Encoder kSrgb8;
 
 }  // namespace
+
+Srgb8Tables srgb8_tables() {
+    return {kSrgb8.threshold.data(), kSrgb8.bucket_code.data(), kSrgb8.first_bucket, Srgb8Encoder::kShift};
+}
 
 std::uint8_t linear_to_srgb8(float c) {
     if (!(c >= kSrgb8.threshold[0])) return 0;  // NaN, negatives, zero and up to the first step

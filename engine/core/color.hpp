@@ -31,4 +31,16 @@ const float* srgb8_to_linear_table();
 // every fragment's albedo, and the composite every pixel, with it.
 std::uint8_t linear_to_srgb8(float c);
 
+// The tables behind linear_to_srgb8, for its vectorised copy (engine/simd/composite_wide):
+// code(c) = 0 below threshold[0], 255 from 1 up, else bucket_code[(bits(c) >> shift) -
+// first_bucket] plus one for each threshold[code] <= c (at most one). threshold has 256
+// entries (the last +infinity); bucket_code has 3 bytes of padding after its last bucket.
+struct Srgb8Tables {
+    const float* threshold;
+    const std::uint8_t* bucket_code;
+    std::uint32_t first_bucket;
+    int shift;
+};
+Srgb8Tables srgb8_tables();
+
 }  // namespace tessera

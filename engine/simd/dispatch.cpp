@@ -1,6 +1,7 @@
 // Which vectorised path this CPU runs: each is compiled for three instruction sets
 // (kernels_<isa>.cpp) and chosen here, at run time.
 #include "simd/blur_wide.hpp"
+#include "simd/composite_wide.hpp"
 #include "simd/lighting_wide.hpp"
 #include "simd/ssao_wide.hpp"
 
@@ -12,6 +13,9 @@ void ssao_wide_block_avx512(const SsaoWideFrame& f, int i_begin, int i_end, int 
 void lighting_wide_rows_sse2(const LightingWideFrame& f, int row_begin, int row_end);
 void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_end);
 void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int row_end);
+void composite_wide_rows_sse2(const CompositeWideFrame& f, int row_begin, int row_end);
+void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int row_end);
+void composite_wide_rows_avx512(const CompositeWideFrame& f, int row_begin, int row_end);
 void box_blur4_rows_sse2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end);
@@ -60,6 +64,15 @@ void lighting_wide_rows(Isa isa, const LightingWideFrame& f, int row_begin, int 
         case Isa::Sse2x4: break;
     }
     lighting_wide_rows_sse2(f, row_begin, row_end);
+}
+
+void composite_wide_rows(Isa isa, const CompositeWideFrame& f, int row_begin, int row_end) {
+    switch (isa) {
+        case Isa::Avx512x16: return composite_wide_rows_avx512(f, row_begin, row_end);
+        case Isa::Avx2x8: return composite_wide_rows_avx2(f, row_begin, row_end);
+        case Isa::Sse2x4: break;
+    }
+    composite_wide_rows_sse2(f, row_begin, row_end);
 }
 
 }  // namespace tessera::simd

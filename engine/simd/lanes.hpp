@@ -98,6 +98,22 @@ inline F<W> gather(const float* base, I<W> index) {
     return r;
 }
 
+// The bytes at base + offset[l]; base must have 3 readable bytes after the last one asked for.
+template <int W>
+inline I<W> gather_bytes(const std::uint8_t* base, I<W> offset) {
+#if defined(__AVX512F__)
+    if constexpr (W == 16)
+        return reinterpret_cast<I<W>>(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(offset), base, 1)) & 0xff;
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 8)
+        return reinterpret_cast<I<W>>(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), reinterpret_cast<__m256i>(offset), 1)) & 0xff;
+#endif
+    I<W> r{};
+    for (int l = 0; l < W; ++l) r[l] = base[offset[l]];
+    return r;
+}
+
 // The 32-bit words at byte offsets 4 * index[l] from base (e.g. RGBA8 texels), as integers.
 template <int W>
 inline I<W> gather_words(const void* base, I<W> index) {
