@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace tessera {
 namespace {
@@ -14,12 +15,38 @@ const char* stage_of(const std::string& buffer) {
     return "gbuffer";
 }
 
+// The first bad texel in row-major order: bands of rows are scanned in parallel (on `pool`,
+// if any) and the earliest band with a hit wins, so the answer does not depend on threads.
 template <class T, class Bad>
-bool first_bad(const std::optional<Image<T>>& img, const Bad& bad, int& x, int& y, std::string& problem) {
+bool first_bad(const std::optional<Image<T>>& img, const Bad& bad, ThreadPool* pool, int& x, int& y, std::string& problem) {
     if (!img) return false;
-    for (y = 0; y < img->height(); ++y)
-        for (x = 0; x < img->width(); ++x)
-            if (bad(img->at(x, y), problem)) return true;
+    constexpr int kBand = 32;
+    struct Hit {
+        int x = -1, y = -1;
+        std::string problem;
+    };
+    const int bands = (img->height() + kBand - 1) / kBand;
+    std::vector<Hit> hits(static_cast<std::size_t>(bands));
+    auto scan = [&](std::size_t band) {
+        Hit& h = hits[band];
+        const int y1 = std::min(img->height(), static_cast<int>(band + 1) * kBand);
+        for (int yy = static_cast<int>(band) * kBand; yy < y1; ++yy)
+            for (int xx = 0; xx < img->width(); ++xx)
+                if (bad(img->at(xx, yy), h.problem)) {
+                    h.x = xx, h.y = yy;
+                    return;
+                }
+    };
+    if (pool) {
+        pool->parallel_for(hits.size(), scan);
+    } else {
+        for (std::size_t band = 0; band < hits.size(); ++band) scan(band);
+    }
+    for (const Hit& h : hits)
+        if (h.x >= 0) {
+            x = h.x, y = h.y, problem = h.problem;
+            return true;
+        }
     return false;
 }
 
@@ -53,12 +80,13 @@ std::string settings_as_options(const RenderSettings& s) {
     return o.str();
 }
 
-std::optional<FrameCheckFailure> check_frame(const FrameBuffers& b, const Scene& scene, const RenderSettings& settings) {
+std::optional<FrameCheckFailure> check_frame(const FrameBuffers& b, const Scene& scene, const RenderSettings& settings,
+                                             ThreadPool* pool) {
     FrameCheckFailure f;
     bool failed = false;
     auto check = [&](const char* name, auto& img, auto bad) {
         if (failed) return;
-        if (first_bad(img, bad, f.x, f.y, f.problem)) failed = true, f.buffer = name;
+        if (first_bad(img, bad, pool, f.x, f.y, f.problem)) failed = true, f.buffer = name;
     };
     check("position", b.position, [](const glm::vec4& p, std::string& why) {
         return (nonfinite(p.x) || nonfinite(p.y) || nonfinite(p.z)) && (why = "is not finite", true);

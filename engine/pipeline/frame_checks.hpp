@@ -16,7 +16,9 @@ struct FrameCheckFailure {
     std::string message;  // the whole report, with the commands to reproduce it
 };
 
-std::optional<FrameCheckFailure> check_frame(const FrameBuffers& buffers, const Scene& scene, const RenderSettings& settings);
+// With a pool, the buffers are scanned in parallel; the answer is the same either way.
+std::optional<FrameCheckFailure> check_frame(const FrameBuffers& buffers, const Scene& scene, const RenderSettings& settings,
+                                             ThreadPool* pool = nullptr);
 
 // The options that reproduce `settings` on the command line (those that differ from the defaults).
 std::string settings_as_options(const RenderSettings& settings);

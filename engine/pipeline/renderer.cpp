@@ -119,7 +119,7 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     frame.report.memory_estimate = estimate;
     run_plan(plan, frame);
     frame.report.buffers = allocated_buffers(frame.buffers);
-    if (const auto failure = check_frame(frame.buffers, scene, settings)) warn(failure->message);
+    if (const auto failure = check_frame(frame.buffers, scene, settings, &pool)) warn(failure->message);
     return {std::move(frame.buffers), std::move(frame.report)};
 }
 

@@ -53,11 +53,12 @@ public:
     void execute(ImageR32F& depth, const Sink& sink);
 
     // As execute, but shades each covered pixel once, for its visible fragment
-    // (tile_visibility.hpp), and clears as it goes: each tile first sets its part of `depth`
-    // to depth_clear and calls prepare(rect), on the tile's thread, to clear the pass's own
-    // targets. `depth` (and the targets) may therefore come uninitialised.
-    template <class Prepare, class Sink>
-    void execute_visible(ImageR32F& depth, float depth_clear, const Prepare& prepare, const Sink& sink);
+    // (tile_visibility.hpp), and clears as it goes: each tile sets its part of `depth` to
+    // depth_clear, and calls background(x, y), on the tile's thread, for every pixel no
+    // triangle covers, to write the pass's own clear values there. `depth` and the targets
+    // may therefore come uninitialised.
+    template <class Background, class Sink>
+    void execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink);
 
     void set_depth_func(DepthFunc f) { depth_func_ = f; }
     const RasterStats& stats() const { return stats_; }
@@ -87,8 +88,8 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
     });
 }
 
-template <class Prepare, class Sink>
-void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Prepare& prepare, const Sink& sink) {
+template <class Background, class Sink>
+void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink) {
     const Bins bins = bin_triangles(triangles_, grid_);
     stats_.bin_references = bins.references;
     const int cols = grid_.cols();
@@ -97,8 +98,7 @@ void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Prep
         const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
                             std::min((ty + 1) * grid_.tile, viewport_.height)};
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
-        prepare(rect);
-        rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink);
+        rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, background, sink);
     });
 }
 

@@ -6,7 +6,9 @@
 //     coverage and depth exactly as rasterize_tile does, but a fragment that passes only
 //     records which triangle now owns the pixel.
 //  2. Shading: each pixel the tile covers runs the sink once, for its final owner, with the
-//     barycentrics and varyings rasterize_tile would have computed for that fragment.
+//     barycentrics and varyings rasterize_tile would have computed for that fragment; each
+//     pixel it does not cover runs `background`, which writes the targets' clear values. The
+//     targets are thus written once per pixel, never cleared first and then overwritten.
 //
 // The sink therefore sees exactly the last fragment rasterize_tile would have passed at each
 // pixel, with the same bits, and never the fragments overdraw would have overwritten. This is
@@ -21,10 +23,10 @@
 
 namespace tessera::raster {
 
-// The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it.
-inline Fragment shade_point(const SetupTriangle& t, int x, int y, float depth, const float* v, std::size_t nv,
-                            float* interpolated) {
-    const double inv_area = 1.0 / static_cast<double>(t.area);
+// The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it
+// (inv_area = 1.0 / t.area, as there).
+inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int y, float depth, const float* v,
+                            std::size_t nv, float* interpolated) {
     const std::int64_t px = x * kSubpixelScale + kHalfPixel, py = y * kSubpixelScale + kHalfPixel;
     const double b0 = static_cast<double>(edge_value(t, 0, px, py)) * inv_area,
                  b1 = static_cast<double>(edge_value(t, 1, px, py)) * inv_area,
@@ -78,10 +80,10 @@ inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::
     }
 }
 
-template <class Sink>
+template <class Background, class Sink>
 void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_t>& list,
                             const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
-                            int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink) {
+                            int varying_count, DepthFunc depth_func, ImageR32F& depth, Background&& background, Sink&& sink) {
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     const int stride = rect.x1 - rect.x0;
     thread_local std::vector<std::uint32_t> owner;
@@ -90,13 +92,19 @@ void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_
 
     float interpolated[kMaxVaryings];
     const auto nv = static_cast<std::size_t>(varying_count);
+    std::uint32_t last = kNone;
+    double inv_area = 0.0;
     for (int y = rect.y0; y < rect.y1; ++y) {
         const std::uint32_t* owner_row = owner.data() + static_cast<std::ptrdiff_t>(y - rect.y0) * stride;
         for (int x = rect.x0; x < rect.x1; ++x) {
             const std::uint32_t index = owner_row[x - rect.x0];
-            if (index == kNone) continue;
+            if (index == kNone) {
+                background(x, y);
+                continue;
+            }
             const SetupTriangle& t = triangles[index];
-            sink(shade_point(t, x, y, depth.at(x, y), varying_pool.data() + t.varyings, nv, interpolated));
+            if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area);
+            sink(shade_point(t, inv_area, x, y, depth.at(x, y), varying_pool.data() + t.varyings, nv, interpolated));
         }
     }
 }

@@ -97,5 +97,25 @@ TEST(FrameChecks, AFailedCheckSaysHowToReproduceThatPixel) {
     EXPECT_NE(normal->message.find(":gbuffer"), std::string::npos);
 }
 
+// Scanned in parallel, the check still names the first bad pixel in row-major order.
+TEST(FrameChecks, AParallelScanFindsTheSameFirstPixel) {
+    const Scene scene = make_cornell_box();
+    RenderSettings s = small();
+    s.height = 100;  // several bands of rows
+    FrameResult f = render_frame(scene, s);
+    f.buffers.lighting->at(50, 90) = glm::vec3(NAN);
+    f.buffers.lighting->at(5, 70) = glm::vec3(INFINITY);
+    f.buffers.lighting->at(60, 33) = glm::vec3(NAN);
+    f.buffers.lighting->at(2, 33) = glm::vec3(0.0f, -INFINITY, 0.0f);
+    ThreadPool pool(3);
+    for (ThreadPool* p : {static_cast<ThreadPool*>(nullptr), &pool}) {
+        const auto failure = check_frame(f.buffers, scene, s, p);
+        ASSERT_TRUE(failure.has_value());
+        EXPECT_EQ(failure->buffer, "lighting");
+        EXPECT_EQ(failure->x, 2);
+        EXPECT_EQ(failure->y, 33);
+    }
+}
+
 }  // namespace
 }  // namespace tessera

@@ -54,20 +54,18 @@ public:
         const bool want_albedo = out.count("albedo") > 0, want_emissive = out.count("emissive") > 0;
         const bool reversed = frame.camera.reversed_depth;
         const float depth_clear = reversed ? 0.0f : 1.0f;
-        // Allocated uninitialised: each tile clears its own part, in parallel (clear_tile).
+        // Allocated uninitialised: each tile writes every one of its pixels, in parallel, either
+        // the fragment shader's output or, where nothing covers it, the clear values.
         b.depth.emplace(w, h, Uninitialized{});
         if (want_position) b.position.emplace(w, h, Uninitialized{});
         if (want_normal) b.normal.emplace(w, h, Uninitialized{});
         if (want_albedo) b.albedo.emplace(w, h, Uninitialized{});
         if (want_emissive) b.emissive.emplace(w, h, Uninitialized{});
-        auto clear_tile = [&](const raster::TileRect& r) {
-            for (int y = r.y0; y < r.y1; ++y) {
-                const auto n = static_cast<std::size_t>(r.x1 - r.x0);
-                if (want_position) std::fill_n(&b.position->at(r.x0, y), n, glm::vec4(0.0f));
-                if (want_normal) std::fill_n(&b.normal->at(r.x0, y), n, glm::vec3(0.0f));
-                if (want_albedo) std::fill_n(&b.albedo->at(r.x0, y), n, glm::u8vec4(0));
-                if (want_emissive) std::fill_n(&b.emissive->at(r.x0, y), n, glm::vec3(0.0f));
-            }
+        auto background = [&](int x, int y) {
+            if (want_position) b.position->at(x, y) = glm::vec4(0.0f);
+            if (want_normal) b.normal->at(x, y) = glm::vec3(0.0f);
+            if (want_albedo) b.albedo->at(x, y) = glm::u8vec4(0);
+            if (want_emissive) b.emissive->at(x, y) = glm::vec3(0.0f);
         };
 
         VaryingLayout layout;
@@ -111,15 +109,14 @@ public:
             if (want_emissive) b.emissive->at(f.x, f.y) = o.emissive;
         };
         if (!shade) {
-            rasterizer.execute_visible(*b.depth, depth_clear, clear_tile, [](const raster::Fragment&) {});
+            rasterizer.execute_visible(*b.depth, depth_clear, background, [](const raster::Fragment&) {});
         } else if (stop.x >= 0) {
             // --break-pixel: shade every fragment that passes the depth test, in order, as a GPU
             // does, so the debugger stops at each one the pixel sees, overdraw included.
-            for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.depth->at(x, y) = depth_clear; });
-            clear_tile({0, 0, w, h});
+            for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.depth->at(x, y) = depth_clear, background(x, y); });
             rasterizer.execute(*b.depth, fragment);
         } else {
-            rasterizer.execute_visible(*b.depth, depth_clear, clear_tile, fragment);
+            rasterizer.execute_visible(*b.depth, depth_clear, background, fragment);
         }
     }
 
