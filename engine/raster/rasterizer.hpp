@@ -4,6 +4,7 @@
 // whose results are concatenated in submission order. The back end (execute) bins the
 // set-up triangles into tiles and runs the tiles on the thread pool, one thread per tile.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -56,9 +57,11 @@ public:
     // (tile_visibility.hpp), and clears as it goes: each tile sets its part of `depth` to
     // depth_clear, and calls background(x, y), on the tile's thread, for every pixel no
     // triangle covers, to write the pass's own clear values there. `depth` and the targets
-    // may therefore come uninitialised.
+    // may therefore come uninitialised. With an instruction set, the visibility phase runs
+    // vectorised (the same result).
     template <class Background, class Sink>
-    void execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink);
+    void execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
+                         std::optional<simd::Isa> isa = {});
 
     void set_depth_func(DepthFunc f) { depth_func_ = f; }
     const RasterStats& stats() const { return stats_; }
@@ -89,7 +92,8 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
 }
 
 template <class Background, class Sink>
-void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink) {
+void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
+                                 std::optional<simd::Isa> isa) {
     const Bins bins = bin_triangles(triangles_, grid_);
     stats_.bin_references = bins.references;
     const int cols = grid_.cols();
@@ -98,7 +102,8 @@ void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Back
         const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
                             std::min((ty + 1) * grid_.tile, viewport_.height)};
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
-        rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, background, sink);
+        rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
+                               background, sink);
     });
 }
 

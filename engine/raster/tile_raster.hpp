@@ -22,6 +22,10 @@ struct Fragment {
     float depth = 0.0f;
     float barycentric[3] = {0, 0, 0};  // perspective-correct, in the triangle's set-up order
     const float* varyings = nullptr;   // `count` interpolated floats
+    // The triangle's corner values (3 x count floats, set-up order), from which varyings[k] =
+    // barycentric[0] * c[k] + barycentric[1] * c[count + k] + barycentric[2] * c[2 count + k].
+    // A sink may interpolate just the varyings it reads, straight into registers.
+    const float* corners = nullptr;
     std::uint32_t draw = 0;
     std::uint32_t primitive = 0;
     bool front_facing = true;
@@ -78,6 +82,7 @@ void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list
                 f.barycentric[1] = w1;
                 f.barycentric[2] = w2;
                 f.varyings = interpolated;
+                f.corners = v;
                 f.draw = t.draw;
                 f.primitive = t.primitive;
                 f.front_facing = t.front_facing;

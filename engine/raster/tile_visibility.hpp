@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "raster/tile_raster.hpp"
+#include "simd/coverage_wide.hpp"
 
 namespace tessera::raster {
 
@@ -43,6 +44,7 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
     f.barycentric[1] = w1;
     f.barycentric[2] = w2;
     f.varyings = interpolated;
+    f.corners = v;
     f.draw = t.draw;
     f.primitive = t.primitive;
     f.front_facing = t.front_facing;
@@ -50,9 +52,10 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
 }
 
 // Phase 1 for one triangle: coverage and depth test over its part of the tile; the pixels it
-// wins get `owner` = index.
+// wins get `owner` = index. With an instruction set, each row runs vectorised
+// (simd/coverage_wide.hpp), with the same result.
 inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_t index, DepthFunc depth_func,
-                             ImageR32F& depth, std::uint32_t* owner) {
+                             ImageR32F& depth, std::uint32_t* owner, const simd::Isa* isa) {
     const int x0 = std::max(t.min_x, rect.x0), x1 = std::min(t.max_x + 1, rect.x1);
     const int y0 = std::max(t.min_y, rect.y0), y1 = std::min(t.max_y + 1, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
@@ -66,6 +69,18 @@ inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::
         std::int64_t e[3] = {edge_value(t, 0, px0, py), edge_value(t, 1, px0, py), edge_value(t, 2, px0, py)};
         float* depth_row = &depth.at(0, y);
         std::uint32_t* owner_row = owner + static_cast<std::ptrdiff_t>(y - rect.y0) * stride - rect.x0;
+        if (isa) {
+            simd::CoverageRow row;
+            for (int i = 0; i < 3; ++i) row.edge[i] = e[i], row.step[i] = step[i], row.bias[i] = t.bias[i], row.z[i] = t.z[i];
+            row.inv_area = inv_area;
+            row.count = x1 - x0;
+            row.depth_func = depth_func == DepthFunc::Less ? 0 : (depth_func == DepthFunc::Greater ? 1 : 2);
+            row.depth = depth_row + x0;
+            row.owner = owner_row + x0;
+            row.index = index;
+            simd::resolve_row(*isa, row);
+            continue;
+        }
         for (int x = x0; x < x1; ++x, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
             if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
             const double b0 = static_cast<double>(e[0]) * inv_area, b1 = static_cast<double>(e[1]) * inv_area,
@@ -83,12 +98,13 @@ inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::
 template <class Background, class Sink>
 void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_t>& list,
                             const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
-                            int varying_count, DepthFunc depth_func, ImageR32F& depth, Background&& background, Sink&& sink) {
+                            int varying_count, DepthFunc depth_func, ImageR32F& depth, const simd::Isa* isa,
+                            Background&& background, Sink&& sink) {
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     const int stride = rect.x1 - rect.x0;
     thread_local std::vector<std::uint32_t> owner;
     owner.assign(static_cast<std::size_t>(stride) * static_cast<std::size_t>(rect.y1 - rect.y0), kNone);
-    for (const std::uint32_t index : list) resolve_triangle(rect, triangles[index], index, depth_func, depth, owner.data());
+    for (const std::uint32_t index : list) resolve_triangle(rect, triangles[index], index, depth_func, depth, owner.data(), isa);
 
     float interpolated[kMaxVaryings];
     const auto nv = static_cast<std::size_t>(varying_count);

@@ -2,6 +2,7 @@
 // (kernels_<isa>.cpp) and chosen here, at run time.
 #include "simd/blur_wide.hpp"
 #include "simd/composite_wide.hpp"
+#include "simd/coverage_wide.hpp"
 #include "simd/lighting_wide.hpp"
 #include "simd/ssao_wide.hpp"
 
@@ -16,6 +17,9 @@ void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int ro
 void composite_wide_rows_sse2(const CompositeWideFrame& f, int row_begin, int row_end);
 void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int row_end);
 void composite_wide_rows_avx512(const CompositeWideFrame& f, int row_begin, int row_end);
+void resolve_row_sse2(const CoverageRow& row);
+void resolve_row_avx2(const CoverageRow& row);
+void resolve_row_avx512(const CoverageRow& row);
 void box_blur4_rows_sse2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end);
@@ -23,7 +27,7 @@ void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, i
 std::vector<Isa> available_isas() {
     std::vector<Isa> isas;
 #if defined(__x86_64__)
-    if (__builtin_cpu_supports("avx512f")) isas.push_back(Isa::Avx512x16);
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) isas.push_back(Isa::Avx512x16);
     if (__builtin_cpu_supports("avx2")) isas.push_back(Isa::Avx2x8);
 #endif
     isas.push_back(Isa::Sse2x4);
@@ -73,6 +77,15 @@ void composite_wide_rows(Isa isa, const CompositeWideFrame& f, int row_begin, in
         case Isa::Sse2x4: break;
     }
     composite_wide_rows_sse2(f, row_begin, row_end);
+}
+
+void resolve_row(Isa isa, const CoverageRow& row) {
+    switch (isa) {
+        case Isa::Avx512x16: return resolve_row_avx512(row);
+        case Isa::Avx2x8: return resolve_row_avx2(row);
+        case Isa::Sse2x4: break;
+    }
+    resolve_row_sse2(row);
 }
 
 }  // namespace tessera::simd

@@ -1,6 +1,7 @@
 // The vectorised paths compiled for avx2, 8 lanes (compile flags: engine/CMakeLists.txt).
 #include "simd/blur_wide_isa.hpp"
 #include "simd/composite_wide_isa.hpp"
+#include "simd/coverage_wide_isa.hpp"
 #include "simd/lighting_wide_isa.hpp"
 #include "simd/ssao_wide_isa.hpp"
 
@@ -17,5 +18,7 @@ void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int
 void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_end) { lighting_rows<8>(f, row_begin, row_end); }
 
 void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int row_end) { composite_rows<8>(f, row_begin, row_end); }
+
+void resolve_row_avx2(const CoverageRow& row) { resolve_row_lanes<4>(row); }
 
 }  // namespace tessera::simd

@@ -9,6 +9,7 @@
 #include "core/color.hpp"
 #include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
+#include "pipeline/passes/vector_path.hpp"
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"
 
@@ -30,11 +31,21 @@ struct VaryingLayout {
         if (normal >= 0) for (int i = 0; i < 3; ++i) out[normal + i] = v.view_normal[i];
         if (uv >= 0) for (int i = 0; i < 2; ++i) out[uv + i] = v.uv[i];
     }
-    shaders::GBufferVaryings unpack(const float* in) const {
+    // The fragment's varyings, interpolated here from the corners with the rasterizer's formula
+    // (the same bits as Fragment::varyings): reading back the rasterizer's freshly stored
+    // array stalls on store-to-load forwarding, and most frames need only some of them.
+    shaders::GBufferVaryings interpolate(const raster::Fragment& f) const {
+        const auto n = static_cast<std::size_t>(count);
+        const float w0 = f.barycentric[0], w1 = f.barycentric[1], w2 = f.barycentric[2];
+        const float* c = f.corners;
+        auto at = [&](int k) {
+            const auto i = static_cast<std::size_t>(k);
+            return w0 * c[i] + w1 * c[n + i] + w2 * c[2 * n + i];
+        };
         shaders::GBufferVaryings v{glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, 1.0f), glm::vec2(0.0f)};
-        if (position >= 0) v.view_position = glm::vec3(in[position], in[position + 1], in[position + 2]);
-        if (normal >= 0) v.view_normal = glm::vec3(in[normal], in[normal + 1], in[normal + 2]);
-        if (uv >= 0) v.uv = glm::vec2(in[uv], in[uv + 1]);
+        if (position >= 0) v.view_position = glm::vec3(at(position), at(position + 1), at(position + 2));
+        if (normal >= 0) v.view_normal = glm::vec3(at(normal), at(normal + 1), at(normal + 2));
+        if (uv >= 0) v.uv = glm::vec2(at(uv), at(uv + 1));
         return v;
     }
 };
@@ -97,9 +108,11 @@ public:
                  " triangle(s) with a NaN or infinite vertex position were dropped");
         frame.report.triangles = {stats.submitted, stats.culled, stats.clipped, stats.binned, stats.nonfinite};
         const BreakAt stop = break_at(frame.settings, "gbuffer");
+        const std::optional<simd::Isa> isa = vector_isa(frame.settings, "gbuffer");  // none under --break-pixel
+        frame.report.shader_paths.emplace_back("gbuffer_visibility", isa ? simd::isa_name(*isa) : "scalar");
         auto fragment = [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
-            const shaders::GBufferFragmentInput in{layout.unpack(f.varyings), f.front_facing};
+            const shaders::GBufferFragmentInput in{layout.interpolate(f), f.front_facing};
             const shaders::GBufferFragmentOutput o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment(in, u));
             if (want_position) b.position->at(f.x, f.y) = glm::vec4(o.view_position, 1.0f);
             if (want_normal) b.normal->at(f.x, f.y) = o.view_normal;
@@ -109,14 +122,14 @@ public:
             if (want_emissive) b.emissive->at(f.x, f.y) = o.emissive;
         };
         if (!shade) {
-            rasterizer.execute_visible(*b.depth, depth_clear, background, [](const raster::Fragment&) {});
+            rasterizer.execute_visible(*b.depth, depth_clear, background, [](const raster::Fragment&) {}, isa);
         } else if (stop.x >= 0) {
             // --break-pixel: shade every fragment that passes the depth test, in order, as a GPU
             // does, so the debugger stops at each one the pixel sees, overdraw included.
             for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.depth->at(x, y) = depth_clear, background(x, y); });
             rasterizer.execute(*b.depth, fragment);
         } else {
-            rasterizer.execute_visible(*b.depth, depth_clear, background, fragment);
+            rasterizer.execute_visible(*b.depth, depth_clear, background, fragment, isa);
         }
     }
 

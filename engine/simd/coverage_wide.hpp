@@ -1,0 +1,31 @@
+#pragma once
+// The vectorised visibility phase of the G-buffer's tile loop (raster/tile_visibility.hpp):
+// for one triangle and one row of a tile, the edge tests, the depth interpolation and the
+// depth test, for W pixels at a time (8 on AVX-512, 4 on AVX2, 2 on SSE2: 64-bit lanes).
+//
+// It is the scalar loop's arithmetic lane by lane: the edge values are exact 64-bit integers
+// (stepped from the row's first pixel, which is exact), converted to double and scaled by the
+// same 1/area, the depth summed in the same order and rounded to float the same way. So a
+// pixel passes or fails exactly as in the scalar loop, and stores the same depth.
+#include <cstdint>
+
+#include "simd/isa.hpp"
+
+namespace tessera::simd {
+
+struct CoverageRow {
+    std::int64_t edge[3] = {};  // the three edge functions at the row's first pixel centre
+    std::int64_t step[3] = {};  // their change per pixel in x
+    std::int64_t bias[3] = {};  // fill-rule bias (0 or -1)
+    double inv_area = 0.0;      // 1.0 / twice the signed area
+    float z[3] = {};            // window depth at the three corners
+    int count = 0;              // pixels in the row
+    int depth_func = 0;         // 0: less, 1: greater, 2: always
+    float* depth = nullptr;     // the depth buffer at the row's first pixel
+    std::uint32_t* owner = nullptr;  // the tile's owner entries at the row's first pixel
+    std::uint32_t index = 0;    // written to owner where the fragment passes
+};
+
+void resolve_row(Isa isa, const CoverageRow& row);
+
+}  // namespace tessera::simd

@@ -1,0 +1,56 @@
+#pragma once
+// The body of the vectorised visibility row, included by each kernels_<isa>.cpp with W
+// 64-bit lanes. Mirrors resolve_triangle in raster/tile_visibility.hpp.
+#include <cstring>
+
+#include "simd/coverage_wide.hpp"
+
+namespace tessera::simd {
+namespace {
+
+template <int W>
+struct Wide64 {
+    typedef std::int64_t I __attribute__((vector_size(8 * W)));
+    typedef double D __attribute__((vector_size(8 * W)));
+    typedef float F __attribute__((vector_size(4 * W)));
+    typedef std::int32_t I32 __attribute__((vector_size(4 * W)));
+};
+
+template <int W>
+void resolve_row_lanes(const CoverageRow& r) {
+    using I = typename Wide64<W>::I;
+    using D = typename Wide64<W>::D;
+    using F = typename Wide64<W>::F;
+    using I32 = typename Wide64<W>::I32;
+    I lane{};
+    for (int l = 0; l < W; ++l) lane[l] = l;
+    I e[3], step[3];
+    for (int k = 0; k < 3; ++k) {
+        e[k] = r.edge[k] + lane * r.step[k];
+        step[k] = I{} + r.step[k] * W;
+    }
+    const double z0 = r.z[0], z1 = r.z[1], z2 = r.z[2];
+    for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
+        const I covered = ((e[0] + r.bias[0]) >= 0) & ((e[1] + r.bias[1]) >= 0) & ((e[2] + r.bias[2]) >= 0) & (lane < (r.count - x));
+        bool any = false;
+        for (int l = 0; l < W; ++l) any |= covered[l] != 0;
+        if (!any) continue;
+        const D b0 = __builtin_convertvector(e[0], D) * r.inv_area, b1 = __builtin_convertvector(e[1], D) * r.inv_area,
+                b2 = __builtin_convertvector(e[2], D) * r.inv_area;
+        const F z = __builtin_convertvector(b0 * z0 + b1 * z1 + b2 * z2, F);
+        const int n = r.count - x < W ? r.count - x : W;
+        F stored{};
+        std::memcpy(&stored, r.depth + x, sizeof(float) * static_cast<std::size_t>(n));
+        I32 pass = __builtin_convertvector(covered, I32);
+        if (r.depth_func == 0) pass &= z < stored;
+        if (r.depth_func == 1) pass &= z > stored;
+        for (int l = 0; l < n; ++l)
+            if (pass[l]) {
+                r.depth[x + l] = z[l];
+                r.owner[x + l] = r.index;
+            }
+    }
+}
+
+}  // namespace
+}  // namespace tessera::simd
