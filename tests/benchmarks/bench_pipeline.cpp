@@ -111,6 +111,8 @@ void BM_SsaoFragment(benchmark::State& state) {
     u.kernel = &kernel;
     u.noise = &noise;
     u.projection = resolve_camera(scene, s).projection;
+    u.radius = 0.1f;  // as BM_SsaoWide and the frame benchmarks
+    u.bias = 0.0025f;
     const shaders::SsaoInputs in{*f.buffers.position, *f.buffers.normal};
     int x = 0;
     for (auto _ : state) {
