@@ -25,6 +25,7 @@ configs=(
   "cornell-720p-64-t2 $cornell 1280 720 64 2"
   "cornell-720p-64-t1 $cornell 1280 720 64 1"
   "cornell-1080p-16-t2 $cornell 1920 1080 16 2"
+  "cornell-1080p-16-t1 $cornell 1920 1080 16 1"
   "cornell-1080p-64-t2 $cornell 1920 1080 64 2"
   "cornell-1080p-64-t1 $cornell 1920 1080 64 1"
   "spheres-720p-16-t2 $spheres 1280 720 16 2"

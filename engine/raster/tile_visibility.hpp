@@ -24,6 +24,9 @@
 
 namespace tessera::raster {
 
+inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
+                              std::size_t nv, float* interpolated);
+
 // The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it
 // (inv_area = 1.0 / t.area, as there).
 inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int y, float depth, const float* v,
@@ -35,6 +38,12 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
     const double p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
     const double inv = 1.0 / (p0 + p1 + p2);
     const float w0 = static_cast<float>(p0 * inv), w1 = static_cast<float>(p1 * inv), w2 = static_cast<float>(p2 * inv);
+    return make_fragment(t, x, y, depth, w0, w1, w2, v, nv, interpolated);
+}
+
+// The fragment with perspective-correct weights w0..w2: varyings interpolated from the corners.
+inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
+                              std::size_t nv, float* interpolated) {
     for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
     Fragment f;
     f.x = x;
@@ -110,17 +119,42 @@ void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_
     const auto nv = static_cast<std::size_t>(varying_count);
     std::uint32_t last = kNone;
     double inv_area = 0.0;
+    thread_local std::vector<float> weights;
+    weights.resize(3 * static_cast<std::size_t>(stride));
     for (int y = rect.y0; y < rect.y1; ++y) {
         const std::uint32_t* owner_row = owner.data() + static_cast<std::ptrdiff_t>(y - rect.y0) * stride;
-        for (int x = rect.x0; x < rect.x1; ++x) {
+        for (int x = rect.x0; x < rect.x1;) {
             const std::uint32_t index = owner_row[x - rect.x0];
             if (index == kNone) {
                 background(x, y);
+                ++x;
                 continue;
             }
             const SetupTriangle& t = triangles[index];
             if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area);
-            sink(shade_point(t, inv_area, x, y, depth.at(x, y), varying_pool.data() + t.varyings, nv, interpolated));
+            const float* v = varying_pool.data() + t.varyings;
+            if (!isa) {
+                sink(shade_point(t, inv_area, x, y, depth.at(x, y), v, nv, interpolated));
+                ++x;
+                continue;
+            }
+            // The run of pixels this triangle owns: its weights on vectors, then one sink call each.
+            int end = x + 1;
+            while (end < rect.x1 && owner_row[end - rect.x0] == index) ++end;
+            simd::BarycentricRow row;
+            const std::int64_t px = x * kSubpixelScale + kHalfPixel, py = y * kSubpixelScale + kHalfPixel;
+            for (int k = 0; k < 3; ++k) {
+                row.edge[k] = edge_value(t, k, px, py);
+                row.step[k] = -(t.y[(k + 2) % 3] - t.y[(k + 1) % 3]) * kSubpixelScale;
+                row.inv_w[k] = t.inv_w[k];
+                row.w[k] = weights.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(stride);
+            }
+            row.inv_area = inv_area;
+            row.count = end - x;
+            simd::barycentrics_row(*isa, row);
+            for (int i = 0; i < row.count; ++i)
+                sink(make_fragment(t, x + i, y, depth.at(x + i, y), row.w[0][i], row.w[1][i], row.w[2][i], v, nv, interpolated));
+            x = end;
         }
     }
 }

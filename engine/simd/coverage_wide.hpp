@@ -28,4 +28,19 @@ struct CoverageRow {
 
 void resolve_row(Isa isa, const CoverageRow& row);
 
+// The shading phase's perspective-correct barycentrics for a run of pixels of one triangle,
+// as tile_visibility.hpp's shade_point computes them: b_k = double(edge_k) / area,
+// p_k = b_k inv_w_k, w_k = float(p_k / (p_0 + p_1 + p_2)) (the division as 1.0 / sum, then a
+// product, exactly as there).
+struct BarycentricRow {
+    std::int64_t edge[3] = {};  // at the run's first pixel centre
+    std::int64_t step[3] = {};  // per pixel in x
+    double inv_area = 0.0;
+    float inv_w[3] = {};
+    int count = 0;
+    float* w[3] = {};           // out: count values each
+};
+
+void barycentrics_row(Isa isa, const BarycentricRow& row);
+
 }  // namespace tessera::simd

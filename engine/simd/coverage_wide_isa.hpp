@@ -52,5 +52,30 @@ void resolve_row_lanes(const CoverageRow& r) {
     }
 }
 
+template <int W>
+void barycentrics_row_lanes(const BarycentricRow& r) {
+    using I = typename Wide64<W>::I;
+    using D = typename Wide64<W>::D;
+    using F = typename Wide64<W>::F;
+    I lane{};
+    for (int l = 0; l < W; ++l) lane[l] = l;
+    I e[3], step[3];
+    for (int k = 0; k < 3; ++k) {
+        e[k] = r.edge[k] + lane * r.step[k];
+        step[k] = I{} + r.step[k] * W;
+    }
+    const double iw0 = r.inv_w[0], iw1 = r.inv_w[1], iw2 = r.inv_w[2];
+    for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
+        const D p0 = __builtin_convertvector(e[0], D) * r.inv_area * iw0;
+        const D p1 = __builtin_convertvector(e[1], D) * r.inv_area * iw1;
+        const D p2 = __builtin_convertvector(e[2], D) * r.inv_area * iw2;
+        const D inv = 1.0 / (p0 + p1 + p2);
+        const F w[3] = {__builtin_convertvector(p0 * inv, F), __builtin_convertvector(p1 * inv, F),
+                        __builtin_convertvector(p2 * inv, F)};
+        const int n = r.count - x < W ? r.count - x : W;
+        for (int k = 0; k < 3; ++k) std::memcpy(r.w[k] + x, &w[k], sizeof(float) * static_cast<std::size_t>(n));
+    }
+}
+
 }  // namespace
 }  // namespace tessera::simd

@@ -20,6 +20,9 @@ void composite_wide_rows_avx512(const CompositeWideFrame& f, int row_begin, int 
 void resolve_row_sse2(const CoverageRow& row);
 void resolve_row_avx2(const CoverageRow& row);
 void resolve_row_avx512(const CoverageRow& row);
+void barycentrics_row_sse2(const BarycentricRow& row);
+void barycentrics_row_avx2(const BarycentricRow& row);
+void barycentrics_row_avx512(const BarycentricRow& row);
 void box_blur4_rows_sse2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end);
@@ -86,6 +89,15 @@ void resolve_row(Isa isa, const CoverageRow& row) {
         case Isa::Sse2x4: break;
     }
     resolve_row_sse2(row);
+}
+
+void barycentrics_row(Isa isa, const BarycentricRow& row) {
+    switch (isa) {
+        case Isa::Avx512x16: return barycentrics_row_avx512(row);
+        case Isa::Avx2x8: return barycentrics_row_avx2(row);
+        case Isa::Sse2x4: break;
+    }
+    barycentrics_row_sse2(row);
 }
 
 }  // namespace tessera::simd

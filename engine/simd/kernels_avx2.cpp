@@ -20,5 +20,6 @@ void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_
 void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int row_end) { composite_rows<8>(f, row_begin, row_end); }
 
 void resolve_row_avx2(const CoverageRow& row) { resolve_row_lanes<4>(row); }
+void barycentrics_row_avx2(const BarycentricRow& row) { barycentrics_row_lanes<4>(row); }
 
 }  // namespace tessera::simd

@@ -20,5 +20,6 @@ void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int ro
 void composite_wide_rows_avx512(const CompositeWideFrame& f, int row_begin, int row_end) { composite_rows<16>(f, row_begin, row_end); }
 
 void resolve_row_avx512(const CoverageRow& row) { resolve_row_lanes<8>(row); }
+void barycentrics_row_avx512(const BarycentricRow& row) { barycentrics_row_lanes<8>(row); }
 
 }  // namespace tessera::simd

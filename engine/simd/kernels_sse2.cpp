@@ -20,5 +20,6 @@ void lighting_wide_rows_sse2(const LightingWideFrame& f, int row_begin, int row_
 void composite_wide_rows_sse2(const CompositeWideFrame& f, int row_begin, int row_end) { composite_rows<4>(f, row_begin, row_end); }
 
 void resolve_row_sse2(const CoverageRow& row) { resolve_row_lanes<2>(row); }
+void barycentrics_row_sse2(const BarycentricRow& row) { barycentrics_row_lanes<2>(row); }
 
 }  // namespace tessera::simd
