@@ -37,19 +37,29 @@ public:
         const char* ao_name = ao_input(frame.settings);
         const ImageR32F* ao = ao_name == nullptr ? nullptr : (std::string(ao_name) == "ssao" ? &*b.ssao : &*b.ssao_blur);
         const float* srgb = srgb8_to_linear_table();
-        // The shader's inputs at one pixel, and its output (black for background).
-        auto shade = [&](int x, int y) {
-            const glm::vec4 p = b.position->at(x, y);
-            if (p.w == 0.0f) return glm::vec3(0.0f);
+        // The shader's inputs at covered pixel (x, y).
+        auto inputs_at = [&](int x, int y, const glm::vec4& p) {
             const glm::u8vec4 a = b.albedo->at(x, y);
-            const shaders::LightingInputs in{glm::vec3(p), b.normal->at(x, y), glm::vec3(srgb[a.r], srgb[a.g], srgb[a.b]),
-                                             b.emissive ? b.emissive->at(x, y) : glm::vec3(0.0f), ao ? ao->at(x, y) : 1.0f};
-            return shaders::lighting_fragment(in, u);
+            return shaders::LightingInputs{glm::vec3(p), b.normal->at(x, y), glm::vec3(srgb[a.r], srgb[a.g], srgb[a.b]),
+                                           b.emissive ? b.emissive->at(x, y) : glm::vec3(0.0f), ao ? ao->at(x, y) : 1.0f};
+        };
+        auto shade = [&](int x, int y) {  // for the vectorised path's check
+            const glm::vec4 p = b.position->at(x, y);
+            return p.w == 0.0f ? glm::vec3(0.0f) : shaders::lighting_fragment(inputs_at(x, y, p), u);
         };
         if (const auto isa = lighting_isa(frame.settings); isa && run_vectorised(frame, *isa, u, ao, shade)) return;
         frame.report.shader_paths.emplace_back("lighting", "scalar");
         const BreakAt stop = break_at(frame.settings, "lighting");
-        for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.lighting->at(x, y) = (TESSERA_BREAK(stop, x, y), shade(x, y)); });
+        for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+            const glm::vec4 p = b.position->at(x, y);
+            if (p.w == 0.0f) {  // background stays black
+                b.lighting->at(x, y) = glm::vec3(0.0f);
+                return;
+            }
+            const shaders::LightingInputs in = inputs_at(x, y, p);
+            // One line: at --break-pixel, `finish` returns here and `step` enters the shader.
+            b.lighting->at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::lighting_fragment(in, u));
+        });
     }
 
 private:
