@@ -68,6 +68,13 @@ public:
     int varying_count() const { return varying_count_; }
 
 private:
+    // Tile i of the grid, in row-major order, clipped to the viewport.
+    TileRect tile_rect(std::size_t i) const {
+        const int cols = grid_.cols(), tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
+        return {tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
+                std::min((ty + 1) * grid_.tile, viewport_.height)};
+    }
+
     Viewport viewport_;
     TileGrid grid_;
     int varying_count_;
@@ -82,11 +89,8 @@ template <class Sink>
 void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
     const Bins bins = bin_triangles(triangles_, grid_);
     stats_.bin_references = bins.references;
-    const int cols = grid_.cols();
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
-        const int tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
-        const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
-                            std::min((ty + 1) * grid_.tile, viewport_.height)};
+        const TileRect rect = tile_rect(i);
         rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink);
     });
 }
@@ -96,11 +100,8 @@ void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Back
                                  std::optional<simd::Isa> isa) {
     const Bins bins = bin_triangles(triangles_, grid_);
     stats_.bin_references = bins.references;
-    const int cols = grid_.cols();
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
-        const int tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
-        const TileRect rect{tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
-                            std::min((ty + 1) * grid_.tile, viewport_.height)};
+        const TileRect rect = tile_rect(i);
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
         rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
                                background, sink);

@@ -39,6 +39,25 @@ struct TileRect {
     int x0, y0, x1, y1;  // half-open
 };
 
+// The fragment with perspective-correct weights w0..w2: varyings interpolated from the corners.
+inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
+                              std::size_t nv, float* interpolated) {
+    for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
+    Fragment f;
+    f.x = x;
+    f.y = y;
+    f.depth = depth;
+    f.barycentric[0] = w0;
+    f.barycentric[1] = w1;
+    f.barycentric[2] = w2;
+    f.varyings = interpolated;
+    f.corners = v;
+    f.draw = t.draw;
+    f.primitive = t.primitive;
+    f.front_facing = t.front_facing;
+    return f;
+}
+
 template <class Sink>
 void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list,
                     const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
@@ -73,20 +92,7 @@ void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list
                 const double inv = 1.0 / (p0 + p1 + p2);
                 const float w0 = static_cast<float>(p0 * inv), w1 = static_cast<float>(p1 * inv),
                             w2 = static_cast<float>(p2 * inv);
-                for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
-                Fragment f;
-                f.x = x;
-                f.y = y;
-                f.depth = z;
-                f.barycentric[0] = w0;
-                f.barycentric[1] = w1;
-                f.barycentric[2] = w2;
-                f.varyings = interpolated;
-                f.corners = v;
-                f.draw = t.draw;
-                f.primitive = t.primitive;
-                f.front_facing = t.front_facing;
-                sink(f);
+                sink(make_fragment(t, x, y, z, w0, w1, w2, v, nv, interpolated));
             }
         }
     }

@@ -24,9 +24,6 @@
 
 namespace tessera::raster {
 
-inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
-                              std::size_t nv, float* interpolated);
-
 // The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it
 // (inv_area = 1.0 / t.area, as there).
 inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int y, float depth, const float* v,
@@ -39,25 +36,6 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
     const double inv = 1.0 / (p0 + p1 + p2);
     const float w0 = static_cast<float>(p0 * inv), w1 = static_cast<float>(p1 * inv), w2 = static_cast<float>(p2 * inv);
     return make_fragment(t, x, y, depth, w0, w1, w2, v, nv, interpolated);
-}
-
-// The fragment with perspective-correct weights w0..w2: varyings interpolated from the corners.
-inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
-                              std::size_t nv, float* interpolated) {
-    for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
-    Fragment f;
-    f.x = x;
-    f.y = y;
-    f.depth = depth;
-    f.barycentric[0] = w0;
-    f.barycentric[1] = w1;
-    f.barycentric[2] = w2;
-    f.varyings = interpolated;
-    f.corners = v;
-    f.draw = t.draw;
-    f.primitive = t.primitive;
-    f.front_facing = t.front_facing;
-    return f;
 }
 
 // Phase 1 for one triangle: coverage and depth test over its part of the tile; the pixels it

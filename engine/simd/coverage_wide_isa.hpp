@@ -16,19 +16,33 @@ struct Wide64 {
     typedef std::int32_t I32 __attribute__((vector_size(4 * W)));
 };
 
+// 0, 1, ..., W-1 as 64-bit lanes.
+template <int W>
+inline typename Wide64<W>::I lanes64() {
+    typename Wide64<W>::I lane{};
+    for (int l = 0; l < W; ++l) lane[l] = l;
+    return lane;
+}
+
+// The three edge functions at pixels x0 + lane (exact integer steps), and their step per W pixels.
+template <int W>
+inline void edges_at_lanes(const std::int64_t edge[3], const std::int64_t step[3], typename Wide64<W>::I lane,
+                           typename Wide64<W>::I e[3], typename Wide64<W>::I step_w[3]) {
+    for (int k = 0; k < 3; ++k) {
+        e[k] = edge[k] + lane * step[k];
+        step_w[k] = typename Wide64<W>::I{} + step[k] * W;
+    }
+}
+
 template <int W>
 void resolve_row_lanes(const CoverageRow& r) {
     using I = typename Wide64<W>::I;
     using D = typename Wide64<W>::D;
     using F = typename Wide64<W>::F;
     using I32 = typename Wide64<W>::I32;
-    I lane{};
-    for (int l = 0; l < W; ++l) lane[l] = l;
+    const I lane = lanes64<W>();
     I e[3], step[3];
-    for (int k = 0; k < 3; ++k) {
-        e[k] = r.edge[k] + lane * r.step[k];
-        step[k] = I{} + r.step[k] * W;
-    }
+    edges_at_lanes<W>(r.edge, r.step, lane, e, step);
     const double z0 = r.z[0], z1 = r.z[1], z2 = r.z[2];
     for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
         const I covered = ((e[0] + r.bias[0]) >= 0) & ((e[1] + r.bias[1]) >= 0) & ((e[2] + r.bias[2]) >= 0) & (lane < (r.count - x));
@@ -57,13 +71,8 @@ void barycentrics_row_lanes(const BarycentricRow& r) {
     using I = typename Wide64<W>::I;
     using D = typename Wide64<W>::D;
     using F = typename Wide64<W>::F;
-    I lane{};
-    for (int l = 0; l < W; ++l) lane[l] = l;
     I e[3], step[3];
-    for (int k = 0; k < 3; ++k) {
-        e[k] = r.edge[k] + lane * r.step[k];
-        step[k] = I{} + r.step[k] * W;
-    }
+    edges_at_lanes<W>(r.edge, r.step, lanes64<W>(), e, step);
     const double iw0 = r.inv_w[0], iw1 = r.inv_w[1], iw2 = r.inv_w[2];
     for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
         const D p0 = __builtin_convertvector(e[0], D) * r.inv_area * iw0;
