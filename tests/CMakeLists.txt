@@ -13,6 +13,7 @@ add_executable(tessera_unit_tests
   unit/test_lighting_wide.cpp
   unit/test_composite_wide.cpp
   unit/test_raster_wide.cpp
+  unit/test_gbuffer_wide.cpp
   unit/test_pipeline.cpp
   unit/test_reference.cpp
   unit/test_metrics.cpp

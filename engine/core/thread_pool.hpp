@@ -1,6 +1,11 @@
 #pragma once
-// A fixed set of worker threads that runs parallel_for jobs. Work items are claimed from an
-// atomic counter, so which thread runs an item varies from run to run; every caller must
+// A fixed set of worker threads that runs parallel_for jobs. Each worker owns a contiguous
+// slice of the items and claims them in order from its slice's atomic cursor; a worker whose
+// slice is done then helps finish the others', item by item. Contiguous slices matter for
+// the passes that write large images: two cores writing interleaved rows or tiles of the
+// same buffers ran no faster than one on the 2-core machine (docs/performance.md, "Thread
+// scaling"), while halves scaled 2x. Which thread runs an item still varies from run to run,
+// so every caller must
 // therefore make each item's result independent of the thread and of the order (the
 // rasterizer does so by giving each tile to exactly one item). With 0 threads everything
 // runs on the calling thread, in index order, which is what a debugger session wants.
@@ -28,15 +33,21 @@ public:
     void parallel_for(std::size_t count, const std::function<void(std::size_t)>& fn);
 
 private:
-    void worker_loop();
+    // One worker's share of the current job: items [next, end), claimed by fetch_add.
+    struct alignas(64) Slice {
+        std::atomic<std::size_t> next{0};
+        std::size_t end = 0;
+    };
+
+    void worker_loop(unsigned index);
+    void run_items(Slice& slice, const std::function<void(std::size_t)>& job);
 
     std::vector<std::thread> workers_;
     std::mutex mutex_;
     std::condition_variable wake_;
     std::condition_variable done_;
     const std::function<void(std::size_t)>* job_ = nullptr;
-    std::size_t job_count_ = 0;
-    std::atomic<std::size_t> next_{0};
+    std::vector<Slice> slices_;
     unsigned busy_ = 0;
     std::uint64_t generation_ = 0;
     bool stop_ = false;

@@ -7,7 +7,8 @@
 //     records which triangle now owns the pixel.
 //  2. Shading: each pixel the tile covers runs the sink once, for its final owner, with the
 //     barycentrics and varyings rasterize_tile would have computed for that fragment; each
-//     pixel it does not cover runs `background`, which writes the targets' clear values. The
+//     run of pixels it does not cover runs `background(x, y, count)`, which writes the
+//     targets' clear values there. The
 //     targets are thus written once per pixel, never cleared first and then overwritten.
 //
 // The sink therefore sees exactly the last fragment rasterize_tile would have passed at each
@@ -15,6 +16,7 @@
 // the "visibility buffer" idea (Burns & Hunt 2013) confined to one tile, whose owner indices
 // stay in cache. The integer edge values are recomputed from the pixel's coordinates, which
 // gives the same values the incremental walk reaches (integer sums are exact).
+#include <concepts>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -23,6 +25,23 @@
 #include "simd/coverage_wide.hpp"
 
 namespace tessera::raster {
+
+// A run of pixels on one row that one triangle owns, with their perspective-correct weights
+// (the bits shade_point would give), for a sink that shades a whole run at once.
+struct FragmentRun {
+    const SetupTriangle* triangle = nullptr;
+    int x = 0, y = 0, count = 0;   // pixels x .. x + count - 1 of row y
+    const float* w[3] = {};        // count weights each
+    const float* depth = nullptr;  // the depth buffer at (x, y)
+    const float* corners = nullptr;  // the triangle's corner varyings, 3 x varying count floats
+};
+
+// A sink that may take whole runs: shade_run returns false to have the run shaded pixel by
+// pixel instead (e.g. a draw the run shader does not handle).
+template <class Sink>
+concept RunSink = requires(const Sink& s, const FragmentRun& r) {
+    { s.shade_run(r) } -> std::same_as<bool>;
+};
 
 // The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it
 // (inv_area = 1.0 / t.area, as there).
@@ -104,8 +123,10 @@ void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_
         for (int x = rect.x0; x < rect.x1;) {
             const std::uint32_t index = owner_row[x - rect.x0];
             if (index == kNone) {
-                background(x, y);
-                ++x;
+                int end = x + 1;
+                while (end < rect.x1 && owner_row[end - rect.x0] == kNone) ++end;
+                background(x, y, end - x);
+                x = end;
                 continue;
             }
             const SetupTriangle& t = triangles[index];
@@ -130,6 +151,13 @@ void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_
             row.inv_area = inv_area;
             row.count = end - x;
             simd::barycentrics_row(*isa, row);
+            if constexpr (RunSink<Sink>) {
+                const FragmentRun run{&t, x, y, row.count, {row.w[0], row.w[1], row.w[2]}, &depth.at(x, y), v};
+                if (sink.shade_run(run)) {
+                    x = end;
+                    continue;
+                }
+            }
             for (int i = 0; i < row.count; ++i)
                 sink(make_fragment(t, x + i, y, depth.at(x + i, y), row.w[0][i], row.w[1][i], row.w[2][i], v, nv, interpolated));
             x = end;

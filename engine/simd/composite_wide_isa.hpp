@@ -23,31 +23,32 @@ inline I<W> srgb8(F<W> c, const CompositeWideFrame& f) {
     const I<W> above = c >= 1.0f;
     const I<W> bucket = (reinterpret_cast<I<W>>(c) >> f.srgb_shift) - static_cast<std::int32_t>(f.srgb_first_bucket);
     I<W> code = gather_bytes<W>(f.srgb_bucket_code, select<W>(below | above, splat_int<W>(0), bucket));
-    for (int step = 0; step < 2; ++step) code -= c >= gather<W>(f.srgb_threshold, code);  // true is -1
+    code -= c >= gather<W>(f.srgb_threshold, code);  // one step up at most (core/color.cpp); true is -1
     return select<W>(below, splat_int<W>(0), select<W>(above, splat_int<W>(255), code));
 }
 
-template <int W>
-inline void composite_lanes(const CompositeWideFrame& f, int x0, int y) {
-    const I<W> x_raw = lane_index<W>() + x0;
-    const I<W> inside = x_raw < f.width;
-    const I<W> p3 = (select<W>(inside, x_raw, splat_int<W>(f.width - 1)) + y * f.width) * 3;
-    const I<W> r = srgb8<W>(aces<W>(gather<W>(f.hdr, p3) * f.exposure), f);
-    const I<W> g = srgb8<W>(aces<W>(gather<W>(f.hdr + 1, p3) * f.exposure), f);
-    const I<W> b = srgb8<W>(aces<W>(gather<W>(f.hdr + 2, p3) * f.exposure), f);
-    const I<W> rgba = r | (g << 8) | (b << 16) | static_cast<std::int32_t>(0xff000000u);
-    std::uint8_t* row = f.out + static_cast<std::ptrdiff_t>(y) * f.width * 4;
-    for (int lane = 0; lane < W; ++lane)
-        if (inside[lane]) {
-            const std::int32_t word = rgba[lane];
-            std::memcpy(row + 4 * (x0 + lane), &word, sizeof word);
-        }
-}
-
+// Every channel goes through the same curve and encoding, so W pixels are three vectors of
+// their interleaved RGB floats, loaded as they lie: no gathers, and rows end-to-end (a band of
+// rows is one contiguous run of pixels).
 template <int W>
 void composite_rows(const CompositeWideFrame& f, int row_begin, int row_end) {
-    for (int y = row_begin; y < row_end; ++y)
-        for (int x0 = 0; x0 < f.width; x0 += W) composite_lanes<W>(f, x0, y);
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(row_end) * f.width;
+    for (std::ptrdiff_t p = static_cast<std::ptrdiff_t>(row_begin) * f.width; p < end; p += W) {
+        const int n = end - p < W ? static_cast<int>(end - p) : W;
+        F<W> rgb[3];
+        for (int k = 0; k < 3; ++k) {
+            const int floats = 3 * n - k * W;
+            rgb[k] = load_first<F<W>>(f.hdr + 3 * p + k * W, floats < 0 ? 0 : (floats > W ? W : floats));
+        }
+        I<W> code[3];
+        for (int k = 0; k < 3; ++k) code[k] = srgb8<W>(aces<W>(rgb[k] * f.exposure), f);
+        const I<W> r = channel_of_three<W, 0>(code[0], code[1], code[2]);
+        const I<W> g = channel_of_three<W, 1>(code[0], code[1], code[2]);
+        const I<W> b = channel_of_three<W, 2>(code[0], code[1], code[2]);
+        const I<W> rgba = r | (g << 8) | (b << 16) | static_cast<std::int32_t>(0xff000000u);
+        if (n == W) std::memcpy(f.out + 4 * p, &rgba, sizeof rgba);
+        else std::memcpy(f.out + 4 * p, &rgba, 4 * static_cast<std::size_t>(n));  // the last pixels only
+    }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "simd/coverage_wide.hpp"
+#include "simd/lanes.hpp"
 
 namespace tessera::simd {
 namespace {
@@ -53,8 +54,7 @@ void resolve_row_lanes(const CoverageRow& r) {
                 b2 = __builtin_convertvector(e[2], D) * r.inv_area;
         const F z = __builtin_convertvector(b0 * z0 + b1 * z1 + b2 * z2, F);
         const int n = r.count - x < W ? r.count - x : W;
-        F stored{};
-        std::memcpy(&stored, r.depth + x, sizeof(float) * static_cast<std::size_t>(n));
+        const F stored = load_first<F>(r.depth + x, n);
         I32 pass = __builtin_convertvector(covered, I32);
         if (r.depth_func == 0) pass &= z < stored;
         if (r.depth_func == 1) pass &= z > stored;
@@ -82,7 +82,7 @@ void barycentrics_row_lanes(const BarycentricRow& r) {
         const F w[3] = {__builtin_convertvector(p0 * inv, F), __builtin_convertvector(p1 * inv, F),
                         __builtin_convertvector(p2 * inv, F)};
         const int n = r.count - x < W ? r.count - x : W;
-        for (int k = 0; k < 3; ++k) std::memcpy(r.w[k] + x, &w[k], sizeof(float) * static_cast<std::size_t>(n));
+        for (int k = 0; k < 3; ++k) store_first(r.w[k] + x, w[k], n);
     }
 }
 

@@ -3,6 +3,7 @@
 #include "simd/blur_wide.hpp"
 #include "simd/composite_wide.hpp"
 #include "simd/coverage_wide.hpp"
+#include "simd/gbuffer_wide.hpp"
 #include "simd/lighting_wide.hpp"
 #include "simd/ssao_wide.hpp"
 
@@ -23,6 +24,9 @@ void resolve_row_avx512(const CoverageRow& row);
 void barycentrics_row_sse2(const BarycentricRow& row);
 void barycentrics_row_avx2(const BarycentricRow& row);
 void barycentrics_row_avx512(const BarycentricRow& row);
+void gbuffer_wide_row_sse2(const GBufferWideRow& row);
+void gbuffer_wide_row_avx2(const GBufferWideRow& row);
+void gbuffer_wide_row_avx512(const GBufferWideRow& row);
 void box_blur4_rows_sse2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end);
@@ -98,6 +102,15 @@ void barycentrics_row(Isa isa, const BarycentricRow& row) {
         case Isa::Sse2x4: break;
     }
     barycentrics_row_sse2(row);
+}
+
+void gbuffer_wide_row(Isa isa, const GBufferWideRow& row) {
+    switch (isa) {
+        case Isa::Avx512x16: return gbuffer_wide_row_avx512(row);
+        case Isa::Avx2x8: return gbuffer_wide_row_avx2(row);
+        case Isa::Sse2x4: break;
+    }
+    gbuffer_wide_row_sse2(row);
 }
 
 }  // namespace tessera::simd

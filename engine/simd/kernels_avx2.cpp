@@ -2,6 +2,7 @@
 #include "simd/blur_wide_isa.hpp"
 #include "simd/composite_wide_isa.hpp"
 #include "simd/coverage_wide_isa.hpp"
+#include "simd/gbuffer_wide_isa.hpp"
 #include "simd/lighting_wide_isa.hpp"
 #include "simd/ssao_wide_isa.hpp"
 
@@ -21,5 +22,7 @@ void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int ro
 
 void resolve_row_avx2(const CoverageRow& row) { resolve_row_lanes<4>(row); }
 void barycentrics_row_avx2(const BarycentricRow& row) { barycentrics_row_lanes<4>(row); }
+
+void gbuffer_wide_row_avx2(const GBufferWideRow& row) { gbuffer_row_lanes<8>(row); }
 
 }  // namespace tessera::simd

@@ -12,6 +12,7 @@
 // never be the copy the linker picks for the rest of the program.
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
@@ -132,6 +133,43 @@ inline I<W> gather_words(const void* base, I<W> index) {
         r[l] = word;
     }
     return r;
+}
+
+// The first n elements of a vector from p (the other lanes zero), and back. Whole vectors go
+// by a fixed-size copy: a variable-size memcpy compiles to `rep movs`, which takes tens of
+// cycles to start, several times a row kernel's whole per-vector work.
+template <class V, class T>
+inline V load_first(const T* p, int n) {
+    V v{};
+    if (n == static_cast<int>(sizeof(V) / sizeof(T))) __builtin_memcpy(&v, p, sizeof v);
+    else for (int l = 0; l < n; ++l) v[l] = p[l];
+    return v;
+}
+
+template <class V, class T>
+inline void store_first(T* p, const V& v, int n) {
+    if (n == static_cast<int>(sizeof(V) / sizeof(T))) __builtin_memcpy(p, &v, sizeof v);
+    else for (int l = 0; l < n; ++l) p[l] = v[l];
+}
+
+// A constant mask for __builtin_shuffle: lane j holds Fn{}(j).
+template <int W, class Fn, std::size_t... J>
+constexpr I<W> mask_of(std::index_sequence<J...>) {
+    return I<W>{Fn{}(static_cast<int>(J))...};
+}
+
+// Lane j = element 3 j + Offset of a, b, c laid end to end: one channel of W pixels whose
+// three channels are interleaved over the three vectors, by two constant shuffles.
+template <int W, int Offset, class V>
+inline V channel_of_three(V a, V b, V c) {
+    constexpr auto lanes = std::make_index_sequence<W>{};
+    struct FromAB {
+        constexpr int operator()(int j) const { return 3 * j + Offset < 2 * W ? 3 * j + Offset : 0; }
+    };
+    struct ThenC {
+        constexpr int operator()(int j) const { return 3 * j + Offset < 2 * W ? j : W + 3 * j + Offset - 2 * W; }
+    };
+    return __builtin_shuffle(__builtin_shuffle(a, b, mask_of<W, FromAB>(lanes)), c, mask_of<W, ThenC>(lanes));
 }
 
 }  // namespace tessera::simd

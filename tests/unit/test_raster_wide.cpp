@@ -63,7 +63,7 @@ std::tuple<ImageR32F, std::vector<Shaded>> run(const std::vector<raster::SetupTr
     for (std::size_t i = 0; i < list.size(); ++i) list[i] = static_cast<std::uint32_t>(i);
     const std::vector<float> varyings;
     std::vector<Shaded> shaded;
-    raster::rasterize_tile_visible(rect, list, tris, varyings, 0, func, depth, isa, [](int, int) {},
+    raster::rasterize_tile_visible(rect, list, tris, varyings, 0, func, depth, isa, [](int, int, int) {},
                                    [&](const raster::Fragment& f) {
                                        shaded.push_back({f.x, f.y, f.primitive, f.depth, f.barycentric[0], f.barycentric[1],
                                                          f.barycentric[2]});

@@ -4,6 +4,10 @@
 //
 // Varyings are packed into a flat float array whose layout depends on what is needed:
 // a depth-only frame interpolates nothing, an untextured scene no UVs.
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "core/color.hpp"
@@ -12,6 +16,7 @@
 #include "pipeline/passes/vector_path.hpp"
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"
+#include "simd/gbuffer_wide.hpp"
 
 namespace tessera {
 namespace {
@@ -50,6 +55,116 @@ struct VaryingLayout {
     }
 };
 
+// The targets a frame writes (null where it does not need one), and how a fragment shader's
+// output is stored in them: the albedo as 8-bit sRGB (GL_SRGB8_ALPHA8), the position with w = 1.
+struct Targets {
+    ImageRGBA32F* position = nullptr;
+    ImageRGB32F* normal = nullptr;
+    ImageRGBA8* albedo = nullptr;
+    ImageRGB32F* emissive = nullptr;
+
+    static glm::u8vec4 encode(const glm::vec4& c) {
+        return {linear_to_srgb8(c.r), linear_to_srgb8(c.g), linear_to_srgb8(c.b), unorm8(c.a)};
+    }
+    void store(int x, int y, const shaders::GBufferFragmentOutput& o) const {
+        if (position) position->at(x, y) = glm::vec4(o.view_position, 1.0f);
+        if (normal) normal->at(x, y) = o.view_normal;
+        if (albedo) albedo->at(x, y) = encode(o.albedo);
+        if (emissive) emissive->at(x, y) = o.emissive;
+    }
+    // Pixels x .. x + count - 1 of row y: the clear values (nothing covers them).
+    void clear(int x, int y, int count) const {
+        if (position) std::fill_n(&position->at(x, y), count, glm::vec4(0.0f));
+        if (normal) std::fill_n(&normal->at(x, y), count, glm::vec3(0.0f));
+        if (albedo) std::fill_n(&albedo->at(x, y), count, glm::u8vec4(0));
+        if (emissive) std::fill_n(&emissive->at(x, y), count, glm::vec3(0.0f));
+    }
+    // Whether (x, y) holds exactly the bits store(x, y, o) would write.
+    bool holds(int x, int y, const shaders::GBufferFragmentOutput& o) const {
+        auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+        return (!position || same(position->at(x, y), glm::vec4(o.view_position, 1.0f))) &&
+               (!normal || same(normal->at(x, y), o.view_normal)) && (!albedo || same(albedo->at(x, y), encode(o.albedo))) &&
+               (!emissive || same(emissive->at(x, y), o.emissive));
+    }
+};
+
+// The vectorised shading of whole owner runs (simd/gbuffer_wide), for draws without textures:
+// their albedo and emissive are the material's constants, and the position and normal are
+// interpolated on lanes. On a sparse grid of pixels (one in 256) it also runs gbuffer_fragment
+// and compares bits, so that an edited shader is noticed (`mismatch`) and the pass redone with it.
+class RunShading {
+public:
+    RunShading(simd::Isa isa, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
+               const Targets& targets)
+        : isa_(isa), uniforms_(uniforms), layout_(layout), targets_(targets) {
+        for (const shaders::GBufferUniforms& u : uniforms)
+            constants_.push_back({u.base_color_texture == nullptr && u.emissive_texture == nullptr, Targets::encode(u.base_color),
+                                  u.emissive});
+    }
+
+    bool shade_run(const raster::FragmentRun& r) const {
+        const raster::SetupTriangle& t = *r.triangle;
+        const DrawConstants& k = constants_[t.draw];
+        if (!k.untextured) return false;
+        const shaders::GBufferUniforms& u = uniforms_[t.draw];
+        simd::GBufferWideRow row;
+        for (int i = 0; i < 3; ++i) row.w[i] = r.w[i];
+        row.corners = r.corners;
+        row.stride = layout_.count;
+        row.count = r.count;
+        row.flip_normal = u.double_sided && !t.front_facing;
+        if (targets_.position) row.position = layout_.position, row.position_out = &targets_.position->at(r.x, r.y).x;
+        if (targets_.normal) row.normal = layout_.normal, row.normal_out = &targets_.normal->at(r.x, r.y).x;
+        simd::gbuffer_wide_row(isa_, row);
+        if (targets_.albedo) std::fill_n(&targets_.albedo->at(r.x, r.y), r.count, k.albedo);
+        if (targets_.emissive) std::fill_n(&targets_.emissive->at(r.x, r.y), r.count, k.emissive);
+        check(r, u);
+        return true;
+    }
+
+    bool mismatch() const { return mismatch_.load(std::memory_order_relaxed); }
+
+private:
+    struct DrawConstants {
+        bool untextured;
+        glm::u8vec4 albedo;
+        glm::vec3 emissive;
+    };
+
+    // The checked pixels: every 8th row, every 32nd pixel, shifted by 13 from one checked row
+    // to the next (a fixed set, so the result does not depend on tiles or threads; 3 600 pixels
+    // at 1280x720).
+    void check(const raster::FragmentRun& r, const shaders::GBufferUniforms& u) const {
+        if ((r.y & 7) != 0) return;
+        const int phase = ((r.y >> 3) * 13) & 31;
+        float interpolated[raster::kMaxVaryings];
+        const auto nv = static_cast<std::size_t>(layout_.count);
+        for (int i = (phase - r.x) & 31; i < r.count; i += 32) {
+            const raster::Fragment f = raster::make_fragment(*r.triangle, r.x + i, r.y, r.depth[i], r.w[0][i], r.w[1][i],
+                                                             r.w[2][i], r.corners, nv, interpolated);
+            const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment({layout_.interpolate(f), f.front_facing}, u);
+            if (!targets_.holds(f.x, f.y, o)) mismatch_.store(true, std::memory_order_relaxed);
+        }
+    }
+
+    simd::Isa isa_;
+    const std::vector<shaders::GBufferUniforms>& uniforms_;
+    const VaryingLayout& layout_;
+    Targets targets_;
+    std::vector<DrawConstants> constants_;
+    mutable std::atomic<bool> mismatch_{false};
+};
+
+// The tile loop's sink: one fragment at a time through the shader, or, with run shading, whole
+// owner runs.
+template <class Fragment>
+struct GBufferSink {
+    const Fragment& fragment;
+    const RunShading* runs;
+    void operator()(const raster::Fragment& f) const { fragment(f); }
+    bool shade_run(const raster::FragmentRun& r) const { return runs != nullptr && runs->shade_run(r); }
+};
+
 class GBufferPass final : public Pass {
 public:
     PassDesc describe(const FrameContext& frame) const override {
@@ -61,30 +176,24 @@ public:
     void run(FrameContext& frame, const std::set<std::string>& out) override {
         const int w = frame.settings.width, h = frame.settings.height;
         FrameBuffers& b = frame.buffers;
-        const bool want_position = out.count("position") > 0, want_normal = out.count("normal") > 0;
-        const bool want_albedo = out.count("albedo") > 0, want_emissive = out.count("emissive") > 0;
         const bool reversed = frame.camera.reversed_depth;
         const float depth_clear = reversed ? 0.0f : 1.0f;
         // Allocated uninitialised: each tile writes every one of its pixels, in parallel, either
         // the fragment shader's output or, where nothing covers it, the clear values.
         b.depth.emplace(w, h, Uninitialized{});
-        if (want_position) b.position.emplace(w, h, Uninitialized{});
-        if (want_normal) b.normal.emplace(w, h, Uninitialized{});
-        if (want_albedo) b.albedo.emplace(w, h, Uninitialized{});
-        if (want_emissive) b.emissive.emplace(w, h, Uninitialized{});
-        auto background = [&](int x, int y) {
-            if (want_position) b.position->at(x, y) = glm::vec4(0.0f);
-            if (want_normal) b.normal->at(x, y) = glm::vec3(0.0f);
-            if (want_albedo) b.albedo->at(x, y) = glm::u8vec4(0);
-            if (want_emissive) b.emissive->at(x, y) = glm::vec3(0.0f);
-        };
+        Targets targets;
+        if (out.count("position")) targets.position = &b.position.emplace(w, h, Uninitialized{});
+        if (out.count("normal")) targets.normal = &b.normal.emplace(w, h, Uninitialized{});
+        if (out.count("albedo")) targets.albedo = &b.albedo.emplace(w, h, Uninitialized{});
+        if (out.count("emissive")) targets.emissive = &b.emissive.emplace(w, h, Uninitialized{});
+        auto background = [&](int x, int y, int count) { targets.clear(x, y, count); };
 
         VaryingLayout layout;
-        if (want_position) layout.add(layout.position, 3, "view_position");
-        if (want_normal) layout.add(layout.normal, 3, "view_normal");
-        if ((want_albedo || want_emissive) && frame.scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
+        if (targets.position) layout.add(layout.position, 3, "view_position");
+        if (targets.normal) layout.add(layout.normal, 3, "view_normal");
+        if ((targets.albedo || targets.emissive) && frame.scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
         frame.report.varyings = layout.names;
-        const bool shade = want_position || want_normal || want_albedo || want_emissive;
+        const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive;
 
         raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool);
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
@@ -114,22 +223,27 @@ public:
             const shaders::GBufferUniforms& u = uniforms[f.draw];
             const shaders::GBufferFragmentInput in{layout.interpolate(f), f.front_facing};
             const shaders::GBufferFragmentOutput o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment(in, u));
-            if (want_position) b.position->at(f.x, f.y) = glm::vec4(o.view_position, 1.0f);
-            if (want_normal) b.normal->at(f.x, f.y) = o.view_normal;
-            if (want_albedo)
-                b.albedo->at(f.x, f.y) = glm::u8vec4(linear_to_srgb8(o.albedo.r), linear_to_srgb8(o.albedo.g),
-                                                     linear_to_srgb8(o.albedo.b), unorm8(o.albedo.a));
-            if (want_emissive) b.emissive->at(f.x, f.y) = o.emissive;
+            targets.store(f.x, f.y, o);
         };
         if (!shade) {
             rasterizer.execute_visible(*b.depth, depth_clear, background, [](const raster::Fragment&) {}, isa);
         } else if (stop.x >= 0) {
             // --break-pixel: shade every fragment that passes the depth test, in order, as a GPU
             // does, so the debugger stops at each one the pixel sees, overdraw included.
-            for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.depth->at(x, y) = depth_clear, background(x, y); });
+            for_each_pixel(frame.pool, w, h, [&](int x, int y) { b.depth->at(x, y) = depth_clear, background(x, y, 1); });
             rasterizer.execute(*b.depth, fragment);
-        } else {
+        } else if (!isa) {
             rasterizer.execute_visible(*b.depth, depth_clear, background, fragment, isa);
+            frame.report.shader_paths.emplace_back("gbuffer_shading", "scalar");
+        } else {
+            const RunShading runs(*isa, uniforms, layout, targets);
+            rasterizer.execute_visible(*b.depth, depth_clear, background, GBufferSink<decltype(fragment)>{fragment, &runs}, isa);
+            if (runs.mismatch()) {
+                warn("gbuffer: the vectorised G-buffer shading (engine/simd/) differs from shaders_cpp/gbuffer.cpp "
+                     "(was the shader edited?); this frame uses the scalar shader (--scalar-shaders skips the check)");
+                rasterizer.execute_visible(*b.depth, depth_clear, background, fragment, isa);
+            }
+            frame.report.shader_paths.emplace_back("gbuffer_shading", runs.mismatch() ? "scalar" : simd::isa_name(*isa));
         }
     }
 

@@ -1,0 +1,176 @@
+// The G-buffer's vectorised shading (simd/gbuffer_wide) against the shader it copies
+// (shaders_cpp/gbuffer.cpp): bit for bit for every run length and instruction set this CPU
+// has, with zero, tiny, huge and NaN normals and the double-sided flip; and whole frames,
+// vectorised against --scalar-shaders, with overlapping, back-facing, emissive and textured
+// draws (the textured one is shaded pixel by pixel through the shader).
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/rng.hpp"
+#include "pipeline/renderer.hpp"
+#include "raster/tile_raster.hpp"
+#include "scene/analytic_scenes.hpp"
+#include "scene/cornell.hpp"
+#include "shaders_cpp/gbuffer.hpp"
+#include "simd/gbuffer_wide.hpp"
+
+namespace tessera {
+namespace {
+
+// Corner varyings laid out as the pass packs them: position (3) then normal (3).
+constexpr int kStride = 6;
+
+std::vector<float> corners_with_normals(Pcg32& rng, const glm::vec3 normal[3]) {
+    std::vector<float> c;
+    for (int k = 0; k < 3; ++k) {
+        for (int i = 0; i < 3; ++i) c.push_back((rng.next_float() - 0.5f) * 20.0f);
+        for (int i = 0; i < 3; ++i) c.push_back(normal[k][i]);
+    }
+    return c;
+}
+
+void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners, bool flip, int count, Pcg32& rng,
+                               const std::string& what) {
+    std::vector<float> w[3];
+    for (int i = 0; i < count; ++i) {
+        float a = rng.next_float(), b = rng.next_float() * (1.0f - a);
+        if (i % 7 == 3) a = 1.0f, b = 0.0f;  // on a corner
+        w[0].push_back(a), w[1].push_back(b), w[2].push_back(1.0f - a - b);
+    }
+    std::vector<glm::vec4> position(static_cast<std::size_t>(count));
+    std::vector<glm::vec3> normal(static_cast<std::size_t>(count));
+    simd::GBufferWideRow row;
+    for (int k = 0; k < 3; ++k) row.w[k] = w[k].data();
+    row.corners = corners.data();
+    row.stride = kStride;
+    row.position = 0, row.normal = 3;
+    row.flip_normal = flip;
+    row.count = count;
+    row.position_out = &position[0].x;
+    row.normal_out = &normal[0].x;
+    simd::gbuffer_wide_row(isa, row);
+
+    shaders::GBufferUniforms u;
+    u.double_sided = flip;
+    raster::SetupTriangle t;
+    t.front_facing = !flip;
+    float interpolated[raster::kMaxVaryings];
+    for (int i = 0; i < count; ++i) {
+        const raster::Fragment f = raster::make_fragment(t, i, 0, 0.5f, w[0][static_cast<std::size_t>(i)],
+                                                         w[1][static_cast<std::size_t>(i)], w[2][static_cast<std::size_t>(i)],
+                                                         corners.data(), kStride, interpolated);
+        const shaders::GBufferVaryings v{{f.varyings[0], f.varyings[1], f.varyings[2]}, {f.varyings[3], f.varyings[4], f.varyings[5]}, {}};
+        const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment({v, f.front_facing}, u);
+        const glm::vec4 p(o.view_position, 1.0f);
+        ASSERT_EQ(std::memcmp(&position[static_cast<std::size_t>(i)], &p, sizeof p), 0)
+            << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count;
+        ASSERT_EQ(std::memcmp(&normal[static_cast<std::size_t>(i)], &o.view_normal, sizeof o.view_normal), 0)
+            << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count << ": (" << normal[static_cast<std::size_t>(i)].x
+            << ", " << normal[static_cast<std::size_t>(i)].y << ", " << normal[static_cast<std::size_t>(i)].z << ") against ("
+            << o.view_normal.x << ", " << o.view_normal.y << ", " << o.view_normal.z << ")";
+    }
+}
+
+TEST(GBufferWide, EqualsTheScalarShaderBitForBit) {
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    struct Normals {
+        const char* name;
+        glm::vec3 n[3];
+    };
+    const Normals cases[] = {
+        {"unit", {{0, 0, 1}, {0.6f, 0, 0.8f}, {0, -0.28f, 0.96f}}},
+        {"unnormalised", {{3, 1, 2}, {0.01f, 0.02f, 0.03f}, {-5, 4, 1}}},
+        {"cancelling", {{1, 0, 0}, {-1, 0, 0}, {1e-30f, 0, 0}}},
+        {"zero", {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}},
+        {"tiny", {{1e-21f, 0, 0}, {0, 1e-22f, 0}, {0, 0, 3e-21f}}},
+        {"subnormal", {{1e-39f, 1e-40f, 0}, {0, 1e-39f, 0}, {0, 0, 1e-41f}}},
+        {"huge", {{3e38f, 3e38f, 0}, {2e38f, 0, 3e38f}, {0, 3e38f, 3e38f}}},
+        {"nan", {{nan, 0, 1}, {0, 0, 1}, {0, 1, 0}}},
+        {"inf", {{inf, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+    };
+    Pcg32 rng(7);
+    for (const simd::Isa isa : simd::available_isas())
+        for (const Normals& c : cases)
+            for (const bool flip : {false, true})
+                for (int count = 1; count <= 37; ++count)
+                    expect_row_matches_shader(isa, corners_with_normals(rng, c.n), flip, count, rng, c.name);
+}
+
+// A frame with a back-facing double-sided quad, an emissive quad in front of part of it, a
+// mesh whose normals cancel or are zero, and a textured quad (pixel by pixel, through the
+// shader): every target the same bits on both paths.
+Scene mixed_scene() {
+    Scene s;
+    s.source = "gbuffer_wide_test";
+    Material two_sided;
+    two_sided.base_color = {0.3f, 0.5f, 0.7f, 0.9f};
+    two_sided.double_sided = true;
+    Material glowing;
+    glowing.base_color = {0.8f, 0.2f, 0.1f, 1.0f};
+    glowing.emissive = {2.0f, 1.0f, 0.5f};
+    Material textured;
+    textured.base_color_texture = 0;
+    s.materials = {two_sided, glowing, textured};
+    Texture checker;
+    checker.width = checker.height = 2;
+    checker.texels = {glm::vec4(1, 0, 0, 1), glm::vec4(0, 1, 0, 1), glm::vec4(0, 0, 1, 1), glm::vec4(1, 1, 1, 1)};
+    checker.mag_filter = checker.min_filter = Filter::Nearest;
+    s.textures.push_back(checker);
+    test::add_quad(s, {-1, -1, 0}, {0, 2, 0}, {2, 0, 0}, 0);  // faces -z, away from the camera
+    test::add_quad(s, {-0.5f, -0.5f, 0.3f}, {1.2f, 0, 0}, {0, 0.8f, 0}, 1);
+    Mesh odd;
+    odd.name = "odd_normals";
+    odd.positions = {{-0.9f, 0.2f, 0.5f}, {0.1f, 0.2f, 0.5f}, {-0.4f, 0.9f, 0.5f}, {0.6f, 0.9f, 0.5f}};
+    odd.normals = {{1, 0, 0}, {-1, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    odd.indices = {0, 1, 2, 1, 3, 2};
+    odd.material = 1;
+    s.meshes.push_back(odd);
+    s.instances.push_back({static_cast<int>(s.meshes.size()) - 1, glm::mat4(1.0f), odd.name});
+    test::add_quad(s, {0.2f, -0.9f, 0.1f}, {0.7f, 0, 0}, {0, 0.6f, 0}, 2);
+    s.meshes.back().uv0 = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+    s.cameras.push_back(test::look_at({0.1f, 0.05f, 3.0f}, {0, 0, 0}, 50.0f));
+    return s;
+}
+
+template <class Texel>
+void expect_same(const std::optional<Image<Texel>>& a, const std::optional<Image<Texel>>& b, const char* name) {
+    ASSERT_EQ(a.has_value(), b.has_value()) << name;
+    if (!a) return;
+    ASSERT_EQ(a->bytes(), b->bytes()) << name;
+    EXPECT_EQ(std::memcmp(a->data(), b->data(), a->bytes()), 0) << name << " differs between the paths";
+}
+
+std::string path_of(const FrameReport& r, const std::string& stage) {
+    for (const auto& [s, path] : r.shader_paths)
+        if (s == stage) return path;
+    return "none";
+}
+
+TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
+    for (const Scene& scene : {mixed_scene(), make_cornell_box()}) {
+        RenderSettings s;
+        s.width = 157;
+        s.height = 93;
+        s.threads = 2;
+        s.tile = 32;
+        s.outputs = {"depth", "position", "normal", "albedo", "lighting"};  // lighting reads emissive
+        const FrameResult wide = render_frame(scene, s);
+        s.scalar_shaders = true;
+        const FrameResult scalar = render_frame(scene, s);
+        EXPECT_EQ(path_of(wide.report, "gbuffer_shading"), simd::isa_name(simd::available_isas().front())) << scene.source;
+        EXPECT_EQ(path_of(scalar.report, "gbuffer_shading"), "scalar") << scene.source;
+        expect_same(wide.buffers.depth, scalar.buffers.depth, "depth");
+        expect_same(wide.buffers.position, scalar.buffers.position, "position");
+        expect_same(wide.buffers.normal, scalar.buffers.normal, "normal");
+        expect_same(wide.buffers.albedo, scalar.buffers.albedo, "albedo");
+        expect_same(wide.buffers.emissive, scalar.buffers.emissive, "emissive");
+    }
+}
+
+}  // namespace
+}  // namespace tessera
