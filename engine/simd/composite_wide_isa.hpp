@@ -5,7 +5,7 @@
 #include <cstring>
 
 #include "simd/composite_wide.hpp"
-#include "simd/lanes.hpp"
+#include "simd/interleave.hpp"
 
 namespace tessera::simd {
 namespace {
@@ -42,9 +42,7 @@ void composite_rows(const CompositeWideFrame& f, int row_begin, int row_end) {
         }
         I<W> code[3];
         for (int k = 0; k < 3; ++k) code[k] = srgb8<W>(aces<W>(rgb[k] * f.exposure), f);
-        const I<W> r = channel_of_three<W, 0>(code[0], code[1], code[2]);
-        const I<W> g = channel_of_three<W, 1>(code[0], code[1], code[2]);
-        const I<W> b = channel_of_three<W, 2>(code[0], code[1], code[2]);
+        const I<W> r = deinterleave<W, 3, 0>(code), g = deinterleave<W, 3, 1>(code), b = deinterleave<W, 3, 2>(code);
         const I<W> rgba = r | (g << 8) | (b << 16) | static_cast<std::int32_t>(0xff000000u);
         if (n == W) std::memcpy(f.out + 4 * p, &rgba, sizeof rgba);
         else std::memcpy(f.out + 4 * p, &rgba, 4 * static_cast<std::size_t>(n));  // the last pixels only

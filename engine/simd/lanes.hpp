@@ -158,18 +158,4 @@ constexpr I<W> mask_of(std::index_sequence<J...>) {
     return I<W>{Fn{}(static_cast<int>(J))...};
 }
 
-// Lane j = element 3 j + Offset of a, b, c laid end to end: one channel of W pixels whose
-// three channels are interleaved over the three vectors, by two constant shuffles.
-template <int W, int Offset, class V>
-inline V channel_of_three(V a, V b, V c) {
-    constexpr auto lanes = std::make_index_sequence<W>{};
-    struct FromAB {
-        constexpr int operator()(int j) const { return 3 * j + Offset < 2 * W ? 3 * j + Offset : 0; }
-    };
-    struct ThenC {
-        constexpr int operator()(int j) const { return 3 * j + Offset < 2 * W ? j : W + 3 * j + Offset - 2 * W; }
-    };
-    return __builtin_shuffle(__builtin_shuffle(a, b, mask_of<W, FromAB>(lanes)), c, mask_of<W, ThenC>(lanes));
-}
-
 }  // namespace tessera::simd

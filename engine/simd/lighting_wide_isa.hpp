@@ -4,7 +4,7 @@
 // standard library's (glm::normalize(v) = v * (1 / sqrt(dot(v, v))), std::max(a, b) =
 // a < b ? b : a, std::clamp(v, lo, hi) = v < lo ? lo : hi < v ? hi : v). Where the shader
 // skips a light (n.l <= 0) a lane adds exactly +0, which the final clamp cannot tell apart.
-#include "simd/lanes.hpp"
+#include "simd/interleave.hpp"
 #include "simd/lighting_wide.hpp"
 
 namespace tessera::simd {
@@ -41,20 +41,24 @@ inline F<W> range_window(F<W> d, float range) {
     return w * w;
 }
 
+// Pixels p .. p + count - 1 (count <= W) of the frame, counted row by row: whole vectors of
+// each buffer are loaded as they lie and split into channel planes (simd/interleave.hpp).
+// Lanes past count see zeros (background) and are not stored.
 template <int W>
-inline void lighting_lanes(const LightingWideFrame& f, int x0, int y) {
+inline void lighting_lanes(const LightingWideFrame& f, std::ptrdiff_t p, int count) {
     constexpr float kPi = 3.14159265358979f, kMinLightDistance = 1e-3f, kMaxRadiance = 1e30f;
-    const I<W> x_raw = lane_index<W>() + x0;
-    const I<W> inside = x_raw < f.width;
-    const I<W> pixel = select<W>(inside, x_raw, splat_int<W>(f.width - 1)) + y * f.width;
-    const I<W> p4 = pixel * 4, p3 = pixel * 3;
-    const Rgb<W> pos{gather<W>(f.position, p4), gather<W>(f.position + 1, p4), gather<W>(f.position + 2, p4)};
-    const I<W> covered = gather<W>(f.position + 3, p4) != 0.0f;
-    const Rgb<W> n{gather<W>(f.normal, p3), gather<W>(f.normal + 1, p3), gather<W>(f.normal + 2, p3)};
-    const I<W> rgba = gather_words<W>(f.albedo, pixel);
+    F<W> position[4], normal[3];
+    load_planes<W, 4>(f.position + 4 * p, count, position);
+    load_planes<W, 3>(f.normal + 3 * p, count, normal);
+    const Rgb<W> pos{position[0], position[1], position[2]};
+    const I<W> covered = position[3] != 0.0f;
+    const Rgb<W> n{normal[0], normal[1], normal[2]};
+    I<W> rgba{};
+    if (count == W) __builtin_memcpy(&rgba, f.albedo + 4 * p, sizeof rgba);
+    else __builtin_memcpy(&rgba, f.albedo + 4 * p, 4 * static_cast<std::size_t>(count));
     const Rgb<W> albedo{gather<W>(f.srgb_to_linear, rgba & 0xff), gather<W>(f.srgb_to_linear, (rgba >> 8) & 0xff),
                         gather<W>(f.srgb_to_linear, (rgba >> 16) & 0xff)};
-    const F<W> ao = f.ao ? gather<W>(f.ao, pixel) : splat<W>(1.0f);
+    const F<W> ao = f.ao ? load_first<F<W>>(f.ao + p, count) : splat<W>(1.0f);
 
     const Rgb<W> v = normalize<W>({-pos.r, -pos.g, -pos.b});
     Rgb<W> colour{f.ambient[0] * albedo.r * ao, f.ambient[1] * albedo.g * ao, f.ambient[2] * albedo.b * ao};
@@ -92,25 +96,26 @@ inline void lighting_lanes(const LightingWideFrame& f, int x0, int y) {
         colour.b += select<W>(lit, (diffuse.b + specular) * irradiance.b * n_dot_l, splat<W>(0.0f));
     }
     if (f.emissive) {
-        colour.r += gather<W>(f.emissive, p3);
-        colour.g += gather<W>(f.emissive + 1, p3);
-        colour.b += gather<W>(f.emissive + 2, p3);
+        F<W> emissive[3];
+        load_planes<W, 3>(f.emissive + 3 * p, count, emissive);
+        colour.r += emissive[0];
+        colour.g += emissive[1];
+        colour.b += emissive[2];
     }
     const F<W> zero = splat<W>(0.0f), cap = splat<W>(kMaxRadiance);
     const I<W> show = covered;  // background stays black
     const F<W> out[3] = {select<W>(show & (colour.r > 0.0f), std_min<W>(colour.r, cap), zero),
                          select<W>(show & (colour.g > 0.0f), std_min<W>(colour.g, cap), zero),
                          select<W>(show & (colour.b > 0.0f), std_min<W>(colour.b, cap), zero)};
-    float* row = f.out + static_cast<std::ptrdiff_t>(y) * f.width * 3;
-    for (int lane = 0; lane < W; ++lane)
-        if (inside[lane])
-            for (int c = 0; c < 3; ++c) row[3 * (x0 + lane) + c] = out[c][lane];
+    store_planes<W, 3>(f.out + 3 * p, out, count);
 }
 
+// A band of rows is one contiguous run of pixels.
 template <int W>
 void lighting_rows(const LightingWideFrame& f, int row_begin, int row_end) {
-    for (int y = row_begin; y < row_end; ++y)
-        for (int x0 = 0; x0 < f.width; x0 += W) lighting_lanes<W>(f, x0, y);
+    const std::ptrdiff_t end = static_cast<std::ptrdiff_t>(row_end) * f.width;
+    for (std::ptrdiff_t p = static_cast<std::ptrdiff_t>(row_begin) * f.width; p < end; p += W)
+        lighting_lanes<W>(f, p, end - p < W ? static_cast<int>(end - p) : W);
 }
 
 }  // namespace

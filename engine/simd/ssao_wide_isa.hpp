@@ -4,7 +4,7 @@
 // lane rounds exactly as the scalar shader does (the order of each sum follows GLM's
 // operators: mat3 * vec3 left to right, mat4 * vec4 as (c0 x + c1 y) + (c2 z + c3 w)).
 // Where the scalar shader `continue`s, a lane adds exactly 0 instead.
-#include "simd/lanes.hpp"
+#include "simd/interleave.hpp"
 #include "simd/ssao_wide.hpp"
 
 namespace tessera::simd {
@@ -81,24 +81,34 @@ inline F<W> smoothstep01(F<W> x) {
     return t * t * (3.0f - 2.0f * t);
 }
 
-// AO for the W grid points (i0 + lane, j) with i0 + lane < i_end.
+// AO for the W grid points (i0 + lane, j) with i0 + lane < i_end; `noise` is each lane's noise
+// vector in this row (the 4x4 tile repeats every 4 lanes, and W is a multiple of 4).
 template <int W>
-inline void ssao_lanes(const SsaoWideFrame& f, int i0, int i_end, int j) {
-    const I<W> i_raw = lane_index<W>() + i0;
-    const I<W> inside = i_raw < i_end;
-    const I<W> i = select<W>(inside, i_raw, splat_int<W>(i_end - 1));
-    const I<W> x = i * f.pixel_step;
+inline void ssao_lanes(const SsaoWideFrame& f, int i0, int i_end, int j, const Vec3<W>& noise) {
+    const int count = i_end - i0 < W ? i_end - i0 : W;
     const int y = j * f.pixel_step;
-    const I<W> pixel = x + y * f.width;
-
-    const I<W> p4 = pixel * 4;
-    const F<W> frag_w = gather<W>(f.position + 3, p4);
+    F<W> position[4];
+    Vec3<W> normal;
+    if (f.pixel_step == 1) {
+        // The lanes' pixels are adjacent: whole vectors, split into channels. Lanes past
+        // count see zeros and are not stored.
+        const std::ptrdiff_t pixel = i0 + static_cast<std::ptrdiff_t>(y) * f.width;
+        F<W> n[3];
+        load_planes<W, 4>(f.position + 4 * pixel, count, position);
+        load_planes<W, 3>(f.normal + 3 * pixel, count, n);
+        normal = {n[0], n[1], n[2]};
+    } else {
+        const I<W> i_raw = lane_index<W>() + i0;
+        const I<W> i = select<W>(i_raw < i_end, i_raw, splat_int<W>(i_end - 1));
+        const I<W> pixel = i * f.pixel_step + y * f.width;
+        const I<W> p4 = pixel * 4;
+        for (int c = 0; c < 4; ++c) position[c] = gather<W>(f.position + c, p4);
+        normal = load3<W>(f.normal, pixel * 3);
+    }
+    const F<W> frag_w = position[3];
     const F<W> keep = splat<W>(1.0f - f.center_offset);
-    const Vec3<W> frag_pos{gather<W>(f.position, p4) * keep, gather<W>(f.position + 1, p4) * keep,
-                           gather<W>(f.position + 2, p4) * keep};
-    const Vec3<W> normal = load3<W>(f.normal, pixel * 3);
-    const I<W> noise_index = ((i & 3) + (j & 3) * 4) * 3;  // the 4x4 noise tile, i, j >= 0
-    const Tbn<W> tbn = tbn_of<W>(normal, load3<W>(f.noise, noise_index));
+    const Vec3<W> frag_pos{position[0] * keep, position[1] * keep, position[2] * keep};
+    const Tbn<W> tbn = tbn_of<W>(normal, noise);
 
     const float* P = f.projection;  // column c, row r at P[4c + r]
     const float width = static_cast<float>(f.width), height = static_cast<float>(f.height);
@@ -122,15 +132,17 @@ inline void ssao_lanes(const SsaoWideFrame& f, int i0, int i_end, int j) {
         occlusion += select<W>(valid, occluded * range, splat<W>(0.0f));
     }
     const F<W> ao = select<W>(frag_w == 0.0f, splat<W>(1.0f), 1.0f - occlusion / static_cast<float>(f.kernel_size));
-    float* row = f.out + static_cast<std::ptrdiff_t>(j) * f.out_width;
-    for (int l = 0; l < W; ++l)
-        if (inside[l]) row[i0 + l] = ao[l];
+    store_first(f.out + static_cast<std::ptrdiff_t>(j) * f.out_width + i0, ao, count);
 }
 
 template <int W>
 void ssao_block(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end) {
-    for (int j = j_begin; j < j_end; ++j)
-        for (int i0 = i_begin; i0 < i_end; i0 += W) ssao_lanes<W>(f, i0, i_end, j);
+    static_assert(W % 4 == 0, "the noise tile must repeat across the lanes");
+    for (int j = j_begin; j < j_end; ++j) {
+        const I<W> noise_index = (((lane_index<W>() + i_begin) & 3) + (j & 3) * 4) * 3;  // the 4x4 noise tile, i, j >= 0
+        const Vec3<W> noise = load3<W>(f.noise, noise_index);
+        for (int i0 = i_begin; i0 < i_end; i0 += W) ssao_lanes<W>(f, i0, i_end, j, noise);
+    }
 }
 
 }  // namespace

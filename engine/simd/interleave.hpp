@@ -1,0 +1,93 @@
+#pragma once
+// Moving between a buffer's interleaved texels (RGB32F, RGBA32F: C floats per pixel) and W-lane
+// planes of one channel each, by two-source shuffles with constant masks. This is what lets
+// the row kernels load and store whole vectors instead of gathering and scattering lane by
+// lane; it is the engine's business, never the shader's.
+#include <cstddef>
+#include <cstring>
+#include <utility>
+
+#include "simd/lanes.hpp"
+
+namespace tessera::simd {
+
+// Channel Offset of the W pixels whose C channels (C = 3 or 4) lie interleaved across
+// v[0] .. v[C-1]: lane j = element C j + Offset of the vectors laid end to end.
+template <int W, int C, int Offset, class V>
+inline V deinterleave(const V (&v)[C]) {
+    constexpr auto lanes = std::make_index_sequence<W>{};
+    struct FromAB {  // the elements in v[0], v[1] (the others are don't-cares)
+        constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? C * j + Offset : 0; }
+    };
+    struct FromCD {  // the elements in v[2], v[3]
+        constexpr int operator()(int j) const { return C * j + Offset >= 2 * W ? C * j + Offset - 2 * W : 0; }
+    };
+    struct ThenC {
+        constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? j : W + C * j + Offset - 2 * W; }
+    };
+    struct Pick {
+        constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? j : W + j; }
+    };
+    const V ab = __builtin_shuffle(v[0], v[1], mask_of<W, FromAB>(lanes));
+    if constexpr (C == 3) return __builtin_shuffle(ab, v[2], mask_of<W, ThenC>(lanes));
+    else return __builtin_shuffle(ab, __builtin_shuffle(v[2], v[3], mask_of<W, FromCD>(lanes)), mask_of<W, Pick>(lanes));
+}
+
+// Output vector K of the planes' texels interleaved: lane j is channel c of pixel p, where
+// q = K W + j, p = q / C, c = q % C.
+template <int W, int C, int K>
+inline F<W> interleave(const F<W> (&plane)[C]) {
+    constexpr auto lanes = std::make_index_sequence<W>{};
+    struct Pixel {
+        constexpr int operator()(int j) const { return (K * W + j) / C; }
+    };
+    struct Comp {
+        constexpr int operator()(int j) const { return (K * W + j) % C; }
+    };
+    struct XY {  // x from plane 0, y from plane 1 (the other lanes are don't-cares)
+        constexpr int operator()(int j) const { return Comp{}(j) == 0 ? Pixel{}(j) : W + Pixel{}(j); }
+    };
+    struct ZW {  // z from plane 2, w from plane 3
+        constexpr int operator()(int j) const { return Comp{}(j) == 2 ? Pixel{}(j) : W + Pixel{}(j); }
+    };
+    struct ThenZ {  // x and y kept, z from plane 2
+        constexpr int operator()(int j) const { return Comp{}(j) < 2 ? j : W + Pixel{}(j); }
+    };
+    struct ThenZW {  // x and y kept, z and w from the ZW vector
+        constexpr int operator()(int j) const { return Comp{}(j) < 2 ? j : W + j; }
+    };
+    const F<W> xy = __builtin_shuffle(plane[0], plane[1], mask_of<W, XY>(lanes));
+    if constexpr (C == 3) return __builtin_shuffle(xy, plane[2], mask_of<W, ThenZ>(lanes));
+    else return __builtin_shuffle(xy, __builtin_shuffle(plane[2], plane[3], mask_of<W, ZW>(lanes)), mask_of<W, ThenZW>(lanes));
+}
+
+// The C planes of n <= W pixels whose texels start at `in`.
+template <int W, int C, std::size_t... K>
+inline void load_planes(const float* in, int n, F<W> (&plane)[C], std::index_sequence<K...>) {
+    F<W> raw[C];
+    for (int k = 0; k < C; ++k) {
+        const int floats = C * n - k * W;
+        raw[k] = load_first<F<W>>(in + k * W, floats < 0 ? 0 : (floats > W ? W : floats));
+    }
+    ((plane[K] = deinterleave<W, C, static_cast<int>(K)>(raw)), ...);
+}
+
+template <int W, int C>
+inline void load_planes(const float* in, int n, F<W> (&plane)[C]) {
+    load_planes<W, C>(in, n, plane, std::make_index_sequence<C>{});
+}
+
+// Stores n <= W pixels' texels of C floats each from the planes, whole vectors at a time.
+template <int W, int C, std::size_t... K>
+inline void store_planes(float* out, const F<W> (&plane)[C], int n, std::index_sequence<K...>) {
+    const F<W> texels[C] = {interleave<W, C, static_cast<int>(K)>(plane)...};
+    if (n == W) std::memcpy(out, texels, sizeof texels);
+    else for (int i = 0; i < C * n; ++i) out[i] = texels[i / W][i % W];
+}
+
+template <int W, int C>
+inline void store_planes(float* out, const F<W> (&plane)[C], int n) {
+    store_planes<W, C>(out, plane, n, std::make_index_sequence<C>{});
+}
+
+}  // namespace tessera::simd
