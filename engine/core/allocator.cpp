@@ -12,6 +12,10 @@ void keep_freed_memory_for_reuse() {
     // 1080p position buffer is 33 MB), and no trimming of the heap's top on free.
     mallopt(M_MMAP_MAX, 0);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    // One arena for every thread: a worker's arena is a set of mmap'd heaps that glibc unmaps
+    // once they empty, so the set-up triangles a worker allocates each frame (tens of MB for a
+    // million triangles) page-faulted in afresh every frame.
+    mallopt(M_ARENA_MAX, 1);
 #endif
 }
 

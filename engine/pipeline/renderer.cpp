@@ -62,7 +62,7 @@ std::uint64_t texel_bytes(const std::string& format) {
 }
 
 // An upper bound of what the frame will allocate, computed before anything is: the planned
-// buffers, the largest draw's shaded vertices, and every triangle set up, binned once, with
+// buffers, every draw's shaded vertices, and every triangle set up, binned once, with
 // the most varyings a G-buffer interpolates (8 floats per corner).
 std::uint64_t estimate_frame_bytes(const Scene& scene, const RenderSettings& s, const FramePlan& plan, std::uint64_t& triangles) {
     const auto pixels = static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height);
@@ -70,14 +70,14 @@ std::uint64_t estimate_frame_bytes(const Scene& scene, const RenderSettings& s, 
     for (const auto& b : plan.buffers)
         if (b.name != "ssao_kernel" && b.name != "ssao_noise") bytes += pixels * texel_bytes(b.format);
     constexpr std::uint64_t kVaryingFloats = 8;
-    std::uint64_t largest_mesh = 0;
+    std::uint64_t vertices = 0;
     triangles = 0;
     for (const auto& inst : scene.instances) {
         const Mesh& m = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-        largest_mesh = std::max<std::uint64_t>(largest_mesh, m.positions.size());
+        vertices += m.positions.size();
         triangles += m.indices.size() / 3;
     }
-    bytes += largest_mesh * (sizeof(glm::vec4) + kVaryingFloats * sizeof(float));
+    bytes += vertices * (sizeof(glm::vec4) + kVaryingFloats * sizeof(float));
     bytes += triangles * (sizeof(raster::SetupTriangle) + sizeof(std::uint32_t) + 3 * kVaryingFloats * sizeof(float));
     return bytes;
 }

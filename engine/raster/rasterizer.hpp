@@ -1,5 +1,5 @@
 #pragma once
-// The rasterizer's two halves. The front end (draw) takes shaded vertices of one draw call,
+// The rasterizer's two halves. The front end (draw, draw_all) takes shaded vertices of draw calls,
 // assembles triangles, culls, clips and sets them up, in parallel over chunks of triangles
 // whose results are concatenated in submission order. The back end (execute) bins the
 // set-up triangles into tiles and runs the tiles on the thread pool, one thread per tile.
@@ -44,11 +44,24 @@ struct DrawInput {
     std::vector<PeriodicVarying> periodic = {};
 };
 
+// One draw call for draw_all: its id (Fragment::draw) and its input.
+struct DrawCall {
+    std::uint32_t id;
+    DrawInput input;
+};
+
 class Rasterizer {
 public:
     Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool);
 
+    // Room for this many set-up triangles (clipping may add some), so that a frame of many
+    // draws does not copy the growing triangle list at each one.
+    void reserve(std::size_t triangles);
+
     void draw(std::uint32_t draw_id, const DrawInput& input);
+    // Several draws at once, in this order: the same triangles as one draw() after another, but
+    // the front-end work of all of them is spread over the threads together.
+    void draw_all(const std::vector<DrawCall>& calls);
 
     template <class Sink>
     void execute(ImageR32F& depth, const Sink& sink);
@@ -68,6 +81,9 @@ public:
     int varying_count() const { return varying_count_; }
 
 private:
+    struct ChunkOutput;
+    void set_up_chunk(const DrawCall& call, std::size_t chunk, ChunkOutput& out) const;
+
     // Tile i of the grid, in row-major order, clipped to the viewport.
     TileRect tile_rect(std::size_t i) const {
         const int cols = grid_.cols(), tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;

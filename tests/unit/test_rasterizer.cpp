@@ -1,11 +1,13 @@
 // The rasterizer: coverage against a brute-force reference with the same snapping and
 // top-left rule, watertight shared edges, culling, perspective-correct interpolation.
+#include <cstring>
 #include <map>
 #include <mutex>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "core/rng.hpp"
 #include "raster/rasterizer.hpp"
 #include "reference_raster.hpp"
 
@@ -123,6 +125,55 @@ TEST(Rasterizer, VaryingsArePerspectiveCorrect) {
     }
     // Snapping vertices to 1/256 pixel moves the plane slightly: 1e-3 scene units here.
     EXPECT_LT(max_rel, 1e-3);
+}
+
+// draw_all (every draw's chunks in one parallel loop) sets up the same triangles, in the same
+// order, as one draw() after another: the same depth buffer and the same fragments, with draws
+// of many chunks, of one triangle, of none, overlapping at equal depth (so the order decides).
+TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
+    const int w = 131, h = 77;
+    Pcg32 rng(11);
+    std::vector<std::vector<glm::vec4>> clip(6);
+    std::vector<std::vector<float>> vary(6);
+    std::vector<std::vector<std::uint32_t>> idx(6);
+    const std::size_t sizes[6] = {9000, 1, 0, 4100, 2048, 37};
+    for (std::size_t d = 0; d < 6; ++d) {
+        for (std::size_t t = 0; t < sizes[d]; ++t)
+            for (int k = 0; k < 3; ++k) {
+                const float wc = 0.5f + rng.next_float();
+                clip[d].push_back({(rng.next_float() * 2.4f - 1.2f) * wc, (rng.next_float() * 2.4f - 1.2f) * wc,
+                                   (d % 2 ? 0.5f : -0.2f + 0.1f * rng.next_float()) * wc, wc});
+                vary[d].push_back(static_cast<float>(d) + rng.next_float());
+                idx[d].push_back(static_cast<std::uint32_t>(idx[d].size()));
+            }
+    }
+    struct Hit {
+        std::uint32_t draw, primitive;
+        float depth, v;
+    };
+    auto render = [&](bool all, unsigned threads) {
+        ThreadPool pool(threads);
+        raster::Rasterizer r({w, h}, 32, 1, pool);
+        std::vector<raster::DrawCall> calls;
+        for (std::size_t d = 0; d < 6; ++d) {
+            const raster::DrawInput in{clip[d], vary[d], idx[d], d == 3 ? CullMode::Back : CullMode::None};
+            if (all) calls.push_back({static_cast<std::uint32_t>(d), in});
+            else r.draw(static_cast<std::uint32_t>(d), in);
+        }
+        if (all) r.draw_all(calls);
+        ImageR32F depth(w, h, 1.0f);
+        std::vector<Hit> last(static_cast<std::size_t>(w * h), Hit{~0u, ~0u, 0.0f, 0.0f});
+        r.execute(depth, [&](const raster::Fragment& f) {  // each pixel belongs to one tile
+            last[static_cast<std::size_t>(f.y * w + f.x)] = {f.draw, f.primitive, f.depth, f.varyings[0]};
+        });
+        return std::make_pair(depth, last);
+    };
+    const auto [depth_one, hits_one] = render(false, 2);
+    for (const unsigned threads : {0u, 1u, 2u, 4u}) {
+        const auto [depth_all, hits_all] = render(true, threads);
+        ASSERT_EQ(std::memcmp(depth_one.data(), depth_all.data(), depth_one.bytes()), 0) << threads << " threads";
+        ASSERT_EQ(std::memcmp(hits_one.data(), hits_all.data(), hits_one.size() * sizeof(Hit)), 0) << threads << " threads";
+    }
 }
 
 }  // namespace

@@ -200,16 +200,23 @@ public:
         std::vector<shaders::GBufferUniforms> uniforms;
         for (const MeshInstance& inst : frame.scene.instances)
             uniforms.push_back(draw_uniforms(frame, inst));
-        std::vector<glm::vec4> clip;
-        std::vector<float> varyings;
-        for (std::size_t d = 0; d < frame.scene.instances.size(); ++d) {
+        // Every draw's vertices, then every draw's triangles, each in one parallel loop.
+        const std::size_t draws = frame.scene.instances.size();
+        std::vector<std::vector<glm::vec4>> clip(draws);
+        std::vector<std::vector<float>> varyings(draws);
+        shade_vertices(frame, uniforms, layout, clip, varyings);
+        std::vector<raster::DrawCall> calls;
+        std::size_t triangles = 0;
+        for (std::size_t d = 0; d < draws; ++d) {
             const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
-            shade_vertices(frame, mesh, uniforms[d], layout, clip, varyings);
             const bool cull = frame.settings.cull_back_faces && !uniforms[d].double_sided;
-            rasterizer.draw(static_cast<std::uint32_t>(d),
-                            {clip, varyings, mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None,
-                             periodic_uv(layout, uniforms[d])});
+            calls.push_back({static_cast<std::uint32_t>(d),
+                             {clip[d], varyings[d], mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None,
+                              periodic_uv(layout, uniforms[d])}});
+            triangles += mesh.indices.size() / 3;
         }
+        rasterizer.reserve(triangles);
+        rasterizer.draw_all(calls);
 
         const auto& stats = rasterizer.stats();
         if (stats.nonfinite > 0)
@@ -287,21 +294,29 @@ private:
         return u;
     }
 
-    // The vertex stage: every vertex of the mesh, in parallel (each is independent).
-    static void shade_vertices(FrameContext& frame, const Mesh& mesh, const shaders::GBufferUniforms& u,
-                               const VaryingLayout& layout, std::vector<glm::vec4>& clip, std::vector<float>& varyings) {
-        const std::size_t n = mesh.positions.size();
-        const auto nv = static_cast<std::size_t>(layout.count);
-        clip.resize(n);
-        varyings.resize(n * nv);
+    // The vertex stage: every vertex of every draw, in parallel (each is independent), in
+    // chunks that never span two draws.
+    static void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms,
+                               const VaryingLayout& layout, std::vector<std::vector<glm::vec4>>& clip,
+                               std::vector<std::vector<float>>& varyings) {
         constexpr std::size_t kChunk = 4096;
-        frame.pool.parallel_for((n + kChunk - 1) / kChunk, [&](std::size_t c) {
-            for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+        const auto nv = static_cast<std::size_t>(layout.count);
+        std::vector<std::pair<std::size_t, std::size_t>> items;  // (draw, first vertex)
+        for (std::size_t d = 0; d < clip.size(); ++d) {
+            const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+            clip[d].resize(mesh.positions.size());
+            varyings[d].resize(mesh.positions.size() * nv);
+            for (std::size_t i = 0; i < mesh.positions.size(); i += kChunk) items.emplace_back(d, i);
+        }
+        frame.pool.parallel_for(items.size(), [&](std::size_t k) {
+            const auto [d, first] = items[k];
+            const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+            for (std::size_t i = first; i < std::min(mesh.positions.size(), first + kChunk); ++i) {
                 const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i],
                                                      mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[i]};
-                const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, u);
-                clip[i] = o.clip_position;
-                layout.pack(o.varyings, varyings.data() + i * nv);
+                const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, uniforms[d]);
+                clip[d][i] = o.clip_position;
+                layout.pack(o.varyings, varyings[d].data() + i * nv);
             }
         });
     }
