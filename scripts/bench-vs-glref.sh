@@ -2,11 +2,16 @@
 # Tessera against Mesa's llvmpipe (../shared/tools/glref) on the same work, interleaved in one
 # run as docs/performance.md asks: for each configuration, ROUNDS alternations of
 # `tessera bench --json` and glref, each reporting per-pass medians over its frames; prints a
-# markdown table of the medians over rounds and their ratio. Needs python3 and ../shared.
-#   scripts/bench-vs-glref.sh [ROUNDS]
+# markdown table of the medians over rounds and their ratio, the 1 -> 2 thread scaling and the
+# memory against the frame's buffers. Needs python3 and ../shared.
+#   scripts/bench-vs-glref.sh [ROUNDS] [--splice docs/performance.md]
+# With --splice, the three tables (side by side, thread scaling, memory) replace what lies
+# between the <!-- bench:NAME --> and <!-- /bench:NAME --> markers of that file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-2}
+splice=""
+if [[ "${2:-}" == "--splice" ]]; then splice=$(realpath "${3:?--splice needs a file}"); fi
 glref_src=${GLREF_SRC:-../shared/tools/glref}
 work=${GLREF_WORK:-/tmp/tessera-glref}
 tessera=build/release/engine/tessera
@@ -31,6 +36,12 @@ configs=(
   "spheres-720p-16-t2 $spheres 1280 720 16 2"
   "spheres-720p-16-t1 $spheres 1280 720 16 1"
 )
+# BENCH_ONLY=PATTERN keeps the configurations whose name contains it (e.g. cornell-720p).
+if [[ -n "${BENCH_ONLY:-}" ]]; then
+  kept=()
+  for c in "${configs[@]}"; do [[ "${c%% *}" == *"$BENCH_ONLY"* ]] && kept+=("$c"); done
+  configs=("${kept[@]}")
+fi
 for ((r = 0; r < rounds; ++r)); do
   for c in "${configs[@]}"; do
     read -r name scene w h n t <<<"$c"
@@ -41,11 +52,20 @@ for ((r = 0; r < rounds; ++r)); do
     echo "round $r: $name" >&2
   done
 done
-python3 - "$out" "$rounds" "${configs[@]}" <<'PY'
-import json, statistics, sys
-out, rounds, configs = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
-print("| configuration | pass | Tessera ms | llvmpipe ms | ratio (min-max over rounds) |")
-print("|---|---|---|---|---|")
+python3 - "$out" "$rounds" "$splice" "${configs[@]}" <<'PY'
+import json, re, statistics, sys
+out, rounds, splice, configs = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4:]
+med = statistics.median
+PASSES = ("gbuffer", "ssao", "blur", "lighting", "composite", "frame")
+
+def label(name):  # cornell-720p-16-t2 -> Cornell 1280x720, SSAO-16, 2 threads
+    scene, res, n, t = name.split("-")
+    size = {"720p": "1280×720", "1080p": "1920×1080"}[res]
+    threads = int(t[1:])
+    what = "Cornell" if scene == "cornell" else "spheres_grid (1 M triangles)"
+    return f"{what} {size}, SSAO-{n}, {threads} thread{'s' if threads > 1 else ''}"
+
+runs = {}
 for c in configs:
     name = c.split()[0]
     tess, gl = {}, {}
@@ -54,7 +74,8 @@ for c in configs:
         for p in t["passes"]:
             tess.setdefault(p["name"], []).append(p["median_ms"])
         tess.setdefault("frame", []).append(t["frame"]["median_ms"])
-        tess.setdefault("peak_rss_mib", []).append(t["peak_rss_bytes"] / 2**20)
+        for k in ("peak_rss_bytes", "peak_private_bytes", "buffer_bytes"):
+            tess.setdefault(k, []).append(t[k] / 2**20)
         for line in open(f"{out}/{name}.glref.{r}.jsonl"):
             j = json.loads(line)
             if j.get("type") != "pass": continue
@@ -62,15 +83,49 @@ for c in configs:
                 gl.setdefault(j["pass"], []).append(j["median_ms"])
             if j["method"] == "wall_single_glfinish" and j["pass"] == "frame":
                 gl.setdefault("frame", []).append(j["median_ms"])
-    for p in ("gbuffer", "ssao", "blur", "lighting", "composite", "frame"):
+    runs[name] = (tess, gl)
+
+table = ["| configuration | pass | Tessera ms | llvmpipe ms | ratio (min–max over rounds) |", "|---|---|---|---|---|"]
+for name, (tess, gl) in runs.items():
+    first = True
+    for p in PASSES:
         if p not in tess: continue
-        tm = statistics.median(tess[p])
+        tm = med(tess[p])
+        cfg = label(name) if first else ""
+        first = False
+        cell = f"**{p}**" if p == "frame" else p
         if p in gl:
-            gm = statistics.median(gl[p])
+            gm = med(gl[p])
             ratios = [a / b for a, b in zip(tess[p], gl[p])]
-            print(f"| {name} | {p} | {tm:.2f} | {gm:.2f} | {tm / gm:.2f}x ({min(ratios):.2f}-{max(ratios):.2f}) |")
+            ratio = f"{tm / gm:.2f}× ({min(ratios):.2f}–{max(ratios):.2f})"
+            table.append(f"| {cfg} | {cell} | {tm:.2f} | {gm:.2f} | {'**' + ratio + '**' if p == 'frame' else ratio} |")
         else:
-            print(f"| {name} | {p} | {tm:.2f} | - | (llvmpipe has no separate {p} pass) |")
-    print(f"| {name} | peak RSS | {statistics.median(tess['peak_rss_mib']):.0f} MiB | | |")
+            table.append(f"| {cfg} | {cell} | {tm:.2f} | — | (no llvmpipe pass) |")
+
+scaling = ["| configuration | " + " | ".join(PASSES) + " |", "|---" * (len(PASSES) + 1) + "|"]
+for name in runs:
+    if not name.endswith("-t2") or name[:-1] + "1" not in runs: continue
+    one, two = runs[name[:-1] + "1"], runs[name]
+    for who, k in (("Tessera", 0), ("llvmpipe", 1)):
+        cells = [f"{med(one[k][p]) / med(two[k][p]):.2f}×" if p in one[k] and p in two[k] else "—" for p in PASSES]
+        scaling.append(f"| {label(name).rsplit(',', 1)[0]}, {who} | " + " | ".join(cells) + " |")
+
+memory = ["| configuration | frame buffers | peak private | ratio | peak resident | ratio |", "|---|---|---|---|---|---|"]
+for name, (tess, _) in runs.items():
+    b, priv, rss = med(tess["buffer_bytes"]), med(tess["peak_private_bytes"]), med(tess["peak_rss_bytes"])
+    memory.append(f"| {label(name)} | {b:.1f} MiB | {priv:.1f} MiB | {priv / b:.2f}× | {rss:.1f} MiB | {rss / b:.2f}× |")
+
+blocks = {"table": table, "scaling": scaling, "memory": memory}
+for k, rows in blocks.items():
+    print("\n".join(rows) + "\n")
+if splice:
+    doc = open(splice).read()
+    for k, rows in blocks.items():
+        pattern = re.compile(rf"(<!-- bench:{k} -->\n).*?(<!-- /bench:{k} -->)", re.S)
+        if not pattern.search(doc): sys.exit(f"{splice}: no <!-- bench:{k} --> ... <!-- /bench:{k} --> markers")
+        doc = pattern.sub(lambda m: m.group(1) + "\n".join(rows) + "\n" + m.group(2), doc)
+    open(splice + ".tmp", "w").write(doc)
+    import os; os.replace(splice + ".tmp", splice)
+    print(f"spliced into {splice}", file=sys.stderr)
 PY
 rm -rf "$out"

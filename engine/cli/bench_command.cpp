@@ -1,11 +1,13 @@
 // tessera bench SCENE: per-pass timings over many frames (docs/performance.md). The JSON
 // names are read by other tools: passes[].name/median_ms/min_ms/max_ms, frame, triangles_per_s,
-// peak_rss_bytes.
+// peak_rss_bytes (and, added here, peak_private_bytes and buffer_bytes).
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +32,23 @@ struct BenchOptions {
 // are SSAO's CPU side).
 const char* stage_of(const std::string& pass) { return pass == "ssao_kernel" ? "ssao" : pass.c_str(); }
 
+// The process's private memory now: /proc/self/status's RssAnon (Linux), 0 where unknown.
+// Unlike the resident set it leaves out the shared libraries' file pages (83 MiB of
+// OpenImageIO and its plugins' libraries here), which do not depend on the frame.
+std::uint64_t private_bytes_now() {
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    std::uint64_t kib = 0;
+    while (status >> key) {
+        if (key == "RssAnon:") {
+            status >> kib;
+            return kib * 1024u;
+        }
+        status.ignore(1 << 12, '\n');
+    }
+    return 0;
+}
+
 int run_bench(BenchOptions& o) {
     if (o.frames < 1 || o.frames > 100000) throw InputError("--frames: must be in [1, 100000]");
     if (o.warmup < 0 || o.warmup > 100000) throw InputError("--warmup: must be in [0, 100000]");
@@ -38,9 +57,12 @@ int run_bench(BenchOptions& o) {
     std::map<std::string, std::vector<double>> per_stage;
     std::vector<std::string> order;
     std::vector<double> frame_ms;
-    std::uint64_t triangles = 0;
+    std::uint64_t triangles = 0, peak_private = 0, buffer_bytes = 0;
     for (int i = 0; i < o.warmup + o.frames; ++i) {
         const FrameResult f = render_frame(scene, s);
+        peak_private = std::max(peak_private, private_bytes_now());  // while the frame's buffers are alive
+        buffer_bytes = 0;
+        for (const BufferInfo& b : f.report.buffers) buffer_bytes += b.bytes;
         if (i < o.warmup) continue;
         std::map<std::string, double> sums;
         double total = 0.0;
@@ -77,6 +99,8 @@ int run_bench(BenchOptions& o) {
         j["triangles"] = triangles;
         j["triangles_per_s"] = tris_per_s;
         j["peak_rss_bytes"] = peak;
+        j["peak_private_bytes"] = peak_private;
+        j["buffer_bytes"] = buffer_bytes;
         std::puts(j.dump(2).c_str());
         return 0;
     }
@@ -88,7 +112,10 @@ int run_bench(BenchOptions& o) {
         std::printf("  %-10s %10.2f %10.2f %10.2f\n", stage.c_str(), t.median_ms, t.min_ms, t.max_ms);
     }
     std::printf("  %-10s %10.2f %10.2f %10.2f\n", "frame", frame.median_ms, frame.min_ms, frame.max_ms);
-    std::printf("  %.3g triangles/s in the G-buffer pass; peak resident memory %.1f MiB\n", tris_per_s, static_cast<double>(peak) / (1 << 20));
+    constexpr double kMiB = 1 << 20;
+    std::printf("  %.3g triangles/s in the G-buffer pass; peak resident memory %.1f MiB (private %.1f MiB), frame buffers %.1f MiB\n",
+                tris_per_s, static_cast<double>(peak) / kMiB, static_cast<double>(peak_private) / kMiB,
+                static_cast<double>(buffer_bytes) / kMiB);
     return 0;
 }
 
@@ -100,7 +127,7 @@ Command add_bench_command(CLI::App& app) {
     add_render_options(cmd, o->render);
     cmd->add_option("--frames", o->frames, "timed frames")->capture_default_str();
     cmd->add_option("--warmup", o->warmup, "untimed frames first")->capture_default_str();
-    cmd->add_flag("--json", o->json, "print JSON (passes[], frame, triangles_per_s, peak_rss_bytes) instead of a table");
+    cmd->add_flag("--json", o->json, "print JSON (passes[], frame, triangles_per_s, peak_rss_bytes, peak_private_bytes, buffer_bytes) instead of a table");
     return [o] { return run_bench(*o); };
 }
 

@@ -20,7 +20,7 @@ ThreadPool::~ThreadPool() {
 
 void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::size_t)>& fn) {
     if (count == 0) return;
-    if (workers_.empty()) {
+    if (workers_.empty() || count == 1) {  // one item: waking a worker only adds its latency
         for (std::size_t i = 0; i < count; ++i) fn(i);
         return;
     }

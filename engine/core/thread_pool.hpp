@@ -5,10 +5,10 @@
 // the passes that write large images: two cores writing interleaved rows or tiles of the
 // same buffers ran no faster than one on the 2-core machine (docs/performance.md, "Thread
 // scaling"), while halves scaled 2x. Which thread runs an item still varies from run to run,
-// so every caller must
-// therefore make each item's result independent of the thread and of the order (the
-// rasterizer does so by giving each tile to exactly one item). With 0 threads everything
-// runs on the calling thread, in index order, which is what a debugger session wants.
+// so every caller must make each item's result independent of the thread and of the order
+// (the rasterizer does so by giving each tile to exactly one item). With 0 threads everything
+// runs on the calling thread, in index order, which is what a debugger session wants; so does
+// a job of one item, which a worker would only start later.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>

@@ -84,6 +84,6 @@ tessera_cli_test(trace_outside 2 "--pixel 64,2: outside the 64x48 image" - trace
 
 # tessera bench: the JSON other tools read (docs/performance.md).
 add_test(NAME cli.bench_json COMMAND sh -c
-  "$<TARGET_FILE:tessera> bench cornell --width 64 --height 48 --threads 2 --frames 3 --warmup 1 --json > ${cli_out}/bench.json && for k in '\"name\": \"gbuffer\"' '\"name\": \"ssao\"' '\"name\": \"blur\"' '\"name\": \"lighting\"' '\"name\": \"composite\"' '\"median_ms\"' '\"min_ms\"' '\"max_ms\"' '\"frame\"' '\"triangles_per_s\"' '\"peak_rss_bytes\"'; do grep -qF \"$k\" ${cli_out}/bench.json || { echo missing $k; exit 1; }; done")
+  "$<TARGET_FILE:tessera> bench cornell --width 64 --height 48 --threads 2 --frames 3 --warmup 1 --json > ${cli_out}/bench.json && for k in '\"name\": \"gbuffer\"' '\"name\": \"ssao\"' '\"name\": \"blur\"' '\"name\": \"lighting\"' '\"name\": \"composite\"' '\"median_ms\"' '\"min_ms\"' '\"max_ms\"' '\"frame\"' '\"triangles_per_s\"' '\"peak_rss_bytes\"' '\"peak_private_bytes\"' '\"buffer_bytes\"'; do grep -qF \"$k\" ${cli_out}/bench.json || { echo missing $k; exit 1; }; done")
 set_tests_properties(cli.bench_json PROPERTIES LABELS cli)
 tessera_cli_test(bench_frames 2 "--frames: must be in" - bench cornell --frames 0)
