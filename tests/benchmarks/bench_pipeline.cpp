@@ -1,6 +1,9 @@
 // Google Benchmark micro-benchmarks of the pipeline's stages on the Cornell box. They measure;
 // they assert nothing. Run: build/release/tests/tessera_benchmarks [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
+#include <algorithm>
+#include <thread>
+#include <vector>
 #include <cstring>
 #include <limits>
 
@@ -173,4 +176,43 @@ BENCHMARK(BM_SsaoWide)->ArgsProduct({{16, 64}, {0, 1, 2}});
 
 }  // namespace
 
+namespace {
+
+// Why the thread pool gives each worker a contiguous slice of the items: two threads writing
+// the G-buffer's five 1280x720 targets (48 bytes per pixel) row by row, either interleaved
+// (row y to thread y % 2, as a shared counter hands them out) or in contiguous halves. On the
+// 2-core machine the interleaved rows ran no faster than one thread, the halves twice as fast.
+// Arg 0: one thread; 1: two, interleaved; 2: two, halves.
+void BM_TargetWrites(benchmark::State& state) {
+    constexpr int kW = 1280, kH = 720;
+    constexpr int kBytes[5] = {16, 12, 4, 12, 4};
+    std::vector<std::vector<float>> targets;
+    for (int b : kBytes) targets.emplace_back(static_cast<std::size_t>(kW) * kH * b / 4, 0.0f);
+    auto write_row = [&](int y) {
+        for (std::size_t k = 0; k < targets.size(); ++k) {
+            const std::size_t row = static_cast<std::size_t>(kW) * static_cast<std::size_t>(kBytes[k] / 4);
+            std::fill_n(targets[k].data() + static_cast<std::size_t>(y) * row, row, static_cast<float>(y));
+        }
+    };
+    const int mode = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        if (mode == 0) {
+            for (int y = 0; y < kH; ++y) write_row(y);
+        } else {
+            auto half = [&](int t) {
+                for (int i = 0; i < kH / 2; ++i) write_row(mode == 1 ? 2 * i + t : t * (kH / 2) + i);
+            };
+            std::thread other(half, 1);
+            half(0);
+            other.join();
+        }
+        benchmark::ClobberMemory();
+    }
+    state.SetBytesProcessed(state.iterations() * kW * kH * 48);
+}
+BENCHMARK(BM_TargetWrites)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+}  // namespace
+
 BENCHMARK_MAIN();
+
