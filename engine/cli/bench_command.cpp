@@ -33,7 +33,7 @@ struct BenchOptions {
 const char* stage_of(const std::string& pass) { return pass == "ssao_kernel" ? "ssao" : pass.c_str(); }
 
 // The process's private memory now: /proc/self/status's RssAnon (Linux), 0 where unknown.
-// Unlike the resident set it leaves out the shared libraries' file pages (83 MiB of
+// Unlike the resident set it leaves out the shared libraries' file pages (81 MiB of
 // OpenImageIO and its plugins' libraries here), which do not depend on the frame.
 std::uint64_t private_bytes_now() {
     std::ifstream status("/proc/self/status");
