@@ -71,6 +71,13 @@ struct FrameReport {
     std::string camera;
     std::string depth_mode = "standard";
     std::uint64_t memory_estimate = 0;  // bytes, estimated before allocating
+
+    // The path that ran for `stage` (see shader_paths), or "none" if the frame did not run it.
+    std::string shader_path(const std::string& stage) const {
+        for (const auto& [s, path] : shader_paths)
+            if (s == stage) return path;
+        return "none";
+    }
 };
 
 // The camera a frame is seen through, resolved once.

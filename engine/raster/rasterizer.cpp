@@ -36,11 +36,6 @@ struct Rasterizer::ChunkOutput {
 Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool)
     : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool) {}
 
-void Rasterizer::reserve(std::size_t triangles) {
-    triangles_.reserve(triangles);
-    varyings_.reserve(triangles * 3 * static_cast<std::size_t>(varying_count_));
-}
-
 void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& in) { draw_all({{draw_id, in}}); }
 
 // One chunk of one draw: assemble, cull, clip and set up its triangles into `o`.
@@ -121,8 +116,8 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     std::vector<ChunkOutput> out(chunks);
     pool_.parallel_for(chunks, [&](std::size_t k) { set_up_chunk(calls[items[k].first], items[k].second, out[k]); });
 
-    // The chunks' triangles, appended in order: the offsets first, then the copies in parallel
-    // (a serial append of a million triangles cost more than setting them up).
+    // The chunks' triangles, appended in order: the offsets first, one resize, then the copies
+    // in parallel (a serial append of a million triangles cost more than setting them up).
     std::vector<std::size_t> first_triangle(chunks + 1, triangles_.size()), first_varying(chunks + 1, varyings_.size());
     for (std::size_t c = 0; c < chunks; ++c) {
         const ChunkOutput& o = out[c];

@@ -54,10 +54,6 @@ class Rasterizer {
 public:
     Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool);
 
-    // Room for this many set-up triangles (clipping may add some), so that a frame of many
-    // draws does not copy the growing triangle list at each one.
-    void reserve(std::size_t triangles);
-
     void draw(std::uint32_t draw_id, const DrawInput& input);
     // Several draws at once, in this order: the same triangles as one draw() after another, but
     // the front-end work of all of them is spread over the threads together.

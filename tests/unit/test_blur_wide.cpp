@@ -66,13 +66,8 @@ TEST(BlurWide, ThePassReportsItsPathAndMatchesTheScalarPass) {
     const FrameResult wide = render_frame(scene, s);
     s.scalar_shaders = true;
     const FrameResult scalar = render_frame(scene, s);
-    auto path_of = [](const FrameReport& r) {
-        for (const auto& [stage, path] : r.shader_paths)
-            if (stage == "blur") return path;
-        return std::string("none");
-    };
-    EXPECT_EQ(path_of(wide.report), simd::isa_name(simd::available_isas().front()));
-    EXPECT_EQ(path_of(scalar.report), "scalar");
+    EXPECT_EQ(wide.report.shader_path("blur"), simd::isa_name(simd::available_isas().front()));
+    EXPECT_EQ(scalar.report.shader_path("blur"), "scalar");
     EXPECT_EQ(std::memcmp(wide.buffers.ssao_blur->data(), scalar.buffers.ssao_blur->data(), wide.buffers.ssao_blur->bytes()), 0);
 }
 

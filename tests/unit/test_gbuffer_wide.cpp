@@ -145,12 +145,6 @@ void expect_same(const std::optional<Image<Texel>>& a, const std::optional<Image
     EXPECT_EQ(std::memcmp(a->data(), b->data(), a->bytes()), 0) << name << " differs between the paths";
 }
 
-std::string path_of(const FrameReport& r, const std::string& stage) {
-    for (const auto& [s, path] : r.shader_paths)
-        if (s == stage) return path;
-    return "none";
-}
-
 TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
     for (const Scene& scene : {mixed_scene(), make_cornell_box()}) {
         RenderSettings s;
@@ -162,8 +156,8 @@ TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
         const FrameResult wide = render_frame(scene, s);
         s.scalar_shaders = true;
         const FrameResult scalar = render_frame(scene, s);
-        EXPECT_EQ(path_of(wide.report, "gbuffer_shading"), simd::isa_name(simd::available_isas().front())) << scene.source;
-        EXPECT_EQ(path_of(scalar.report, "gbuffer_shading"), "scalar") << scene.source;
+        EXPECT_EQ(wide.report.shader_path("gbuffer_shading"), simd::isa_name(simd::available_isas().front())) << scene.source;
+        EXPECT_EQ(scalar.report.shader_path("gbuffer_shading"), "scalar") << scene.source;
         expect_same(wide.buffers.depth, scalar.buffers.depth, "depth");
         expect_same(wide.buffers.position, scalar.buffers.position, "position");
         expect_same(wide.buffers.normal, scalar.buffers.normal, "normal");

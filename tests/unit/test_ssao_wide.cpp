@@ -150,13 +150,8 @@ TEST(SsaoWidePath, TheFrameReportNamesThePathAndBothPathsAgree) {
     const FrameResult wide = render_frame(scene, s);
     s.scalar_shaders = true;
     const FrameResult scalar = render_frame(scene, s);
-    auto path_of = [](const FrameReport& r) {
-        for (const auto& [stage, path] : r.shader_paths)
-            if (stage == "ssao") return path;
-        return std::string("none");
-    };
-    EXPECT_EQ(path_of(wide.report), simd::isa_name(simd::available_isas().front()));
-    EXPECT_EQ(path_of(scalar.report), "scalar");
+    EXPECT_EQ(wide.report.shader_path("ssao"), simd::isa_name(simd::available_isas().front()));
+    EXPECT_EQ(scalar.report.shader_path("ssao"), "scalar");
     EXPECT_TRUE(wide.buffers.ssao_view_z.has_value()) << "the vectorised path's scratch is reported";
     EXPECT_FALSE(scalar.buffers.ssao_view_z.has_value()) << "the scalar path needs no scratch";
     ASSERT_EQ(wide.buffers.ssao->texels().size(), scalar.buffers.ssao->texels().size());

@@ -155,14 +155,14 @@ private:
     mutable std::atomic<bool> mismatch_{false};
 };
 
-// The tile loop's sink: one fragment at a time through the shader, or, with run shading, whole
-// owner runs.
+// The tile loop's sink with run shading: whole owner runs on lanes, and one fragment at a time
+// through the shader for the runs RunShading leaves (textured draws).
 template <class Fragment>
 struct GBufferSink {
     const Fragment& fragment;
-    const RunShading* runs;
+    const RunShading& runs;
     void operator()(const raster::Fragment& f) const { fragment(f); }
-    bool shade_run(const raster::FragmentRun& r) const { return runs != nullptr && runs->shade_run(r); }
+    bool shade_run(const raster::FragmentRun& r) const { return runs.shade_run(r); }
 };
 
 class GBufferPass final : public Pass {
@@ -206,16 +206,13 @@ public:
         std::vector<std::vector<float>> varyings(draws);
         shade_vertices(frame, uniforms, layout, clip, varyings);
         std::vector<raster::DrawCall> calls;
-        std::size_t triangles = 0;
         for (std::size_t d = 0; d < draws; ++d) {
             const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
             const bool cull = frame.settings.cull_back_faces && !uniforms[d].double_sided;
             calls.push_back({static_cast<std::uint32_t>(d),
                              {clip[d], varyings[d], mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None,
                               periodic_uv(layout, uniforms[d])}});
-            triangles += mesh.indices.size() / 3;
         }
-        rasterizer.reserve(triangles);
         rasterizer.draw_all(calls);
 
         const auto& stats = rasterizer.stats();
@@ -244,7 +241,7 @@ public:
             frame.report.shader_paths.emplace_back("gbuffer_shading", "scalar");
         } else {
             const RunShading runs(*isa, uniforms, layout, targets);
-            rasterizer.execute_visible(*b.depth, depth_clear, background, GBufferSink<decltype(fragment)>{fragment, &runs}, isa);
+            rasterizer.execute_visible(*b.depth, depth_clear, background, GBufferSink<decltype(fragment)>{fragment, runs}, isa);
             if (runs.mismatch()) {
                 warn("gbuffer: the vectorised G-buffer shading (engine/simd/) differs from shaders_cpp/gbuffer.cpp "
                      "(was the shader edited?); this frame uses the scalar shader (--scalar-shaders skips the check)");
