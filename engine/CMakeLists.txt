@@ -54,8 +54,8 @@ add_library(tessera_engine_objects OBJECT
 # The vectorised fast paths (engine/simd/), one file per instruction set, picked at run time.
 # Only x86-64 has the wider ones; elsewhere all three files build the portable 4-lane code.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(simd/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(simd/kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq")
+  set_source_files_properties(simd/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2" COMPILE_DEFINITIONS TESSERA_ISA=avx2)
+  set_source_files_properties(simd/kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq" COMPILE_DEFINITIONS TESSERA_ISA=avx512)
 endif()
 set(tessera_engine_deps glm::glm Threads::Threads TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json embree)
 target_include_directories(tessera_engine_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})

@@ -28,10 +28,23 @@ foreach(line IN LISTS lab_lines)
     # The object of the replaced file, as CMake names it (e.g. .../ssao.cpp.o).
     string(REGEX REPLACE "^(shaders_cpp|engine)/" "" relative ${real_file})
     string(REPLACE "." "\\." pattern "/${relative}.o$")
+    # A shader with lane entry points is compiled for every instruction set, the student's
+    # file too; base objects first (shaders_cpp/CMakeLists.txt says why).
+    set(isa_objects)
+    foreach(isa IN LISTS tessera_shader_isas)
+      list(APPEND isa_objects $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects_${isa}>,EXCLUDE,${pattern}>)
+    endforeach()
+    if(${PROJECT_SOURCE_DIR}/${real_file} IN_LIST tessera_lane_shader_sources)
+      tessera_shader_isa_objects(${lab}_student ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/${base})
+      foreach(isa IN LISTS tessera_shader_isas)
+        list(APPEND isa_objects $<TARGET_OBJECTS:${lab}_student_${isa}>)
+      endforeach()
+    endif()
     add_executable(${lab}_grader ${grade} ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/${base}
       $<TARGET_OBJECTS:tessera_lab_common>
       $<FILTER:$<TARGET_OBJECTS:tessera_engine_objects>,EXCLUDE,${pattern}>
-      $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects>,EXCLUDE,${pattern}>)
+      $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects>,EXCLUDE,${pattern}>
+      ${isa_objects})
     target_include_directories(${lab}_grader PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR})
     target_link_libraries(${lab}_grader PRIVATE ${tessera_engine_deps} tessera_warnings)
     # A starter's TODOs leave parameters unused on purpose.

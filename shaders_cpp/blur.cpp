@@ -1,31 +1,66 @@
+// Stage 3: the AO blur, one source for one pixel (Float = float) and for W pixels at a time.
 #include "shaders_cpp/blur.hpp"
 
-#include <cmath>
+#include <algorithm>
+
+#include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/lib/texture.hpp"
 
 namespace tessera::shaders {
+namespace {
 
-float blur_box4(int x, int y, const ImageR32F& ao) {
-    float sum = 0.0f;
-    for (int dy = -2; dy < 2; ++dy)
-        for (int dx = -2; dx < 2; ++dx) sum += ao.clamped(x + dx, y + dy);
-    return sum / 16.0f;
+// The pixel a tap read, for the trace (the borders clamp).
+template <class Float>
+BlurTap tap_of(const Invocation<Float>& inv, const ImageR32F& ao, int dx, int dy, float value, float weight) {
+    return {std::clamp(inv.i0 * inv.step + dx, 0, ao.width() - 1), std::clamp(inv.j * inv.step + dy, 0, ao.height() - 1), value, weight};
 }
 
-float blur_bilateral4(int x, int y, const ImageR32F& ao, const ImageRGBA32F& position, float sigma) {
-    const glm::vec4 centre = position.at(x, y);
-    if (centre.w == 0.0f) return ao.at(x, y);  // background: nothing to blur
-    float sum = 0.0f, weights = 0.0f;
+}  // namespace
+
+template <class Float>
+Float blur_box4_fragment(const Invocation<Float>& inv, const ImageR32F& ao, BlurTrace* trace) {
+    Float sum = Float{} + 0.0f;
     for (int dy = -2; dy < 2; ++dy)
         for (int dx = -2; dx < 2; ++dx) {
-            const glm::vec4 p = position.clamped(x + dx, y + dy);
-            if (p.w == 0.0f) continue;
-            const float d = (p.z - centre.z) / sigma;
-            const float w = std::exp(-0.5f * d * d);
-            sum += w * ao.clamped(x + dx, y + dy);
-            weights += w;
+            const Float tap = texel_clamped(ao, inv, dx, dy);
+            sum += tap;
+            if constexpr (kScalar<Float>)
+                if (trace) trace->taps.push_back(tap_of(inv, ao, dx, dy, tap, 1.0f));
         }
-    // The tap at (x, y) is in the window (offsets -2..1 include 0), so weights >= 1.
-    return sum / weights;
+    return sum / 16.0f;
 }
+TESSERA_SCALAR_ONLY(template float blur_box4_fragment<float>(const Invocation<float>&, const ImageR32F&, BlurTrace*);)
+
+template <class Float>
+Float blur_bilateral4_fragment(const Invocation<Float>& inv, const ImageR32F& ao, const ImageRGBA32F& position, float sigma,
+                               BlurTrace* trace) {
+    const vec4<Float> centre = texel(position, inv);
+    Float sum = Float{} + 0.0f, weights = Float{} + 0.0f;
+    for (int dy = -2; dy < 2; ++dy)
+        for (int dx = -2; dx < 2; ++dx) {
+            const vec4<Float> p = texel_clamped(position, inv, dx, dy);
+            const Float d = (p.z - centre.z) / sigma;
+            // Background taps weigh 0.
+            const Float w = select(p.w != 0.0f, exp(-0.5f * d * d), Float{} + 0.0f);
+            const Float tap = texel_clamped(ao, inv, dx, dy);
+            sum += w * tap;
+            weights += w;
+            if constexpr (kScalar<Float>)
+                if (trace) trace->taps.push_back(tap_of(inv, ao, dx, dy, tap, w));
+        }
+    // The tap at the pixel itself is in the window (offsets -2..1 include 0), so a covered
+    // pixel has weights >= 1. A background pixel keeps its own value: nothing to blur.
+    return select(centre.w != 0.0f, sum / weights, texel(ao, inv));
+}
+TESSERA_SCALAR_ONLY(template float blur_bilateral4_fragment<float>(const Invocation<float>&, const ImageR32F&, const ImageRGBA32F&, float,
+                                                                   BlurTrace*);)
+
+template <class Float>
+void blur_block(const Block& block, const BlurInputs& in, const BlurUniforms& u, ImageR32F& out) {
+    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) {
+        store(out, inv, u.bilateral ? blur_bilateral4_fragment(inv, in.ao, *in.position, u.sigma, nullptr) : blur_box4_fragment(inv, in.ao, nullptr));
+    });
+}
+TESSERA_SHADER_ENTRY(blur_block, const Block&, const BlurInputs&, const BlurUniforms&, ImageR32F&)
 
 }  // namespace tessera::shaders

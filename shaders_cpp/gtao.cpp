@@ -17,7 +17,7 @@ float saturate(float v) { return std::clamp(v, 0.0f, 1.0f); }
 // the largest cosine between the view vector and the direction to a depth-buffer point
 // within the radius. Farther points fade toward the tangent-plane horizon `low_cos`, so
 // occluders just outside the radius do not pop in (XeGTAO's distance falloff).
-float horizon_cos(int x, int y, glm::vec2 screen_dir, float jitter, const SsaoInputs& in, const GtaoUniforms& u,
+float horizon_cos(int x, int y, glm::vec2 screen_dir, float jitter, const GtaoInputs& in, const GtaoUniforms& u,
                   const glm::vec3& p, const glm::vec3& v, const glm::vec3& axis, float low_cos) {
     // Occluders fade out over the outer 10 % of the radius: enough to avoid popping, narrow
     // enough to keep to the hard radius the ray-traced reference uses (XeGTAO's default
@@ -57,7 +57,7 @@ void gtao_budget(int samples, int& slices, int& steps) {
     steps = std::max(1, samples / (2 * slices));
 }
 
-float gtao_fragment(int x, int y, const SsaoInputs& in, const GtaoUniforms& u) {
+float gtao_fragment(int x, int y, const GtaoInputs& in, const GtaoUniforms& u) {
     const glm::vec4 frag = in.position.at(x, y);
     if (frag.w == 0.0f) return 1.0f;
     const glm::vec3 p(frag);

@@ -11,6 +11,11 @@
 
 namespace tessera::shaders {
 
+struct GtaoInputs {
+    const ImageRGBA32F& position;  // view space xyz, w = 1 where covered
+    const ImageRGB32F& normal;     // view space, unit length
+};
+
 struct GtaoUniforms {
     const NoiseTexture* noise = nullptr;  // rotates the slices and jitters the steps per pixel
     glm::mat4 projection{1.0f};
@@ -23,6 +28,6 @@ struct GtaoUniforms {
 // The slice and step counts for a budget of `samples` depth taps (slices x 2 x steps).
 void gtao_budget(int samples, int& slices, int& steps);
 
-float gtao_fragment(int x, int y, const SsaoInputs& in, const GtaoUniforms& u);
+float gtao_fragment(int x, int y, const GtaoInputs& in, const GtaoUniforms& u);
 
 }  // namespace tessera::shaders

@@ -1,76 +1,122 @@
+// Stage 2b: SSAO with a normal-oriented hemisphere kernel (Chapman 2013; LearnOpenGL ssao.fs).
+// One source for every path: `Float` is float when one pixel is shaded (--threads 0, the
+// debugger, the trace) and a vector of W pixels' values on the fast path, as a GPU runs one
+// invocation per SIMD lane. Where GLSL would branch, a lane uses a mask (select).
 #include "shaders_cpp/ssao.hpp"
 
-#include <cmath>
-
-#include <glm/geometric.hpp>
+#include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/lib/texture.hpp"
+#include "shaders_cpp/lib/vec.hpp"
 
 namespace tessera::shaders {
 namespace {
 
-float smoothstep(float edge0, float edge1, float x) {
-    const float t = glm::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
-
 // A unit vector perpendicular to unit n (Duff et al. 2017, "Building an Orthonormal Basis,
-// Revisited", JCGT 6(1)): continuous and branch-safe for every n.
-glm::vec3 any_perpendicular(const glm::vec3& n) {
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z);
-    const float b = n.x * n.y * a;
-    return glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x);
+// Revisited", JCGT 6(1)): continuous and branch-free for every n.
+template <class Float>
+vec3<Float> any_perpendicular(const vec3<Float>& n) {
+    const Float sign = simd::sign_of(n.z);
+    const Float a = -1.0f / (sign + n.z);
+    const Float b = n.x * n.y * a;
+    return {1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x};
 }
 
 }  // namespace
 
-glm::mat3 ssao_tbn(const glm::vec3& normal, const glm::vec3& noise) {
+template <class Float>
+mat3<Float> ssao_tbn(const vec3<Float>& normal, const vec3<Float>& noise) {
     // Gram-Schmidt: remove from the noise vector its component along the normal.
-    glm::vec3 tangent = noise - normal * glm::dot(noise, normal);
-    const float len = glm::length(tangent);
+    const vec3<Float> t = noise - normal * dot(noise, normal);
+    const Float len = length(t);
     // 1e-4 relative to |noise| keeps the tangent's direction accurate to ~1e-3 rad in float.
-    tangent = len > 1e-4f * glm::length(noise) && len > 0.0f ? tangent / len : any_perpendicular(normal);
-    const glm::vec3 bitangent = glm::cross(normal, tangent);
-    return glm::mat3(tangent, bitangent, normal);
+    const MaskOf<Float> usable = (len > 1e-4f * length(noise)) & (len > 0.0f);
+    const vec3<Float> tangent = select(usable, t / len, any_perpendicular(normal));
+    const vec3<Float> bitangent = cross(normal, tangent);
+    return mat3<Float>(tangent, bitangent, normal);
 }
 
-float ssao_fragment(int x, int y, const SsaoInputs& in, const SsaoUniforms& u) {
-    const glm::vec4 frag = in.position.at(x, y);
-    if (frag.w == 0.0f) return 1.0f;  // background: nothing to occlude
+TESSERA_SCALAR_ONLY(template mat3<float> ssao_tbn<float>(const vec3<float>&, const vec3<float>&);)
+
+namespace {
+
+// A sample's pixel coordinate: floor(clamp(v, 0, last)), and 0 for NaN (always a pixel of the
+// image, so the depth read is valid even for a sample that will not count).
+template <class Float>
+IntOf<Float> pixel_of(Float v, float last) {
+    return simd::to_int(min(select(v > 0.0f, v, Float{} + 0.0f), Float{} + last));
+}
+
+}  // namespace
+
+template <class Float>
+Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const SsaoUniforms& u, SsaoTrace* trace) {
+    using vec3 = shaders::vec3<Float>;
+    const vec4<Float> frag = texel(in.position, inv);
+    const MaskOf<Float> covered = frag.w != 0.0f;  // background: nothing to occlude
     // Optionally pulled toward the eye (at the view-space origin) by a fraction of its distance:
     // at grazing angles the depth buffer's own rounding then no longer occludes the surface
     // (XeGTAO, Intel 2021, "viewspaceZ * 0.99999").
-    const glm::vec3 frag_pos = glm::vec3(frag) * (1.0f - u.center_offset);
-    const glm::vec3 normal = in.normal.at(x, y);
+    const vec3 frag_pos = frag.xyz() * (1.0f - u.center_offset);
+    const vec3 normal = texel(in.normal, inv);
     // The 4x4 noise texture tiles the screen: each pixel of a 4x4 block rotates the kernel
     // differently, and the blur pass averages the 16 rotations away. (At half resolution it
     // tiles the grid of pixels AO is computed at.)
-    const int noise_x = x / u.pixel_step % kNoiseSize, noise_y = y / u.pixel_step % kNoiseSize;
-    const glm::vec3 random_vec = (*u.noise)[static_cast<std::size_t>(noise_y * kNoiseSize + noise_x)];
-    const glm::mat3 tbn = ssao_tbn(normal, random_vec);
+    const IntOf<Float> noise_index = (inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3);
+    const float* noise = &u.noise->front().x;
+    const vec3 random_vec{simd::gather<Float>(noise, noise_index * 3), simd::gather<Float>(noise + 1, noise_index * 3),
+                          simd::gather<Float>(noise + 2, noise_index * 3)};
+    const mat3<Float> tbn = ssao_tbn(normal, random_vec);
+    if constexpr (kScalar<Float>)
+        if (trace) *trace = {random_vec, tbn[0], tbn[1], {}, 1.0f};
 
-    const int width = in.position.width(), height = in.position.height();
-    const auto& kernel = *u.kernel;
-    float occlusion = 0.0f;
-    for (const glm::vec3& k : kernel) {
-        // The sample in view space: the kernel rotated onto the normal's hemisphere.
-        const glm::vec3 sample_pos = frag_pos + tbn * k * u.radius;
-        // Project it to the screen to find the pixel whose depth it is compared with.
-        const glm::vec4 offset = u.projection * glm::vec4(sample_pos, 1.0f);
-        if (!(offset.w > 0.0f)) continue;  // behind the camera (radius larger than the depth)
-        const float ndc_x = offset.x / offset.w, ndc_y = offset.y / offset.w;
-        if (!std::isfinite(ndc_x) || !std::isfinite(ndc_y)) continue;
-        const int sx = static_cast<int>(std::floor(glm::clamp((ndc_x * 0.5f + 0.5f) * width, 0.0f, width - 1.0f)));
-        const int sy = static_cast<int>(std::floor(glm::clamp((0.5f - ndc_y * 0.5f) * height, 0.0f, height - 1.0f)));
-        const glm::vec4 scene = in.position.at(sx, sy);
-        if (scene.w == 0.0f) continue;  // background there: it occludes nothing
-        const float sample_depth = scene.z;
+    const int width = in.view_depth.width(), height = in.view_depth.height();
+    Float occlusion = Float{} + 0.0f;
+    for (const glm::vec3& k : *u.kernel) {
+        // The sample in view space: the kernel rotated onto the normal's hemisphere and scaled
+        // by the radius (scaled first: one uniform product instead of one per pixel).
+        const vec3 rotated = tbn * shaders::vec3<float>(k);
+        const vec3 sample_pos = frag_pos + rotated * u.radius;
+        // Project it to the screen to find the pixel whose depth it is compared with. One
+        // reciprocal of w serves both coordinates.
+        const vec4<Float> offset = transform_point(u.projection, sample_pos);
+        const MaskOf<Float> in_front = offset.w > 0.0f;  // not behind the camera (radius > depth)
+        const Float inv_w = 1.0f / offset.w;
+        const Float ndc_x = offset.x * inv_w, ndc_y = offset.y * inv_w;
+        const MaskOf<Float> on_screen = in_front & simd::is_finite(ndc_x) & simd::is_finite(ndc_y);
+        const IntOf<Float> sx = pixel_of((ndc_x * 0.5f + 0.5f) * static_cast<float>(width), width - 1.0f);
+        const IntOf<Float> sy = pixel_of((0.5f - ndc_y * 0.5f) * static_cast<float>(height), height - 1.0f);
+        const Float sample_depth = texel_at<Float>(in.view_depth, sx, sy);
         // Occluded when the surface seen at that pixel is in front of the sample (view space
-        // z grows toward the camera). The range check fades out occluders much farther away
-        // than the radius, which would otherwise darken silhouettes (halos).
-        const float range = smoothstep(0.0f, 1.0f, u.radius / std::fmax(std::fabs(frag_pos.z - sample_depth), 1e-30f));
-        occlusion += (sample_depth >= sample_pos.z + u.bias ? 1.0f : 0.0f) * range;
+        // z grows toward the camera). Background (-infinity) is in front of nothing.
+        const MaskOf<Float> occluded = on_screen & (sample_depth >= sample_pos.z + u.bias);
+        // The range check fades out occluders much farther away than the radius, which would
+        // otherwise darken silhouettes (halos): smoothstep(0, 1, radius / |dz|), which is 1
+        // wherever |dz| <= radius, so the division is done only if some lane needs it.
+        const Float dz = abs(frag_pos.z - sample_depth);
+        Float range = Float{} + 1.0f;
+        if (any(occluded & (dz > u.radius))) range = select(dz > u.radius, smoothstep01(u.radius / dz), range);
+        occlusion += select(occluded, range, Float{} + 0.0f);
+        if constexpr (kScalar<Float>)
+            if (trace) {
+                const bool background = sample_depth == -__builtin_inff();
+                trace->samples.push_back({k, rotated, sample_pos, in_front ? sx : -1, in_front ? sy : -1, background ? 0.0f : sample_depth,
+                                          background || !on_screen ? 0.0f : range, occluded,
+                                          !in_front ? "behind the camera" : (!on_screen ? "off the screen" : (background ? "lands on background" : ""))});
+            }
     }
-    return 1.0f - occlusion / static_cast<float>(kernel.size());
+    const Float ao = select(covered, 1.0f - occlusion / static_cast<float>(u.kernel->size()), Float{} + 1.0f);
+    if constexpr (kScalar<Float>)
+        if (trace) trace->ao = ao;
+    return ao;
 }
+TESSERA_SCALAR_ONLY(template float ssao_fragment<float>(const Invocation<float>&, const SsaoInputs&, const SsaoUniforms&, SsaoTrace*);)
+
+// Gram-Schmidt. When the noise vector is (nearly) parallel to the normal, any vector
+// perpendicular to the normal is used instead, so the basis is never NaN.
+template <class Float>
+void ssao_block(const Block& block, const SsaoInputs& in, const SsaoUniforms& u, ImageR32F& out, SsaoTrace* trace) {
+    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) { store(out, inv, ssao_fragment(inv, in, u, trace)); });
+}
+TESSERA_SHADER_ENTRY(ssao_block, const Block&, const SsaoInputs&, const SsaoUniforms&, ImageR32F&, SsaoTrace*)
 
 }  // namespace tessera::shaders

@@ -68,7 +68,7 @@ set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABE
 # The debugger recipe (docs/debugging.md), in gdb batch mode: needs a build with debug info
 # and no optimisation, so it runs in the `debug` preset (`ctest --preset debug -L debugger`).
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  foreach(case "ssao;ssao_fragment;x=20, y=25" "gbuffer;gbuffer_fragment;in=" "blur;blur_box4;x=20, y=25"
+  foreach(case "ssao;ssao_fragment<float>;inv=" "gbuffer;gbuffer_fragment;in=" "blur;blur_box4_fragment<float>;inv="
                 "lighting;lighting_fragment;in=" "composite;composite_fragment;hdr=")
     list(GET case 0 stage)
     list(GET case 1 shader)

@@ -9,6 +9,7 @@
 #include "debug/fragment_history.hpp"
 #include "pipeline/renderer.hpp"
 #include "pipeline/view_lights.hpp"
+#include "shaders_cpp/blur.hpp"
 #include "shaders_cpp/composite.hpp"
 #include "shaders_cpp/lighting.hpp"
 #include "shaders_cpp/ssao.hpp"
@@ -16,12 +17,8 @@
 namespace tessera::debug {
 namespace {
 
-float smoothstep01(float x) {
-    const float t = glm::clamp(x, 0.0f, 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
-
-// The SSAO shader's steps for one pixel, recorded (shaders_cpp/ssao.cpp does the same sums).
+// The SSAO shader run once more for this pixel, with a trace: the samples are what the shader
+// itself computed (shaders_cpp/ssao.cpp), on the frame's own buffers.
 void trace_ssao(const FrameResult& f, const FrameCamera& cam, const RenderSettings& s, PixelTrace& t) {
     const FrameBuffers& b = f.buffers;
     t.ssao_method = s.ssao.method == AoMethod::Gtao ? "gtao" : "kernel";
@@ -33,57 +30,40 @@ void trace_ssao(const FrameResult& f, const FrameCamera& cam, const RenderSettin
         t.ssao_method += " (half resolution: this pixel's AO is upsampled from its neighbours; trace an even pixel)";
         return;
     }
-    const glm::vec3 p = t.position * (1.0f - s.ssao.center_offset);
-    t.noise = (*b.ssao_noise)[static_cast<std::size_t>((t.y / step % shaders::kNoiseSize) * shaders::kNoiseSize + t.x / step % shaders::kNoiseSize)];
-    const glm::mat3 tbn = shaders::ssao_tbn(t.normal, t.noise);
-    t.tangent = tbn[0];
-    t.bitangent = tbn[1];
-    float occlusion = 0.0f;
-    for (const glm::vec3& k : *b.ssao_kernel) {
-        SsaoSampleRecord r;
-        r.kernel = k;
-        r.rotated = tbn * k;
-        r.view_position = p + r.rotated * s.ssao.radius;
-        const glm::vec4 offset = cam.projection * glm::vec4(r.view_position, 1.0f);
-        if (!(offset.w > 0.0f)) {
-            r.note = "behind the camera";
-        } else {
-            const float nx = offset.x / offset.w, ny = offset.y / offset.w;
-            r.pixel_x = static_cast<int>(std::floor(glm::clamp((nx * 0.5f + 0.5f) * s.width, 0.0f, s.width - 1.0f)));
-            r.pixel_y = static_cast<int>(std::floor(glm::clamp((0.5f - ny * 0.5f) * s.height, 0.0f, s.height - 1.0f)));
-            const glm::vec4 scene = b.position->at(r.pixel_x, r.pixel_y);
-            if (scene.w == 0.0f) {
-                r.note = "lands on background";
-            } else {
-                r.scene_depth = scene.z;
-                r.range = smoothstep01(s.ssao.radius / std::fmax(std::fabs(p.z - scene.z), 1e-30f));
-                r.occluded = scene.z >= r.view_position.z + s.ssao.bias;
-                if (r.occluded) occlusion += r.range;
-            }
-        }
-        t.samples.push_back(r);
-    }
-    t.ao_traced = 1.0f - occlusion / static_cast<float>(b.ssao_kernel->size());
-    if (std::fabs(t.ao_traced - t.ao_shader) > 1e-5f) t.mismatches.push_back("ssao");
+    shaders::SsaoUniforms u;
+    u.kernel = &*b.ssao_kernel;
+    u.noise = &*b.ssao_noise;
+    u.projection = cam.projection;
+    u.radius = s.ssao.radius;
+    u.bias = s.ssao.bias;
+    u.center_offset = s.ssao.center_offset;
+    const shaders::SsaoInputs in{*b.position, *b.normal, *b.ssao_view_z};
+    shaders::SsaoTrace trace;
+    shaders::ssao_at(t.x / step, t.y / step, in, u, step, &trace);
+    t.noise = trace.noise;
+    t.tangent = trace.tangent;
+    t.bitangent = trace.bitangent;
+    for (const shaders::SsaoSampleStep& k : trace.samples)
+        t.samples.push_back({k.kernel, k.rotated, k.view_position, k.pixel_x, k.pixel_y, k.scene_depth, k.range, k.occluded, k.note});
+    t.ao_traced = trace.ao;
+    // The frame ran the lane instantiation; the trace, the scalar one. They are one source, so
+    // a difference here is a bug in the engine's loads or dispatch, not in the shader.
+    if (t.ao_traced != t.ao_shader) t.mismatches.push_back("ssao");
 }
 
+// The blur shader run once more for this pixel, recording the taps it read.
 void trace_blur(const FrameResult& f, const RenderSettings& s, PixelTrace& t) {
     const FrameBuffers& b = f.buffers;
-    t.blur = s.blur == BlurMode::Bilateral ? "bilateral" : "box4";
+    const bool bilateral = s.blur == BlurMode::Bilateral;
+    t.blur = bilateral ? "bilateral" : "box4";
     t.ao_blurred = b.ssao_blur->at(t.x, t.y);
-    const glm::vec4 centre = b.position->at(t.x, t.y);
-    if (s.blur == BlurMode::Bilateral && centre.w == 0.0f) return;
-    for (int dy = -2; dy < 2; ++dy)
-        for (int dx = -2; dx < 2; ++dx) {
-            const int x = std::clamp(t.x + dx, 0, s.width - 1), y = std::clamp(t.y + dy, 0, s.height - 1);
-            float w = 1.0f;
-            if (s.blur == BlurMode::Bilateral) {
-                const glm::vec4 p = b.position->at(x, y);
-                const float d = (p.z - centre.z) / (0.5f * s.ssao.radius);
-                w = p.w == 0.0f ? 0.0f : std::exp(-0.5f * d * d);
-            }
-            t.taps.push_back({x, y, b.ssao->at(x, y), w});
-        }
+    if (bilateral && b.position->at(t.x, t.y).w == 0.0f) return;  // a background pixel keeps its AO
+    shaders::BlurTrace trace;
+    const shaders::Invocation<float> pixel{t.x, t.y, 1, 1};
+    const float again = bilateral ? shaders::blur_bilateral4_fragment<float>(pixel, *b.ssao, *b.position, 0.5f * s.ssao.radius, &trace)
+                                  : shaders::blur_box4_fragment<float>(pixel, *b.ssao, &trace);
+    for (const shaders::BlurTap& tap : trace.taps) t.taps.push_back({tap.x, tap.y, tap.ao, tap.weight});
+    if (again != t.ao_blurred) t.mismatches.push_back("blur");
 }
 
 void trace_lighting(const FrameResult& f, const Scene& scene, const FrameCamera& cam, const RenderSettings& s, PixelTrace& t) {

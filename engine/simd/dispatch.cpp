@@ -1,17 +1,12 @@
 // Which vectorised path this CPU runs: each is compiled for three instruction sets
 // (kernels_<isa>.cpp) and chosen here, at run time.
-#include "simd/blur_wide.hpp"
 #include "simd/composite_wide.hpp"
 #include "simd/coverage_wide.hpp"
 #include "simd/gbuffer_wide.hpp"
 #include "simd/lighting_wide.hpp"
-#include "simd/ssao_wide.hpp"
 
 namespace tessera::simd {
 
-void ssao_wide_block_sse2(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
-void ssao_wide_block_avx2(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
-void ssao_wide_block_avx512(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end);
 void lighting_wide_rows_sse2(const LightingWideFrame& f, int row_begin, int row_end);
 void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_end);
 void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int row_end);
@@ -27,9 +22,6 @@ void barycentrics_row_avx512(const BarycentricRow& row);
 void gbuffer_wide_row_sse2(const GBufferWideRow& row);
 void gbuffer_wide_row_avx2(const GBufferWideRow& row);
 void gbuffer_wide_row_avx512(const GBufferWideRow& row);
-void box_blur4_rows_sse2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
-void box_blur4_rows_avx2(const float* ao, int width, int height, float* out, int row_begin, int row_end);
-void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end);
 
 std::vector<Isa> available_isas() {
     std::vector<Isa> isas;
@@ -48,24 +40,6 @@ std::string isa_name(Isa isa) {
         case Isa::Sse2x4: break;
     }
     return "sse2x4";
-}
-
-void ssao_wide_block(Isa isa, const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end) {
-    switch (isa) {
-        case Isa::Avx512x16: return ssao_wide_block_avx512(f, i_begin, i_end, j_begin, j_end);
-        case Isa::Avx2x8: return ssao_wide_block_avx2(f, i_begin, i_end, j_begin, j_end);
-        case Isa::Sse2x4: break;
-    }
-    ssao_wide_block_sse2(f, i_begin, i_end, j_begin, j_end);
-}
-
-void box_blur4_interior_rows(Isa isa, const float* ao, int width, int height, float* out, int row_begin, int row_end) {
-    switch (isa) {
-        case Isa::Avx512x16: return box_blur4_rows_avx512(ao, width, height, out, row_begin, row_end);
-        case Isa::Avx2x8: return box_blur4_rows_avx2(ao, width, height, out, row_begin, row_end);
-        case Isa::Sse2x4: break;
-    }
-    box_blur4_rows_sse2(ao, width, height, out, row_begin, row_end);
 }
 
 void lighting_wide_rows(Isa isa, const LightingWideFrame& f, int row_begin, int row_end) {

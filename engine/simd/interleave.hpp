@@ -10,6 +10,7 @@
 #include "simd/lanes.hpp"
 
 namespace tessera::simd {
+inline namespace TESSERA_ISA_NAMESPACE {
 
 // Channel Offset of the W pixels whose C channels (C = 3 or 4) lie interleaved across
 // v[0] .. v[C-1]: lane j = element C j + Offset of the vectors laid end to end.
@@ -90,4 +91,5 @@ inline void store_planes(float* out, const F<W> (&plane)[C], int n) {
     store_planes<W, C>(out, plane, n, std::make_index_sequence<C>{});
 }
 
+}  // namespace TESSERA_ISA_NAMESPACE
 }  // namespace tessera::simd

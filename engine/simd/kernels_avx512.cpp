@@ -1,20 +1,10 @@
 // The vectorised paths compiled for avx512, 16 lanes (compile flags: engine/CMakeLists.txt).
-#include "simd/blur_wide_isa.hpp"
 #include "simd/composite_wide_isa.hpp"
 #include "simd/coverage_wide_isa.hpp"
 #include "simd/gbuffer_wide_isa.hpp"
 #include "simd/lighting_wide_isa.hpp"
-#include "simd/ssao_wide_isa.hpp"
 
 namespace tessera::simd {
-
-void ssao_wide_block_avx512(const SsaoWideFrame& f, int i_begin, int i_end, int j_begin, int j_end) {
-    ssao_block<16>(f, i_begin, i_end, j_begin, j_end);
-}
-
-void box_blur4_rows_avx512(const float* ao, int width, int height, float* out, int row_begin, int row_end) {
-    box_blur4_rows<16>(ao, width, height, out, row_begin, row_end);
-}
 
 void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int row_end) { lighting_rows<16>(f, row_begin, row_end); }
 

@@ -7,17 +7,26 @@
 // Every operation is the IEEE-754 operation the scalar shader performs, lane by lane, with
 // the same rounding: +, -, *, / and sqrt are correctly rounded in both, and the build turns
 // off FMA contraction (-ffp-contract=off), so a vectorised path can reproduce a scalar shader
-// bit for bit. Include this header only from files compiled for one ISA (engine/simd/*_isa.cpp)
-// and keep everything they define internal: an inline function compiled for AVX-512 must
-// never be the copy the linker picks for the rest of the program.
+// bit for bit. Everything here is in the instruction set's own namespace (isa_namespace.hpp).
+//
+// Two spellings of the same operations: W-templated ones (select<W>, splat<W>, ...) for the
+// engine's own row kernels, and type-generic ones (select, min, sqrt, to_int, ...) that take
+// `float` as well as F<W>, so one shader template instantiates on a single pixel (float,
+// bool masks: what a student steps through) and on W pixels in lockstep (F<W>, I<W> masks).
+#include <bit>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
+#include "simd/isa_namespace.hpp"
+
 namespace tessera::simd {
+inline namespace TESSERA_ISA_NAMESPACE {
 
 template <int W>
 struct Lanes {
@@ -158,4 +167,130 @@ constexpr I<W> mask_of(std::index_sequence<J...>) {
     return I<W>{Fn{}(static_cast<int>(J))...};
 }
 
+// ---- Type-generic operations: Float is float (one pixel) or F<W> (W pixels). ----
+
+// The lane count of Float, its integer lanes and its comparison result (a mask).
+template <class Float>
+struct LaneTraits {
+    static constexpr int width = static_cast<int>(sizeof(Float) / sizeof(float));
+    using Int = decltype(Float{} < Float{});
+    using Mask = Int;
+};
+template <>
+struct LaneTraits<float> {
+    static constexpr int width = 1;
+    using Int = std::int32_t;
+    using Mask = bool;
+};
+template <class Float> using IntOf = typename LaneTraits<Float>::Int;
+template <class Float> using MaskOf = typename LaneTraits<Float>::Mask;
+template <class Float> constexpr int kWidth = LaneTraits<Float>::width;
+template <class Float> constexpr bool kScalar = std::is_same_v<Float, float>;
+
+// The value of `mask` where it is set, of `otherwise` elsewhere (a ?: that every lane takes).
+template <class T, class M>
+inline T select(M mask, T if_true, T if_false) {
+    if constexpr (std::is_arithmetic_v<T>) {
+        return mask ? if_true : if_false;
+    } else {
+        using Int = decltype(mask);
+        return reinterpret_cast<T>((reinterpret_cast<Int>(if_true) & mask) | (reinterpret_cast<Int>(if_false) & ~mask));
+    }
+}
+
+// Whether any / every lane of a mask is set. (A one-pixel mask may be an int: bool & bool.)
+template <class M>
+inline unsigned lane_bits(M m) {
+    constexpr int W = static_cast<int>(sizeof(M) / sizeof(std::int32_t));
+#if defined(__AVX512F__)
+    if constexpr (W == 16) return _mm512_test_epi32_mask(reinterpret_cast<__m512i>(m), reinterpret_cast<__m512i>(m));
+#endif
+#if defined(__AVX__)
+    if constexpr (W == 8) return static_cast<unsigned>(_mm256_movemask_ps(reinterpret_cast<__m256>(m)));
+#endif
+#if defined(__SSE2__)
+    if constexpr (W == 4) return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
+#endif
+    unsigned bits = 0;
+    for (int l = 0; l < W; ++l) bits |= (m[l] != 0 ? 1u : 0u) << l;
+    return bits;
+}
+template <class M>
+inline bool any(M m) {
+    if constexpr (std::is_arithmetic_v<M>) return m != 0;
+    else return lane_bits(m) != 0;
+}
+template <class M>
+inline bool all(M m) {
+    if constexpr (std::is_arithmetic_v<M>) return m != 0;
+    else return lane_bits(m) == (1u << (sizeof(M) / sizeof(std::int32_t))) - 1u;
+}
+
+// glm's min and max, operand order included (min(a, b) = b < a ? b : a), so NaN handling is
+// glm's too: a NaN in `a` passes through, a NaN in `b` does not.
+template <class Float> inline Float min(Float a, Float b) { return select(b < a, b, a); }
+template <class Float> inline Float max(Float a, Float b) { return select(a < b, b, a); }
+template <class Float> inline Float clamp(Float x, Float lo, Float hi) { return min(max(x, lo), hi); }
+
+template <class Float>
+inline IntOf<Float> bits_of(Float x) {
+    if constexpr (kScalar<Float>) return std::bit_cast<std::int32_t>(x);
+    else return reinterpret_cast<IntOf<Float>>(x);
+}
+template <class Float, class Int>
+inline Float from_bits(Int i) {
+    if constexpr (kScalar<Float>) return std::bit_cast<float>(static_cast<std::int32_t>(i));
+    else return reinterpret_cast<Float>(i);
+}
+
+template <class Float> inline Float abs(Float x) { return from_bits<Float>(bits_of(x) & 0x7fffffff); }
+// +1 or -1 with the sign of x (std::copysign(1, x)).
+template <class Float>
+inline Float sign_of(Float x) {
+    return from_bits<Float>((bits_of(x) & static_cast<std::int32_t>(0x80000000u)) | 0x3f800000);
+}
+template <class Float> inline MaskOf<Float> is_finite(Float x) { return abs(x) <= 3.40282347e+38f; }
+
+// Correctly rounded square root (IEEE 754), the same bits on every path.
+template <class Float>
+inline Float sqrt(Float x) {
+    if constexpr (kScalar<Float>) {
+        return __builtin_sqrtf(x);
+    } else {
+        return sqrt<kWidth<Float>>(x);
+    }
+}
+
+// Truncation toward zero, for lanes within int's range (a NaN lane must be masked first).
+template <class Float>
+inline IntOf<Float> to_int(Float x) {
+    if constexpr (kScalar<Float>) return static_cast<std::int32_t>(x);
+    else return __builtin_convertvector(x, IntOf<Float>);
+}
+template <class Float, class Int>
+inline Float to_float(Int i) {
+    if constexpr (kScalar<Float>) return static_cast<float>(i);
+    else return __builtin_convertvector(i, Float);
+}
+
+// 0, 1, ..., W - 1 (0 for one pixel).
+template <class Float>
+inline IntOf<Float> lane_indices() {
+    if constexpr (kScalar<Float>) {
+        return 0;
+    } else {
+        IntOf<Float> r{};
+        for (int l = 0; l < kWidth<Float>; ++l) r[l] = l;
+        return r;
+    }
+}
+
+// base[index] in every lane (a gather); each index must be valid.
+template <class Float>
+inline Float gather(const float* base, IntOf<Float> index) {
+    if constexpr (kScalar<Float>) return base[index];
+    else return gather<kWidth<Float>>(base, index);
+}
+
+}  // namespace TESSERA_ISA_NAMESPACE
 }  // namespace tessera::simd

@@ -1,5 +1,6 @@
 // Lab 3 grader: the SSAO shader (TBN, sample loop, projection, depth compare, range check).
 #include <cmath>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -8,6 +9,7 @@
 #include "core/rng.hpp"
 #include "shaders_cpp/ssao.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
+#include "simd/dispatch.hpp"
 
 using namespace tessera;
 using lab::format;
@@ -97,9 +99,10 @@ int main(int argc, char** argv) {
             }
         shaders::SsaoUniforms uu = u;
         uu.projection = proj;
+        const ImageR32F depth = shaders::view_depth_of(pos);
         for (int y = 0; y < 48; ++y)
             for (int x = 0; x < 64; ++x) {
-                const float ao = shaders::ssao_fragment(x, y, {pos, nrm}, uu);
+                const float ao = shaders::ssao_at(x, y, {pos, nrm, depth}, uu);
                 if (std::fabs(ao - 1.0f) > 1e-4f) return format("AO is %.3f at pixel (%d, %d) of an open plane; nothing occludes it", ao, x, y);
             }
         return "";
@@ -109,9 +112,17 @@ int main(int argc, char** argv) {
     const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*reference.buffers.position); }));
     const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*reference.buffers.normal); }));
     u.projection = resolve_camera(make_cornell_box(), lab::cornell_settings()).projection;
+    const ImageR32F depth = shaders::view_depth_of(position);
+    const shaders::SsaoInputs in{position, normal, depth};
     ImageR32F ao(position.width(), position.height(), 1.0f);
     for (int y = 0; y < ao.height(); ++y)
-        for (int x = 0; x < ao.width(); ++x) ao.at(x, y) = shaders::ssao_fragment(x, y, {position, normal}, u);
+        for (int x = 0; x < ao.width(); ++x) ao.at(x, y) = shaders::ssao_at(x, y, in, u);
+    // What `tessera render` runs: the same file on the CPU's widest lanes.
+    const std::optional<simd::Isa> widest = simd::available_isas().front();
+    ImageR32F ao_lanes(position.width(), position.height(), -1.0f);
+    simd::with_lane_type(widest, [&]<class Float>() {
+        shaders::ssao_block<Float>({0, ao.width(), 0, ao.height(), 1}, in, u, ao_lanes, nullptr);
+    });
 
     g.check(1, "background pixels get AO = 1, and no pixel is NaN", [&]() -> std::string {
         for (int y = 0; y < ao.height(); ++y)
@@ -128,6 +139,14 @@ int main(int argc, char** argv) {
             for (int x = 0; x < ao.width(); ++x)
                 if (position.at(x, y).w != 0.0f) ++covered, dark += ao.at(x, y) < 0.8f;
         return dark > covered / 100 ? "" : format("only %d of %d covered pixels have AO < 0.8: the corners and the blocks' bases should be dark", dark, covered);
+    });
+    g.check(1, "the lanes (" + simd::isa_name(*widest) + ", what tessera render runs) give what one pixel at a time gives", [&]() -> std::string {
+        for (int y = 0; y < ao.height(); ++y)
+            for (int x = 0; x < ao.width(); ++x)
+                if (std::memcmp(&ao.at(x, y), &ao_lanes.at(x, y), sizeof(float)) != 0)
+                    return format("pixel (%d, %d): %.6f one pixel at a time, %.6f on lanes; use select() and masks, never a branch on one lane's value, "
+                                  "and no state kept between calls", x, y, ao.at(x, y), ao_lanes.at(x, y));
+        return "";
     });
     g.compare(6, "Cornell box: AO equals the reference", lab::to_float_image(ao), "ao", 0.01f, 0.005f);
     return g.finish();

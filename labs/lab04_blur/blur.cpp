@@ -1,23 +1,49 @@
 // Lab 4: blurring the AO. Edit this file only; see README.md in this folder.
+//
+// `Float` is float for one pixel (what you step through) and a vector of W pixels' values when
+// tessera render runs fast: the same code for both. Where one pixel would branch, compute both
+// sides and choose per lane with select(mask, a, b).
 #include "shaders_cpp/blur.hpp"
 
-#include <cmath>
+#include <algorithm>
+
+#include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/lib/texture.hpp"
 
 namespace tessera::shaders {
 
-float blur_box4(int x, int y, const ImageR32F& ao) {
-    // TODO 1: the mean of the 16 texels at offsets -2..1 in x and in y around (x, y), read with
-    // ao.clamped(...) so the borders repeat the edge texel (GL_CLAMP_TO_EDGE).
-    return ao.at(x, y);
+template <class Float>
+Float blur_box4_fragment(const Invocation<Float>& inv, const ImageR32F& ao, BlurTrace* trace) {
+    // TODO 1: the box filter whose window cancels the 4x4 noise tile exactly (README,
+    // "Background"): the mean of the 16 AO texels at offsets -2..1 in x and in y. Read them with
+    // texel_clamped(ao, inv, dx, dy), which repeats the edge texel at the borders
+    // (GL_CLAMP_TO_EDGE).
+    (void)trace;
+    return texel(ao, inv);
 }
+TESSERA_SCALAR_ONLY(template float blur_box4_fragment<float>(const Invocation<float>&, const ImageR32F&, BlurTrace*);)
 
-float blur_bilateral4(int x, int y, const ImageR32F& ao, const ImageRGBA32F& position, float sigma) {
-    // TODO 2: the same 16 taps, each weighted by w = exp(-(dz / sigma)^2 / 2), where dz is the
-    // difference between the tap's view-space z and this pixel's (position.clamped(...).z).
-    // Background taps (w == 0 in position) weigh 0; a background pixel keeps its own value.
-    // Return the weighted mean.
-    (void)position, (void)sigma;
-    return ao.at(x, y);
+template <class Float>
+Float blur_bilateral4_fragment(const Invocation<Float>& inv, const ImageR32F& ao, const ImageRGBA32F& position, float sigma,
+                               BlurTrace* trace) {
+    // TODO 2: a cross-bilateral filter over the same 16 taps (Tomasi & Manduchi 1998): each
+    // tap's weight is a Gaussian of width `sigma` in the difference between its view-space
+    // depth and this pixel's (position's z; exp() is given for lanes and for one pixel).
+    // Background taps (position's w == 0) do not count at all; a background pixel keeps its own
+    // value. Return the normalised weighted mean.
+    (void)position, (void)sigma, (void)trace;
+    return texel(ao, inv);
 }
+TESSERA_SCALAR_ONLY(template float blur_bilateral4_fragment<float>(const Invocation<float>&, const ImageR32F&, const ImageRGBA32F&, float,
+                                                                   BlurTrace*);)
+
+// Given: the engine runs the blur over blocks of pixels, one or W at a time.
+template <class Float>
+void blur_block(const Block& block, const BlurInputs& in, const BlurUniforms& u, ImageR32F& out) {
+    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) {
+        store(out, inv, u.bilateral ? blur_bilateral4_fragment(inv, in.ao, *in.position, u.sigma, nullptr) : blur_box4_fragment(inv, in.ao, nullptr));
+    });
+}
+TESSERA_SHADER_ENTRY(blur_block, const Block&, const BlurInputs&, const BlurUniforms&, ImageR32F&)
 
 }  // namespace tessera::shaders

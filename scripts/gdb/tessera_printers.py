@@ -102,6 +102,29 @@ class FragmentPrinter:
             int(v["x"]), int(v["y"]), float(v["depth"]), b, int(v["draw"]), int(v["primitive"]))
 
 
+class ShaderMatPrinter:
+    """tessera::shaders::mat3<float> (the shader library's, column-major like GLSL): its rows."""
+
+    def __init__(self, val):
+        self.val = val
+
+    def to_string(self):
+        cols = [self.val["col"][c] for c in range(3)]
+        rows = ["[" + ", ".join(_num(cols[c]["xyz"[r]]) for c in range(3)) + "]" for r in range(3)]
+        return "mat3[" + ", ".join(rows) + "]"
+
+
+class InvocationPrinter:
+    """tessera::shaders::Invocation<float>: the pixel a scalar shader invocation shades."""
+
+    def __init__(self, val):
+        self.val = val
+
+    def to_string(self):
+        step, i, j = int(self.val["step"]), int(self.val["i0"]), int(self.val["j"])
+        return "pixel (%d, %d)" % (i * step, j * step) + ("" if step == 1 else ", cell (%d, %d) of a 1/%d grid" % (i, j, step))
+
+
 def _lookup(val):
     t = val.type.strip_typedefs()
     if t.code == gdb.TYPE_CODE_REF:
@@ -115,6 +138,14 @@ def _lookup(val):
     m = re.match(r"^glm::mat<(\d), (\d), ", name)
     if m:
         return MatPrinter(val, int(m.group(1)), int(m.group(2)))
+    # The shader library's GLSL types, one pixel's instantiation (tessera::shaders::isa_base::vec3<float>).
+    m = re.match(r"^tessera::shaders::(?:isa_\w+::)?vec([234])<float>$", name)
+    if m:
+        return VecPrinter(val, int(m.group(1)))
+    if re.match(r"^tessera::shaders::(?:isa_\w+::)?mat3<float>$", name):
+        return ShaderMatPrinter(val)
+    if name == "tessera::shaders::Invocation<float>":
+        return InvocationPrinter(val)
     if re.match(r"^tessera::Image<", name):
         return ImagePrinter(val)
     simple = {"tessera::raster::Fixed2": Fixed2Printer, "tessera::raster::SetupTriangle": SetupTrianglePrinter,

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <limits>
 
-#include "simd/ssao_wide.hpp"
+#include "simd/dispatch.hpp"
 
 #include "pipeline/renderer.hpp"
 #include "raster/binner.hpp"
@@ -101,7 +101,11 @@ void BM_TileRaster(benchmark::State& state) {
 }
 BENCHMARK(BM_TileRaster)->Unit(benchmark::kMicrosecond);
 
-void BM_SsaoFragment(benchmark::State& state) {
+// The SSAO shader (shaders_cpp/ssao.cpp) on one 64 x 16 block of the Cornell box at
+// 256 x 256 per iteration, radius 0.1 (items = pixels). The second argument picks the
+// instantiation: 0 = the scalar one (one pixel at a time), 1.. = the lane types of the
+// instruction sets this CPU has, widest first.
+void BM_SsaoShader(benchmark::State& state) {
     const Scene scene = make_cornell_box();
     RenderSettings s = settings(0);
     s.width = 256;
@@ -114,65 +118,31 @@ void BM_SsaoFragment(benchmark::State& state) {
     u.kernel = &kernel;
     u.noise = &noise;
     u.projection = resolve_camera(scene, s).projection;
-    u.radius = 0.1f;  // as BM_SsaoWide and the frame benchmarks
+    u.radius = 0.1f;  // as the frame benchmarks
     u.bias = 0.0025f;
-    const shaders::SsaoInputs in{*f.buffers.position, *f.buffers.normal};
-    int x = 0;
-    for (auto _ : state) {
-        benchmark::DoNotOptimize(shaders::ssao_fragment(64 + (x & 127), 128, in, u));
-        ++x;
-    }
-}
-BENCHMARK(BM_SsaoFragment)->Arg(16)->Arg(64);
-
-// The vectorised SSAO on each instruction set this CPU has (the second argument: 0 = the
-// widest): one 64 x 16 block of the Cornell box at 256 x 256 per iteration, radius 0.1
-// (items = pixels).
-void BM_SsaoWide(benchmark::State& state) {
-    const Scene scene = make_cornell_box();
-    RenderSettings s = settings(0);
-    s.width = 256;
-    s.height = 256;
-    s.outputs = {"position", "normal"};
-    const FrameResult f = render_frame(scene, s);
-    const auto kernel = shaders::make_ssao_kernel(static_cast<int>(state.range(0)), shaders::KernelShape::Biased, 1);
-    const auto noise = shaders::make_ssao_noise(static_cast<int>(state.range(0)), 1);
-    const glm::mat4 projection = resolve_camera(scene, s).projection;
-    ImageR32F view_z(s.width, s.height), out(s.width, s.height);
-    for (int y = 0; y < s.height; ++y)
-        for (int x = 0; x < s.width; ++x) {
-            const glm::vec4 p = f.buffers.position->at(x, y);
-            view_z.at(x, y) = p.w == 0.0f ? -std::numeric_limits<float>::infinity() : p.z;
-        }
-    simd::SsaoWideFrame w;
-    w.position = &f.buffers.position->data()->x;
-    w.normal = &f.buffers.normal->data()->x;
-    w.view_z = view_z.data();
-    w.width = s.width;
-    w.height = s.height;
-    w.kernel = &kernel.front().x;
-    w.kernel_size = static_cast<int>(kernel.size());
-    w.noise = &noise.front().x;
-    std::memcpy(w.projection, &projection[0][0], sizeof(w.projection));
-    w.radius = 0.1f;
-    w.bias = 0.0025f;
-    w.out = out.data();
-    w.out_width = s.width;
-    w.out_height = s.height;
+    const ImageR32F depth = shaders::view_depth_of(*f.buffers.position);
+    const shaders::SsaoInputs in{*f.buffers.position, *f.buffers.normal, depth};
+    ImageR32F out(s.width, s.height);
     const auto isas = simd::available_isas();
-    if (state.range(1) >= static_cast<std::int64_t>(isas.size())) {
-        state.SkipWithError("no such instruction set on this CPU");
-        return;
+    std::optional<simd::Isa> isa;
+    if (state.range(1) > 0) {
+        if (state.range(1) > static_cast<std::int64_t>(isas.size())) {
+            state.SkipWithError("no such instruction set on this CPU");
+            return;
+        }
+        isa = isas[static_cast<std::size_t>(state.range(1) - 1)];
     }
-    const simd::Isa isa = isas[static_cast<std::size_t>(state.range(1))];
-    for (auto _ : state) {
-        simd::ssao_wide_block(isa, w, 96, 160, 120, 136);
-        benchmark::ClobberMemory();
-    }
+    const shaders::Block block{96, 160, 120, 136, 1};
+    simd::with_lane_type(isa, [&]<class Float>() {
+        for (auto _ : state) {
+            shaders::ssao_block<Float>(block, in, u, out, nullptr);
+            benchmark::ClobberMemory();
+        }
+    });
     state.SetItemsProcessed(state.iterations() * 64 * 16);
-    state.SetLabel(simd::isa_name(isa));
+    state.SetLabel(simd::path_name(isa));
 }
-BENCHMARK(BM_SsaoWide)->ArgsProduct({{16, 64}, {0, 1, 2}});
+BENCHMARK(BM_SsaoShader)->ArgsProduct({{16, 64}, {0, 1, 2, 3}});
 
 }  // namespace
 

@@ -133,19 +133,21 @@ struct FlatScene {
 
 TEST(SsaoShader, OpenPlaneIsUnoccludedAndAStepOccludes) {
     FlatScene s;
-    const shaders::SsaoInputs in{s.position, s.normal};
+    ImageR32F depth = shaders::view_depth_of(s.position);
+    const shaders::SsaoInputs in{s.position, s.normal, depth};
     for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) EXPECT_FLOAT_EQ(shaders::ssao_fragment(x, y, in, s.u), 1.0f);
+        for (int x = 0; x < 32; ++x) EXPECT_FLOAT_EQ(shaders::ssao_at(x, y, in, s.u), 1.0f);
     // Raise the right half by 0.1 toward the camera: pixels just left of the step see it.
     for (int y = 0; y < 32; ++y)
         for (int x = 16; x < 32; ++x) s.position.at(x, y).z = -0.9f;
-    const float near_step = shaders::ssao_fragment(15, 16, in, s.u);
-    const float far_from_step = shaders::ssao_fragment(2, 16, in, s.u);
+    depth = shaders::view_depth_of(s.position);
+    const float near_step = shaders::ssao_at(15, 16, in, s.u);
+    const float far_from_step = shaders::ssao_at(2, 16, in, s.u);
     EXPECT_LT(near_step, 0.95f);
     EXPECT_FLOAT_EQ(far_from_step, 1.0f);
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
-            const float ao = shaders::ssao_fragment(x, y, in, s.u);
+            const float ao = shaders::ssao_at(x, y, in, s.u);
             EXPECT_GE(ao, 0.0f);
             EXPECT_LE(ao, 1.0f);
         }
@@ -154,7 +156,8 @@ TEST(SsaoShader, OpenPlaneIsUnoccludedAndAStepOccludes) {
 TEST(SsaoShader, BackgroundPixelsAreUnoccluded) {
     FlatScene s;
     s.position.at(3, 3).w = 0.0f;
-    EXPECT_EQ(shaders::ssao_fragment(3, 3, {s.position, s.normal}, s.u), 1.0f);
+    const ImageR32F depth = shaders::view_depth_of(s.position);
+    EXPECT_EQ(shaders::ssao_at(3, 3, {s.position, s.normal, depth}, s.u), 1.0f);
 }
 
 TEST(Blur, BoxOfSixteenWithClampedBorders) {

@@ -1,8 +1,9 @@
-// The vectorised SSAO (engine/simd/) against the scalar shader it copies
-// (shaders_cpp/ssao.cpp): the same value, bit for bit, for every pixel, on every instruction
-// set this CPU has, including the cases the scalar shader special-cases (background, samples
-// behind the camera or off the screen, a normal parallel to the noise, NaN normals, huge
-// coordinates) and row tails shorter than the lane count.
+// The SSAO shader's lane instantiations (shaders_cpp/ssao.cpp on 4, 8 or 16 pixels at once)
+// against its scalar instantiation: the same value, bit for bit, for every pixel, on every
+// instruction set this CPU has, including the cases where lanes take different sides of a
+// mask (background, samples behind the camera or off the screen, a normal parallel to the
+// noise, NaN normals, huge coordinates) and row tails shorter than the lane count. One source
+// makes that true by construction; this test catches a broken load, store or dispatch.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -16,7 +17,7 @@
 #include "pipeline/renderer.hpp"
 #include "scene/cornell.hpp"
 #include "shaders_cpp/ssao.hpp"
-#include "simd/ssao_wide.hpp"
+#include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
@@ -73,42 +74,23 @@ void expect_same_as_scalar(const Case& c, simd::Isa isa) {
     u.radius = 0.3f;
     u.bias = 0.0025f;
     u.center_offset = c.center_offset;
-    u.pixel_step = c.step;
 
-    ImageR32F view_z(c.width, c.height);
-    for (int y = 0; y < c.height; ++y)
-        for (int x = 0; x < c.width; ++x)
-            view_z.at(x, y) = g.position.at(x, y).w == 0.0f ? -std::numeric_limits<float>::infinity() : g.position.at(x, y).z;
+    const ImageR32F view_depth = shaders::view_depth_of(g.position);
+    const shaders::SsaoInputs in{g.position, g.normal, view_depth};
     ImageR32F out((c.width + c.step - 1) / c.step, (c.height + c.step - 1) / c.step, -7.0f);
-    simd::SsaoWideFrame f;
-    f.position = &g.position.data()->x;
-    f.normal = &g.normal.data()->x;
-    f.view_z = view_z.data();
-    f.width = c.width;
-    f.height = c.height;
-    f.kernel = &kernel.front().x;
-    f.kernel_size = c.samples;
-    f.noise = &noise_x.front().x;
-    std::memcpy(f.projection, &u.projection[0][0], sizeof(f.projection));
-    f.radius = u.radius;
-    f.bias = u.bias;
-    f.center_offset = u.center_offset;
-    f.pixel_step = c.step;
-    f.out = out.data();
-    f.out_width = out.width();
-    f.out_height = out.height();
     // In four blocks, so ranges that start past 0 and end short of the image are covered too.
     const int mi = out.width() / 3, mj = out.height() / 2;
-    simd::ssao_wide_block(isa, f, 0, mi, 0, mj);
-    simd::ssao_wide_block(isa, f, mi, out.width(), 0, mj);
-    simd::ssao_wide_block(isa, f, 0, mi, mj, out.height());
-    simd::ssao_wide_block(isa, f, mi, out.width(), mj, out.height());
+    simd::with_lane_type(isa, [&]<class Float>() {
+        for (const shaders::Block& b : {shaders::Block{0, mi, 0, mj, c.step}, shaders::Block{mi, out.width(), 0, mj, c.step},
+                                        shaders::Block{0, mi, mj, out.height(), c.step},
+                                        shaders::Block{mi, out.width(), mj, out.height(), c.step}})
+            shaders::ssao_block<Float>(b, in, u, out, nullptr);
+    });
 
-    const shaders::SsaoInputs in{g.position, g.normal};
     int differing = 0, occluded = 0;
     for (int j = 0; j < out.height(); ++j)
         for (int i = 0; i < out.width(); ++i) {
-            const float scalar = shaders::ssao_fragment(i * c.step, j * c.step, in, u);
+            const float scalar = shaders::ssao_at(i, j, in, u, c.step);
             const float wide = out.at(i, j);
             occluded += scalar < 1.0f;
             if (std::memcmp(&scalar, &wide, sizeof(float)) != 0 && ++differing <= 5)
@@ -152,8 +134,7 @@ TEST(SsaoWidePath, TheFrameReportNamesThePathAndBothPathsAgree) {
     const FrameResult scalar = render_frame(scene, s);
     EXPECT_EQ(wide.report.shader_path("ssao"), simd::isa_name(simd::available_isas().front()));
     EXPECT_EQ(scalar.report.shader_path("ssao"), "scalar");
-    EXPECT_TRUE(wide.buffers.ssao_view_z.has_value()) << "the vectorised path's scratch is reported";
-    EXPECT_FALSE(scalar.buffers.ssao_view_z.has_value()) << "the scalar path needs no scratch";
+    EXPECT_TRUE(wide.buffers.ssao_view_z.has_value()) << "the depth buffer the samples read is reported";
     ASSERT_EQ(wide.buffers.ssao->texels().size(), scalar.buffers.ssao->texels().size());
     EXPECT_EQ(std::memcmp(wide.buffers.ssao->data(), scalar.buffers.ssao->data(), wide.buffers.ssao->bytes()), 0);
 }

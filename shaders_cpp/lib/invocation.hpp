@@ -1,0 +1,64 @@
+#pragma once
+// How the engine runs a shader: over a block of pixels, one invocation at a time, where an
+// invocation is one pixel (Float = float) or W adjacent pixels of a row in lockstep
+// (Float = simd::F<W>), as a GPU runs a warp. The types here cross from the engine into the
+// shader objects of every instruction set, so they live outside the ISA namespaces.
+#include "simd/lanes.hpp"
+
+namespace tessera::shaders {
+
+// A rectangle of the grid a pass computes: cells [i_begin, i_end) x [j_begin, j_end), cell
+// (i, j) at pixel (i, j) * step (step 2: a half-resolution pass).
+struct Block {
+    int i_begin = 0, i_end = 0, j_begin = 0, j_end = 0;
+    int step = 1;
+};
+
+// The pixels one invocation shades: cells (i0 + lane, j) for each lane below `count`.
+template <class Float>
+struct Invocation {
+    int i0 = 0, j = 0;
+    int step = 1;
+    int count = simd::kWidth<Float>;  // lanes inside the block; the others compute, never store
+
+    simd::IntOf<Float> cell_x() const { return simd::lane_indices<Float>() + i0; }
+    simd::IntOf<Float> cell_y() const { return simd::IntOf<Float>{} + j; }
+    simd::IntOf<Float> pixel_x() const { return cell_x() * step; }
+    simd::IntOf<Float> pixel_y() const { return cell_y() * step; }
+};
+
+inline namespace TESSERA_ISA_NAMESPACE {
+
+// Every invocation of a block, row by row, left to right.
+template <class Float, class Fn>
+inline void for_each_invocation(const Block& b, Fn&& fn) {
+    constexpr int W = simd::kWidth<Float>;
+    for (int j = b.j_begin; j < b.j_end; ++j)
+        for (int i0 = b.i_begin; i0 < b.i_end; i0 += W) {
+            Invocation<Float> inv;
+            inv.i0 = i0, inv.j = j, inv.step = b.step;
+            inv.count = b.i_end - i0 < W ? b.i_end - i0 : W;
+            fn(inv);
+        }
+}
+
+}  // namespace TESSERA_ISA_NAMESPACE
+}  // namespace tessera::shaders
+
+// The lane types a shader object is compiled for (shaders_cpp/CMakeLists.txt sets
+// TESSERA_ISA): the base object has the scalar instantiation and 4 lanes (SSE2, or the
+// portable vector code elsewhere), the avx2 object 8 lanes, the avx512 object 16.
+#define TESSERA_LANES_base(M, ...) M(float, __VA_ARGS__) M(::tessera::simd::F<4>, __VA_ARGS__)
+#define TESSERA_LANES_avx2(M, ...) M(::tessera::simd::F<8>, __VA_ARGS__)
+#define TESSERA_LANES_avx512(M, ...) M(::tessera::simd::F<16>, __VA_ARGS__)
+#define TESSERA_LANES_OF(isa) TESSERA_ISA_CAT(TESSERA_LANES_, isa)
+#define TESSERA_ENTRY_ONE(T, name, ...) template void name<T>(__VA_ARGS__);
+// Instantiates the shader entry point `name` (a function template over Float, with these
+// parameter types) for every lane type of this object: the engine calls the one this CPU runs.
+#define TESSERA_SHADER_ENTRY(name, ...) TESSERA_LANES_OF(TESSERA_ISA)(TESSERA_ENTRY_ONE, name, __VA_ARGS__)
+// What only the base object defines: the scalar helpers that tests and graders call directly.
+#if TESSERA_ISA_IS_BASE
+#define TESSERA_SCALAR_ONLY(...) __VA_ARGS__
+#else
+#define TESSERA_SCALAR_ONLY(...)
+#endif

@@ -1,0 +1,104 @@
+#pragma once
+// The transcendental functions the shaders use, written once over the lane type: exp2, log2,
+// pow, exp, and the sRGB transfer curve built on them. Only +, -, *, /, comparisons and bit
+// operations appear, each correctly rounded by IEEE 754, so a pixel gets the same bits from
+// the scalar shader and from every lane width, on every CPU and C library (libm's powf
+// differs between glibc versions, and between glibc and macOS).
+//
+// Accuracy (tests/unit/test_shader_math.cpp measures it against double precision): exp2 and
+// log2 within 2 ulp; pow within 2e-6 relative for |y log2 x| <= 64, ample for a specular lobe
+// or an 8-bit sRGB code.
+#include "shaders_cpp/lib/vec.hpp"
+
+namespace tessera::shaders {
+inline namespace TESSERA_ISA_NAMESPACE {
+
+// 2^x. Split x = n + f with n an integer and f in [-1/2, 1/2]; 2^f by its Taylor series in
+// f ln 2 to degree 7 (truncation error < 3e-9); 2^n by writing n into the exponent field.
+// Underflows to 0 below -126 (no denormals) and overflows to +infinity above 128; NaN gives NaN.
+template <class Float>
+inline Float exp2(Float x) {
+    const Float xc = clamp(x, Float{} + -127.0f, Float{} + 128.0f);
+    // Round to nearest by the 1.5 * 2^23 trick: exact for |xc| <= 2^22.
+    const Float big = Float{} + 12582912.0f;
+    const Float n = (xc + big) - big;
+    const Float f = (xc - n) * 0.693147180559945f;
+    Float p = Float{} + 1.0f / 5040.0f;
+    p = p * f + 1.0f / 720.0f;
+    p = p * f + 1.0f / 120.0f;
+    p = p * f + 1.0f / 24.0f;
+    p = p * f + 1.0f / 6.0f;
+    p = p * f + 0.5f;
+    p = p * f + 1.0f;
+    p = p * f + 1.0f;
+    // 2^n as a float; n = -127 and 128 become 0 and infinity by the selects below.
+    const IntOf<Float> ni = simd::to_int(select(n > -127.0f, n, Float{} + 0.0f));
+    const Float scale = simd::from_bits<Float>((ni + 127) << 23);
+    Float r = p * scale;
+    r = select(n > -127.0f, r, Float{} + 0.0f);
+    r = select(n < 128.0f, r, Float{} + __builtin_inff());
+    return select(x == x, r, x);  // NaN stays NaN
+}
+
+// log2(x) for x > 0 (x = 0 gives -infinity, x < 0 or NaN gives NaN; denormals count as 0).
+// x = m 2^e with m in [sqrt(1/2), sqrt(2)); log2 m = 2 atanh(t) / ln 2, t = (m - 1) / (m + 1),
+// |t| <= 0.1716, by its odd series to t^11 (truncation error < 2e-10).
+template <class Float>
+inline Float log2(Float x) {
+    const IntOf<Float> bits = simd::bits_of(x);
+    // Exponent and mantissa, with the mantissa moved into [sqrt(1/2), sqrt(2)).
+    const IntOf<Float> shifted = bits - 0x3f3504f3;  // bits of sqrt(1/2)
+    const IntOf<Float> e = shifted >> 23;
+    const Float m = simd::from_bits<Float>(bits - (e << 23));
+    const Float t = (m - 1.0f) / (m + 1.0f);
+    const Float t2 = t * t;
+    Float s = Float{} + 1.0f / 11.0f;
+    s = s * t2 + 1.0f / 9.0f;
+    s = s * t2 + 1.0f / 7.0f;
+    s = s * t2 + 1.0f / 5.0f;
+    s = s * t2 + 1.0f / 3.0f;
+    s = s * t2 + 1.0f;
+    const Float log2_m = (t * s) * 2.88539008177793f;  // 2 / ln 2
+    Float r = simd::to_float<Float>(e) + log2_m;
+    r = select(x >= 1.17549435e-38f, r, Float{} - __builtin_inff());  // 0 and denormals
+    r = select(x >= 0.0f, r, Float{} + __builtin_nanf(""));           // negatives, NaN
+    r = select(x <= 3.40282347e+38f, r, x);                           // +infinity, NaN
+    return r;
+}
+
+// x^y for x >= 0 (as GLSL's pow, undefined for x < 0: here NaN), as 2^(y log2 x). 0^y is 0
+// for y > 0 and 1 for y = 0.
+template <class Float>
+inline Float pow(Float x, Float y) {
+    const Float r = exp2(y * log2(x));
+    return select(y == 0.0f, Float{} + 1.0f, select(x == 0.0f, Float{} + 0.0f, r));
+}
+
+// e^x.
+template <class Float>
+inline Float exp(Float x) {
+    return exp2(x * 1.44269504088896f);
+}
+
+// GLSL's smoothstep(0, 1, x): 0 below 0, 1 above 1, the cubic 3t^2 - 2t^3 between.
+template <class Float>
+inline Float smoothstep01(Float x) {
+    const Float t = clamp(x, Float{} + 0.0f, Float{} + 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+}
+
+// The sRGB encoding curve (IEC 61966-2-1): linear [0, 1] to the display's non-linear [0, 1].
+template <class Float>
+inline Float linear_to_srgb(Float c) {
+    return select(c <= 0.0031308f, c * 12.92f, 1.055f * pow(c, Float{} + 1.0f / 2.4f) - 0.055f);
+}
+
+// [0, 1] to an 8-bit code, rounded to nearest; NaN and values out of range clamp.
+template <class Float>
+inline IntOf<Float> unorm8(Float v) {
+    const Float c = select(v > 0.0f, min(v, Float{} + 1.0f), Float{} + 0.0f);
+    return simd::to_int(c * 255.0f + 0.5f);
+}
+
+}  // namespace TESSERA_ISA_NAMESPACE
+}  // namespace tessera::shaders

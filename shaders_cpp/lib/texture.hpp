@@ -1,0 +1,125 @@
+#pragma once
+// How a shader reads its input buffers and writes its output: the invocation's own pixels
+// (GLSL's texelFetch at gl_FragCoord) and texels anywhere else (a gather), for one pixel or
+// for W pixels of a row at once. The loads and stores themselves are the engine's machinery
+// (engine/simd/): whole vectors split into channels where the lanes' pixels are adjacent.
+#include <algorithm>
+
+#include "core/image.hpp"
+#include "shaders_cpp/lib/invocation.hpp"
+#include "shaders_cpp/lib/vec.hpp"
+#include "simd/interleave.hpp"
+
+namespace tessera::shaders {
+inline namespace TESSERA_ISA_NAMESPACE {
+
+namespace texture_detail {
+// The C channels of each lane's own pixel, from an image of C floats per texel.
+template <int C, class Float, class Texel>
+inline void load_channels(const Image<Texel>& image, const Invocation<Float>& inv, Float (&out)[C]) {
+    const float* texels = reinterpret_cast<const float*>(image.data());
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(inv.j) * inv.step * image.width();
+    if constexpr (kScalar<Float>) {
+        const float* t = texels + C * (row + static_cast<std::ptrdiff_t>(inv.i0) * inv.step);
+        for (int c = 0; c < C; ++c) out[c] = t[c];
+    } else if (inv.step == 1) {
+        if constexpr (C == 1) out[0] = simd::load_first<Float>(texels + row + inv.i0, inv.count);
+        else simd::load_planes<kWidth<Float>, C>(texels + C * (row + inv.i0), inv.count, out);
+    } else {
+        // Lanes past the image read its last cell (they are never stored).
+        const IntOf<Float> cell = simd::select(inv.cell_x() < inv.i0 + inv.count, inv.cell_x(), IntOf<Float>{} + (inv.i0 + inv.count - 1));
+        const IntOf<Float> index = (cell * inv.step + static_cast<int>(row)) * C;
+        for (int c = 0; c < C; ++c) out[c] = simd::gather<Float>(texels + c, index);
+    }
+}
+
+// The C channels of the texel at offset (dx, dy) from each lane's own pixel, the coordinates
+// clamped to the image (GL_CLAMP_TO_EDGE). A row's lanes share y, so only x can need clamping,
+// and only near the left and right edges: elsewhere the lanes' texels are adjacent.
+template <int C, class Float, class Texel>
+inline void load_channels_clamped(const Image<Texel>& image, const Invocation<Float>& inv, int dx, int dy, Float (&out)[C]) {
+    const float* texels = reinterpret_cast<const float*>(image.data());
+    const int w = image.width(), h = image.height();
+    const int y = std::clamp(inv.j * inv.step + dy, 0, h - 1);
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * w;
+    const int x0 = inv.i0 * inv.step + dx;
+    if constexpr (kScalar<Float>) {
+        const float* t = texels + C * (row + std::clamp(x0, 0, w - 1));
+        for (int c = 0; c < C; ++c) out[c] = t[c];
+    } else {
+        if (inv.step == 1 && x0 >= 0 && x0 + inv.count <= w) {
+            if constexpr (C == 1) out[0] = simd::load_first<Float>(texels + row + x0, inv.count);
+            else simd::load_planes<kWidth<Float>, C>(texels + C * (row + x0), inv.count, out);
+            return;
+        }
+        IntOf<Float> x = inv.pixel_x() + dx;
+        x = simd::select(x < 0, IntOf<Float>{} + 0, x);
+        x = simd::select(x > w - 1, IntOf<Float>{} + (w - 1), x);
+        const IntOf<Float> index = (x + static_cast<int>(row)) * C;
+        for (int c = 0; c < C; ++c) out[c] = simd::gather<Float>(texels + c, index);
+    }
+}
+
+}  // namespace texture_detail
+
+// The invocation's own texel of a buffer (texelFetch(buffer, ivec2(gl_FragCoord.xy), 0)).
+template <class Float>
+inline Float texel(const ImageR32F& image, const Invocation<Float>& inv) {
+    Float c[1];
+    texture_detail::load_channels<1>(image, inv, c);
+    return c[0];
+}
+template <class Float>
+inline vec3<Float> texel(const ImageRGB32F& image, const Invocation<Float>& inv) {
+    Float c[3];
+    texture_detail::load_channels<3>(image, inv, c);
+    return {c[0], c[1], c[2]};
+}
+template <class Float>
+inline vec4<Float> texel(const ImageRGBA32F& image, const Invocation<Float>& inv) {
+    Float c[4];
+    texture_detail::load_channels<4>(image, inv, c);
+    return {c[0], c[1], c[2], c[3]};
+}
+
+// The texel at offset (dx, dy) from each lane's own pixel, clamped to the image
+// (texelFetch with GL_CLAMP_TO_EDGE: the border texels repeat).
+template <class Float>
+inline Float texel_clamped(const ImageR32F& image, const Invocation<Float>& inv, int dx, int dy) {
+    Float c[1];
+    texture_detail::load_channels_clamped<1>(image, inv, dx, dy, c);
+    return c[0];
+}
+template <class Float>
+inline vec4<Float> texel_clamped(const ImageRGBA32F& image, const Invocation<Float>& inv, int dx, int dy) {
+    Float c[4];
+    texture_detail::load_channels_clamped<4>(image, inv, dx, dy, c);
+    return {c[0], c[1], c[2], c[3]};
+}
+
+// The texel at (x, y) of each lane, which must lie inside the image (texelFetch anywhere).
+template <class Float>
+inline Float texel_at(const ImageR32F& image, IntOf<Float> x, IntOf<Float> y) {
+    return simd::gather<Float>(image.data(), y * image.width() + x);
+}
+
+// Writes each lane's value to its own cell of `out` (an image of the invocation grid's size).
+template <class Float>
+inline void store(ImageR32F& out, const Invocation<Float>& inv, Float value) {
+    float* p = out.data() + static_cast<std::ptrdiff_t>(inv.j) * out.width() + inv.i0;
+    if constexpr (kScalar<Float>) *p = value;
+    else simd::store_first(p, value, inv.count);
+}
+template <class Float>
+inline void store(ImageRGB32F& out, const Invocation<Float>& inv, const vec3<Float>& value) {
+    float* p = &out.data()[static_cast<std::ptrdiff_t>(inv.j) * out.width() + inv.i0].x;
+    if constexpr (kScalar<Float>) {
+        p[0] = value.x, p[1] = value.y, p[2] = value.z;
+    } else {
+        const Float planes[3] = {value.x, value.y, value.z};
+        simd::store_planes<kWidth<Float>, 3>(p, planes, inv.count);
+    }
+}
+
+}  // namespace TESSERA_ISA_NAMESPACE
+}  // namespace tessera::shaders
