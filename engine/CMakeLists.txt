@@ -26,7 +26,6 @@ add_library(tessera_engine_objects OBJECT
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp
   simd/dispatch.cpp
-  simd/lighting_wide_inputs.cpp
   simd/kernels_sse2.cpp
   simd/kernels_avx2.cpp
   simd/kernels_avx512.cpp

@@ -1,9 +1,12 @@
+// Stage 4: deferred lighting, one source for one pixel (Float = float) and W pixels at a time.
+// The lights are uniforms, the same for every lane, so branching on a light's type is a plain
+// `if`; what differs between pixels (facing away, in or out of a cone) is a mask.
 #include "shaders_cpp/lighting.hpp"
 
 #include <algorithm>
-#include <cmath>
 
-#include <glm/geometric.hpp>
+#include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/lib/texture.hpp"
 
 namespace tessera::shaders {
 namespace {
@@ -14,52 +17,84 @@ constexpr float kMinLightDistance = 1e-3f;
 constexpr float kMaxRadiance = 1e30f;
 
 // KHR_lights_punctual's recommended range window: smooth to zero at `range`.
-float range_window(float d, float range) {
-    if (range <= 0.0f) return 1.0f;
-    const float r = d / range;
-    const float w = std::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
+template <class Float>
+Float range_window(Float d, float range) {
+    const Float r = d / range;
+    const Float w = clamp(1.0f - r * r * r * r, Float{} + 0.0f, Float{} + 1.0f);
     return w * w;
 }
 
 }  // namespace
 
-glm::vec3 lighting_fragment(const LightingInputs& in, const LightingUniforms& u) {
-    const glm::vec3 n = in.view_normal;
-    const glm::vec3 v = glm::normalize(-in.view_position);  // towards the eye at the origin
-    // The lecture's ambient term: a constant, darkened where SSAO finds occlusion.
-    glm::vec3 colour = u.ambient * in.albedo * in.ambient_occlusion;
+template <class Float>
+vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUniforms& u, LightingTrace* trace) {
+    using vec3 = shaders::vec3<Float>;
+    const vec3 n = in.view_normal;
+    // Towards the eye: the view-space origin, or +Z everywhere for an orthographic camera.
+    const vec3 v = u.orthographic ? vec3(glm::vec3(0.0f, 0.0f, 1.0f)) : normalize(-in.view_position);
+    // The ambient term: a constant, darkened where SSAO finds occlusion.
+    vec3 colour = vec3(u.ambient) * in.albedo * in.ambient_occlusion;
+    if constexpr (kScalar<Float>)
+        if (trace) trace->v = v, trace->ambient = colour;
     for (const ViewLight& light : u.lights) {
-        glm::vec3 l;
-        glm::vec3 irradiance;  // at normal incidence
+        vec3 l;
+        Float falloff = Float{} + 1.0f;  // irradiance at normal incidence = intensity x falloff
         if (light.type == ViewLight::Type::Directional) {
-            l = -light.direction;
-            irradiance = light.intensity;
+            l = -vec3(light.direction);
         } else {
-            const glm::vec3 to_light = light.position - in.view_position;
-            const float d = std::max(glm::length(to_light), kMinLightDistance);
+            const vec3 to_light = vec3(light.position) - in.view_position;
+            const Float d = max(length(to_light), Float{} + kMinLightDistance);
             l = to_light / d;
-            float falloff = range_window(d, light.range) / (d * d);
+            falloff = (light.range > 0.0f ? range_window(d, light.range) : Float{} + 1.0f) / (d * d);
             if (light.type == ViewLight::Type::Spot) {
-                const float cd = glm::dot(light.direction, -l);
-                const float t = std::clamp((cd - light.cos_outer) / std::max(light.cos_inner - light.cos_outer, 1e-4f), 0.0f, 1.0f);
-                falloff *= t * t;
+                const Float cd = dot(vec3(light.direction), -l);
+                const Float t = clamp((cd - light.cos_outer) / std::max(light.cos_inner - light.cos_outer, 1e-4f), Float{} + 0.0f, Float{} + 1.0f);
+                falloff = falloff * (t * t);
             }
-            irradiance = light.intensity * falloff;
         }
-        const float n_dot_l = glm::dot(n, l);
-        if (!(n_dot_l > 0.0f)) continue;
-        const glm::vec3 h = glm::normalize(l + v);
-        const float n_dot_h = std::max(glm::dot(n, h), 0.0f);
+        const vec3 irradiance = vec3(light.intensity) * falloff;
+        const Float n_dot_l = dot(n, l);
+        const MaskOf<Float> lit = n_dot_l > 0.0f;  // the light is in front of the surface
+        const vec3 h = normalize(l + v);
+        const Float n_dot_h = max(dot(n, h), Float{} + 0.0f);
         // Lambert (albedo / pi) plus energy-normalised Blinn-Phong, (s + 8) / (8 pi).
-        const glm::vec3 diffuse = in.albedo / kPi;
-        const float specular = u.specular * (u.shininess + 8.0f) / (8.0f * kPi) * std::pow(n_dot_h, u.shininess);
-        colour += (diffuse + glm::vec3(specular)) * irradiance * n_dot_l;
+        const vec3 diffuse = in.albedo / kPi;
+        const Float specular = u.specular * (u.shininess + 8.0f) / (8.0f * kPi) * pow(n_dot_h, Float{} + u.shininess);
+        const vec3 reflected = (diffuse + vec3(specular, specular, specular)) * irradiance * n_dot_l;
+        const vec3 none(glm::vec3(0.0f));
+        colour += select(lit, reflected, none);
+        if constexpr (kScalar<Float>)
+            if (trace)
+                trace->lights.push_back({l, h, n_dot_l, falloff, irradiance, lit ? diffuse * irradiance * n_dot_l : none,
+                                         lit ? vec3(specular, specular, specular) * irradiance * n_dot_l : none});
     }
     colour += in.emissive;
     // A light of absurd intensity must not turn into Inf (and NaN after tone mapping):
-    // radiance is capped far above anything a display or an 8-bit file can show.
-    for (int c = 0; c < 3; ++c) colour[c] = colour[c] > 0.0f ? std::min(colour[c], kMaxRadiance) : 0.0f;
-    return colour;
+    // radiance is capped far above anything a display or an 8-bit file can show. Negative
+    // values become 0; a NaN stays NaN, so the frame check finds the pixel that made it.
+    const auto cap = [](Float c) { return select(c < 0.0f, Float{} + 0.0f, min(c, Float{} + kMaxRadiance)); };
+    return {cap(colour.x), cap(colour.y), cap(colour.z)};
 }
+TESSERA_SCALAR_ONLY(template vec3<float> lighting_fragment<float>(const SurfaceInputs<float>&, const LightingUniforms&, LightingTrace*);)
+
+template <class Float>
+SurfaceInputs<Float> lighting_inputs(const LightingImages& g, const Invocation<Float>& inv, MaskOf<Float>& covered) {
+    const vec4<Float> p = texel(g.position, inv);
+    covered = p.w != 0.0f;
+    return {p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv), g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)),
+            g.ambient_occlusion ? texel(*g.ambient_occlusion, inv) : Float{} + 1.0f};
+}
+TESSERA_SCALAR_ONLY(template SurfaceInputs<float> lighting_inputs<float>(const LightingImages&, const Invocation<float>&, bool&);)
+
+template <class Float>
+void lighting_block(const Block& block, const LightingImages& g, const LightingUniforms& u, ImageRGB32F& out) {
+    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) {
+        MaskOf<Float> covered;
+        const SurfaceInputs<Float> in = lighting_inputs(g, inv, covered);
+        const vec3<Float> black(glm::vec3(0.0f));
+        store(out, inv, any(covered) ? select(covered, lighting_fragment(in, u, nullptr), black) : black);
+    });
+}
+TESSERA_SHADER_ENTRY(lighting_block, const Block&, const LightingImages&, const LightingUniforms&, ImageRGB32F&)
 
 }  // namespace tessera::shaders

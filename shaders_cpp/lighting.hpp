@@ -6,6 +6,10 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/image.hpp"
+#include "shaders_cpp/lib/invocation.hpp"
+#include "shaders_cpp/lib/vec.hpp"
+
 namespace tessera::shaders {
 
 // Photometric to radiometric: KHR_lights_punctual gives candela (point, spot) and lux
@@ -28,16 +32,63 @@ struct LightingUniforms {
     glm::vec3 ambient{0.3f};  // k_a: ambient radiance scale (the lecture's constant term)
     float shininess = 32.0f;  // Blinn-Phong exponent
     float specular = 0.04f;   // specular reflectance
+    // An orthographic camera looks along -Z from everywhere: its view vector is +Z, not the
+    // direction to the view-space origin.
+    bool orthographic = false;
 };
 
+// One invocation's surface: one pixel (Float = float) or W pixels' values per component.
+template <class Float>
+struct SurfaceInputs {
+    vec3<Float> view_position;
+    vec3<Float> view_normal;
+    vec3<Float> albedo;    // linear
+    vec3<Float> emissive;
+    Float ambient_occlusion;  // blurred SSAO, 1 = unoccluded
+};
+
+// Each light's terms for one pixel, as the shader computed them (tessera trace).
+struct LightTerms {
+    glm::vec3 l{0.0f}, h{0.0f};
+    float n_dot_l = 0.0f, attenuation = 0.0f;
+    glm::vec3 irradiance{0.0f}, diffuse{0.0f}, specular{0.0f};  // diffuse, specular: radiance added
+};
+struct LightingTrace {
+    glm::vec3 v{0.0f}, ambient{0.0f};
+    std::vector<LightTerms> lights;
+};
+
+// Linear HDR radiance toward the eye. With a trace (one pixel only), each step is recorded.
+template <class Float>
+vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUniforms& u, LightingTrace* trace);
+
+// The G-buffer the pass reads.
+struct LightingImages {
+    const ImageRGBA32F& position;
+    const ImageRGB32F& normal;
+    const ImageRGBA8& albedo;         // 8-bit sRGB
+    const ImageRGB32F* emissive;      // none: no emission in the scene
+    const ImageR32F* ambient_occlusion;  // none: no SSAO
+};
+
+// The surface at one invocation's pixels, and whether each is covered.
+template <class Float>
+SurfaceInputs<Float> lighting_inputs(const LightingImages& g, const Invocation<Float>& inv, MaskOf<Float>& covered);
+
+// The pass over a block of pixels, one or W at a time; background pixels are black.
+template <class Float>
+void lighting_block(const Block& block, const LightingImages& g, const LightingUniforms& u, ImageRGB32F& out);
+
+// One pixel through the scalar instantiation, with glm types (tests and graders).
 struct LightingInputs {
     glm::vec3 view_position;
     glm::vec3 view_normal;
     glm::vec3 albedo;    // linear
     glm::vec3 emissive;
-    float ambient_occlusion;  // blurred SSAO, 1 = unoccluded
+    float ambient_occlusion;
 };
-
-glm::vec3 lighting_fragment(const LightingInputs& in, const LightingUniforms& u);
+inline glm::vec3 lighting_fragment(const LightingInputs& in, const LightingUniforms& u) {
+    return lighting_fragment<float>({in.view_position, in.view_normal, in.albedo, in.emissive, in.ambient_occlusion}, u, nullptr);
+}
 
 }  // namespace tessera::shaders

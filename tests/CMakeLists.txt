@@ -69,7 +69,7 @@ set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABE
 # and no optimisation, so it runs in the `debug` preset (`ctest --preset debug -L debugger`).
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   foreach(case "ssao;ssao_fragment<float>;inv=" "gbuffer;gbuffer_fragment;in=" "blur;blur_box4_fragment<float>;inv="
-                "lighting;lighting_fragment;in=" "composite;composite_fragment;hdr=")
+                "lighting;lighting_fragment<float>;in=" "composite;composite_fragment<float>;hdr=")
     list(GET case 0 stage)
     list(GET case 1 shader)
     list(GET case 2 args)

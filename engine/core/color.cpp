@@ -63,17 +63,12 @@ struct Srgb8Encoder {
             const float smallest = from_bits(b << kShift);
             bucket_code.push_back(static_cast<std::uint8_t>(std::upper_bound(threshold.begin(), threshold.end() - 1, smallest) - threshold.begin()));
         }
-        bucket_code.insert(bucket_code.end(), 3, 0);  // so a 4-byte gather of the last bucket stays inside
     }
 };
 
 const Srgb8Encoder kSrgb8;
 
 }  // namespace
-
-Srgb8Tables srgb8_tables() {
-    return {kSrgb8.threshold.data(), kSrgb8.bucket_code.data(), kSrgb8.first_bucket, Srgb8Encoder::kShift};
-}
 
 std::uint8_t linear_to_srgb8(float c) {
     if (!(c >= kSrgb8.threshold[0])) return 0;  // NaN, negatives, zero and up to the first step

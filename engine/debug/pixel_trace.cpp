@@ -1,6 +1,7 @@
 #include "debug/pixel_trace.hpp"
 
 #include <cmath>
+#include <cstring>
 
 #include <glm/geometric.hpp>
 
@@ -66,47 +67,39 @@ void trace_blur(const FrameResult& f, const RenderSettings& s, PixelTrace& t) {
     if (again != t.ao_blurred) t.mismatches.push_back("blur");
 }
 
+// The lighting shader run once more for this pixel, with a trace: each light's terms are the
+// ones the shader computed, on the frame's own G-buffer.
 void trace_lighting(const FrameResult& f, const Scene& scene, const FrameCamera& cam, const RenderSettings& s, PixelTrace& t) {
-    t.lit_shader = f.buffers.lighting->at(t.x, t.y);
+    const FrameBuffers& b = f.buffers;
+    t.lit_shader = b.lighting->at(t.x, t.y);
     if (!t.covered) return;
-    const float ao = !s.ssao.enabled ? 1.0f : (s.blur == BlurMode::None ? t.ao_shader : t.ao_blurred);
-    t.ambient = glm::vec3(s.ambient) * t.albedo * ao;
-    glm::vec3 sum = t.ambient + t.emissive;
-    const glm::vec3 v = glm::normalize(-t.position);
-    std::vector<std::pair<std::string, shaders::ViewLight>> lights;
-    for (const Light& l : scene.lights) lights.emplace_back(l.name, to_view_light(l, cam.view));
-    if (lights.empty()) lights.emplace_back("headlight (the scene has no lights)", headlight());
-    for (const auto& [name, light] : lights) {
-        // Each light's share, from the shader itself: one light, no ambient, no emission.
-        shaders::LightingUniforms one;
-        one.lights = {light};
-        one.ambient = glm::vec3(0.0f);
-        const shaders::LightingInputs in{t.position, t.normal, t.albedo, glm::vec3(0.0f), 1.0f};
+    const ImageR32F* ao = !s.ssao.enabled ? nullptr : (s.blur == BlurMode::None ? &*b.ssao : &*b.ssao_blur);
+    const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, ao};
+    const shaders::LightingUniforms u = lighting_uniforms(scene, cam, s);
+    bool covered = false;
+    const shaders::SurfaceInputs<float> in = shaders::lighting_inputs<float>(g, {t.x, t.y, 1, 1}, covered);
+    shaders::LightingTrace trace;
+    t.lit_traced = shaders::lighting_fragment<float>(in, u, &trace);
+    t.ambient = trace.ambient;
+    for (std::size_t i = 0; i < trace.lights.size(); ++i) {
+        const shaders::LightTerms& k = trace.lights[i];
         LightRecord r;
-        r.name = name.empty() ? "light" : name;
+        r.name = i < scene.lights.size() ? (scene.lights[i].name.empty() ? "light" : scene.lights[i].name) : "headlight (the scene has no lights)";
         r.n = t.normal;
-        r.v = v;
-        if (light.type == shaders::ViewLight::Type::Directional) {
-            r.l = -light.direction;
-            r.attenuation = 1.0f;
-        } else {
-            const glm::vec3 d = light.position - t.position;
-            const float dist = std::max(glm::length(d), 1e-3f);
-            r.l = d / dist;
-            r.attenuation = 1.0f / (dist * dist);
-        }
-        r.h = glm::normalize(r.l + v);
-        r.n_dot_l = glm::dot(r.n, r.l);
-        r.irradiance = light.intensity * r.attenuation;
-        r.contribution = shaders::lighting_fragment(in, one);
-        one.specular = 0.0f;
-        r.diffuse = shaders::lighting_fragment(in, one);
-        r.specular = r.contribution - r.diffuse;
-        sum += r.contribution;
+        r.v = trace.v;
+        r.l = k.l;
+        r.h = k.h;
+        r.n_dot_l = k.n_dot_l;
+        r.attenuation = k.attenuation;
+        r.irradiance = k.irradiance;
+        r.diffuse = k.diffuse;
+        r.specular = k.specular;
+        r.contribution = k.diffuse + k.specular;
         t.lights.push_back(r);
     }
-    t.lit_traced = sum;
-    if (glm::length(t.lit_traced - t.lit_shader) > 1e-4f * (1.0f + glm::length(t.lit_shader))) t.mismatches.push_back("lighting");
+    // The frame may have run the lane instantiation; the trace ran the scalar one. One source:
+    // they agree to the bit, or the engine's loads or dispatch are broken.
+    if (std::memcmp(&t.lit_traced, &t.lit_shader, sizeof t.lit_traced) != 0) t.mismatches.push_back("lighting");
 }
 
 }  // namespace

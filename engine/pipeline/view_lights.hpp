@@ -4,6 +4,7 @@
 // lights.
 #include <glm/mat4x4.hpp>
 
+#include "pipeline/frame.hpp"
 #include "scene/scene.hpp"
 #include "shaders_cpp/lighting.hpp"
 
@@ -17,5 +18,9 @@ shaders::ViewLight to_view_light(const Light& light, const glm::mat4& view);
 // behind the camera's right shoulder, 3 W/m^2, fixed in view space (docs/pipeline.md,
 // "Default light").
 shaders::ViewLight headlight();
+
+// The lighting shader's uniforms for a frame: the scene's lights in view space (or the
+// headlight), the ambient term and the camera's kind. The lighting pass and the trace use it.
+shaders::LightingUniforms lighting_uniforms(const Scene& scene, const FrameCamera& camera, const RenderSettings& settings);
 
 }  // namespace tessera

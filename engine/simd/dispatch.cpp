@@ -1,18 +1,10 @@
 // Which vectorised path this CPU runs: each is compiled for three instruction sets
 // (kernels_<isa>.cpp) and chosen here, at run time.
-#include "simd/composite_wide.hpp"
 #include "simd/coverage_wide.hpp"
 #include "simd/gbuffer_wide.hpp"
-#include "simd/lighting_wide.hpp"
 
 namespace tessera::simd {
 
-void lighting_wide_rows_sse2(const LightingWideFrame& f, int row_begin, int row_end);
-void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_end);
-void lighting_wide_rows_avx512(const LightingWideFrame& f, int row_begin, int row_end);
-void composite_wide_rows_sse2(const CompositeWideFrame& f, int row_begin, int row_end);
-void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int row_end);
-void composite_wide_rows_avx512(const CompositeWideFrame& f, int row_begin, int row_end);
 void resolve_row_sse2(const CoverageRow& row);
 void resolve_row_avx2(const CoverageRow& row);
 void resolve_row_avx512(const CoverageRow& row);
@@ -40,24 +32,6 @@ std::string isa_name(Isa isa) {
         case Isa::Sse2x4: break;
     }
     return "sse2x4";
-}
-
-void lighting_wide_rows(Isa isa, const LightingWideFrame& f, int row_begin, int row_end) {
-    switch (isa) {
-        case Isa::Avx512x16: return lighting_wide_rows_avx512(f, row_begin, row_end);
-        case Isa::Avx2x8: return lighting_wide_rows_avx2(f, row_begin, row_end);
-        case Isa::Sse2x4: break;
-    }
-    lighting_wide_rows_sse2(f, row_begin, row_end);
-}
-
-void composite_wide_rows(Isa isa, const CompositeWideFrame& f, int row_begin, int row_end) {
-    switch (isa) {
-        case Isa::Avx512x16: return composite_wide_rows_avx512(f, row_begin, row_end);
-        case Isa::Avx2x8: return composite_wide_rows_avx2(f, row_begin, row_end);
-        case Isa::Sse2x4: break;
-    }
-    composite_wide_rows_sse2(f, row_begin, row_end);
 }
 
 void resolve_row(Isa isa, const CoverageRow& row) {

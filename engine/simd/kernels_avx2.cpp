@@ -1,14 +1,8 @@
 // The vectorised paths compiled for avx2, 8 lanes (compile flags: engine/CMakeLists.txt).
-#include "simd/composite_wide_isa.hpp"
 #include "simd/coverage_wide_isa.hpp"
 #include "simd/gbuffer_wide_isa.hpp"
-#include "simd/lighting_wide_isa.hpp"
 
 namespace tessera::simd {
-
-void lighting_wide_rows_avx2(const LightingWideFrame& f, int row_begin, int row_end) { lighting_rows<8>(f, row_begin, row_end); }
-
-void composite_wide_rows_avx2(const CompositeWideFrame& f, int row_begin, int row_end) { composite_rows<8>(f, row_begin, row_end); }
 
 void resolve_row_avx2(const CoverageRow& row) { resolve_row_lanes<4>(row); }
 void barycentrics_row_avx2(const BarycentricRow& row) { barycentrics_row_lanes<4>(row); }

@@ -1,10 +1,15 @@
 // Lab 5: deferred lighting. Edit this file only; see README.md in this folder.
+//
+// `Float` is float for one pixel (what you step through) and a vector of W pixels' values when
+// tessera render runs fast: the same code for both. The lights are the same for every pixel,
+// so `if (light.type == ...)` is fine; what differs per pixel (is the light in front of the
+// surface?) is a mask: compute the term and keep it per lane with select(mask, a, b).
 #include "shaders_cpp/lighting.hpp"
 
 #include <algorithm>
-#include <cmath>
 
-#include <glm/geometric.hpp>
+#include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/lib/texture.hpp"
 
 namespace tessera::shaders {
 namespace {
@@ -13,36 +18,62 @@ constexpr float kPi = 3.14159265358979f;
 constexpr float kMinLightDistance = 1e-3f;  // inverse-square falloff is infinite at d = 0
 constexpr float kMaxRadiance = 1e30f;
 
-// Given: KHR_lights_punctual's recommended range window, smooth to zero at `range`.
-float range_window(float d, float range) {
-    if (range <= 0.0f) return 1.0f;
-    const float r = d / range;
-    const float w = std::clamp(1.0f - r * r * r * r, 0.0f, 1.0f);
+// Given: KHR_lights_punctual's recommended range window, smooth to zero at `range` (> 0).
+template <class Float>
+Float range_window(Float d, float range) {
+    const Float r = d / range;
+    const Float w = clamp(1.0f - r * r * r * r, Float{} + 0.0f, Float{} + 1.0f);
     return w * w;
 }
 
 }  // namespace
 
-glm::vec3 lighting_fragment(const LightingInputs& in, const LightingUniforms& u) {
-    // TODO 1: the ambient term, darkened by the (blurred) AO: ambient x albedo x AO.
-    glm::vec3 colour = in.albedo;  // placeholder: the unlit albedo
+template <class Float>
+vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUniforms& u, LightingTrace* trace) {
+    using vec3 = shaders::vec3<Float>;
+    // TODO 1: the lecture's ambient term: u.ambient, reflected by the albedo, darkened by the
+    // (blurred) ambient occlusion.
+    vec3 colour = in.albedo;  // placeholder: the unlit albedo
     for (const ViewLight& light : u.lights) {
-        // TODO 2: the direction l towards the light and the irradiance at normal incidence:
-        //   directional: l = -light.direction, irradiance = light.intensity;
-        //   point/spot: l = normalize(light.position - P), irradiance = intensity x
-        //     range_window(d, range) / d^2 with d at least kMinLightDistance; a spot light
-        //     also fades from cos_inner to cos_outer: t = clamp((dot(direction, -l) - cos_outer)
-        //     / (cos_inner - cos_outer), 0, 1), times t^2.
-        // TODO 3: no light from behind the surface (n . l <= 0). Otherwise add
-        //   (albedo / pi + specular) x irradiance x (n . l), with the energy-normalised
-        //   Blinn-Phong specular u.specular x (s + 8) / (8 pi) x (n . h)^s, h = normalize(l + v),
-        //   v = normalize(-P), s = u.shininess.
-        (void)light, (void)range_window, (void)kPi, (void)kMinLightDistance;
+        // TODO 2: the unit direction towards the light and the irradiance it delivers at normal
+        // incidence (README, "Lights"): a directional light's is its intensity; a point or spot
+        // light's falls off with the inverse square of the distance (never closer than
+        // kMinLightDistance), windowed by range_window when light.range > 0, and a spot light
+        // fades to nothing between its inner and outer cone (KHR_lights_punctual).
+        // TODO 3: light from behind the surface adds nothing. Otherwise add Lambert's diffuse
+        // and the energy-normalised Blinn-Phong specular (u.specular, u.shininess; README),
+        // times the irradiance and the cosine of incidence. The view vector points at the eye:
+        // the view-space origin, or +Z everywhere when u.orthographic. pow() is given.
+        (void)light, (void)range_window<Float>, (void)kPi, (void)kMinLightDistance;
     }
     // TODO 4: add the emission.
-    // Given: no Inf or NaN reaches the tone map.
-    for (int c = 0; c < 3; ++c) colour[c] = colour[c] > 0.0f ? std::min(colour[c], kMaxRadiance) : 0.0f;
-    return colour;
+    // Given: no Inf reaches the tone map; negatives become 0 and a NaN stays visible.
+    (void)trace;
+    const auto cap = [](Float c) { return select(c < 0.0f, Float{} + 0.0f, min(c, Float{} + kMaxRadiance)); };
+    return {cap(colour.x), cap(colour.y), cap(colour.z)};
 }
+TESSERA_SCALAR_ONLY(template vec3<float> lighting_fragment<float>(const SurfaceInputs<float>&, const LightingUniforms&, LightingTrace*);)
+
+// Given: the G-buffer's values at the invocation's pixels.
+template <class Float>
+SurfaceInputs<Float> lighting_inputs(const LightingImages& g, const Invocation<Float>& inv, MaskOf<Float>& covered) {
+    const vec4<Float> p = texel(g.position, inv);
+    covered = p.w != 0.0f;
+    return {p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv), g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)),
+            g.ambient_occlusion ? texel(*g.ambient_occlusion, inv) : Float{} + 1.0f};
+}
+TESSERA_SCALAR_ONLY(template SurfaceInputs<float> lighting_inputs<float>(const LightingImages&, const Invocation<float>&, bool&);)
+
+// Given: the engine runs the shader over blocks of pixels, one or W at a time.
+template <class Float>
+void lighting_block(const Block& block, const LightingImages& g, const LightingUniforms& u, ImageRGB32F& out) {
+    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) {
+        MaskOf<Float> covered;
+        const SurfaceInputs<Float> in = lighting_inputs(g, inv, covered);
+        const vec3<Float> black(glm::vec3(0.0f));
+        store(out, inv, any(covered) ? select(covered, lighting_fragment(in, u, nullptr), black) : black);
+    });
+}
+TESSERA_SHADER_ENTRY(lighting_block, const Block&, const LightingImages&, const LightingUniforms&, ImageRGB32F&)
 
 }  // namespace tessera::shaders

@@ -93,6 +93,12 @@ inline Float linear_to_srgb(Float c) {
     return select(c <= 0.0031308f, c * 12.92f, 1.055f * pow(c, Float{} + 1.0f / 2.4f) - 0.055f);
 }
 
+// The sRGB decoding curve: the display's non-linear [0, 1] back to linear.
+template <class Float>
+inline Float srgb_to_linear(Float c) {
+    return select(c <= 0.04045f, c / 12.92f, pow((c + 0.055f) / 1.055f, Float{} + 2.4f));
+}
+
 // [0, 1] to an 8-bit code, rounded to nearest; NaN and values out of range clamp.
 template <class Float>
 inline IntOf<Float> unorm8(Float v) {

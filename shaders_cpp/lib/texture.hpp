@@ -5,6 +5,7 @@
 // (engine/simd/): whole vectors split into channels where the lanes' pixels are adjacent.
 #include <algorithm>
 
+#include "core/color.hpp"
 #include "core/image.hpp"
 #include "shaders_cpp/lib/invocation.hpp"
 #include "shaders_cpp/lib/vec.hpp"
@@ -97,6 +98,28 @@ inline vec4<Float> texel_clamped(const ImageRGBA32F& image, const Invocation<Flo
     return {c[0], c[1], c[2], c[3]};
 }
 
+// The invocation's own texel of an 8-bit sRGB buffer (GL_SRGB8_ALPHA8), decoded to linear RGB
+// by the 256-entry table the sampler uses (core/color.hpp).
+template <class Float>
+inline vec3<Float> texel_srgb8(const ImageRGBA8& image, const Invocation<Float>& inv) {
+    const float* table = srgb8_to_linear_table();
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(inv.j) * inv.step * image.width();
+    if constexpr (kScalar<Float>) {
+        const glm::u8vec4 a = image.data()[row + static_cast<std::ptrdiff_t>(inv.i0) * inv.step];
+        return {table[a.r], table[a.g], table[a.b]};
+    } else {
+        IntOf<Float> word;
+        if (inv.step == 1) {
+            word = simd::load_first<IntOf<Float>>(reinterpret_cast<const std::int32_t*>(image.data() + row + inv.i0), inv.count);
+        } else {
+            const IntOf<Float> cell = simd::select(inv.cell_x() < inv.i0 + inv.count, inv.cell_x(), IntOf<Float>{} + (inv.i0 + inv.count - 1));
+            word = simd::gather_words<kWidth<Float>>(image.data(), cell * inv.step + static_cast<int>(row));
+        }
+        return {simd::gather<Float>(table, word & 0xff), simd::gather<Float>(table, (word >> 8) & 0xff),
+                simd::gather<Float>(table, (word >> 16) & 0xff)};
+    }
+}
+
 // The texel at (x, y) of each lane, which must lie inside the image (texelFetch anywhere).
 template <class Float>
 inline Float texel_at(const ImageR32F& image, IntOf<Float> x, IntOf<Float> y) {
@@ -118,6 +141,18 @@ inline void store(ImageRGB32F& out, const Invocation<Float>& inv, const vec3<Flo
     } else {
         const Float planes[3] = {value.x, value.y, value.z};
         simd::store_planes<kWidth<Float>, 3>(p, planes, inv.count);
+    }
+}
+
+// Writes each lane's 8-bit codes (each in 0..255) to its own cell of an RGBA8 image.
+template <class Float>
+inline void store(ImageRGBA8& out, const Invocation<Float>& inv, const vec4<IntOf<Float>>& rgba) {
+    glm::u8vec4* p = out.data() + static_cast<std::ptrdiff_t>(inv.j) * out.width() + inv.i0;
+    if constexpr (kScalar<Float>) {
+        *p = glm::u8vec4(rgba.x, rgba.y, rgba.z, rgba.w);
+    } else {
+        const IntOf<Float> word = rgba.x | (rgba.y << 8) | (rgba.z << 16) | (rgba.w << 24);
+        simd::store_first(reinterpret_cast<std::int32_t*>(p), word, inv.count);
     }
 }
 

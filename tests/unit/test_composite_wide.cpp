@@ -1,5 +1,5 @@
-// The vectorised composite (engine/simd/) against the shader it copies
-// (shaders_cpp/composite.cpp): the same 8-bit pixel for HDR values across the whole range,
+// The composite shader's lane instantiations (shaders_cpp/composite.cpp) against its scalar
+// instantiation: the same 8-bit pixel for HDR values across the whole range,
 // the special values (NaN, infinities, negatives, zero, denormals) and values at every step
 // of the 8-bit sRGB encoding, on every instruction set this CPU has.
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "core/image.hpp"
 #include "core/rng.hpp"
 #include "shaders_cpp/composite.hpp"
-#include "simd/composite_wide.hpp"
+#include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
@@ -24,13 +24,12 @@ std::vector<float> interesting_values() {
     std::vector<float> v = {0.0f, -0.0f, -1.0f, 1e-40f, 1e-30f, 1e-3f, 0.5f, 1.0f, 2.0f, 100.0f, 65504.0f, 1e30f,
                             std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
                             std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::max()};
-    const Srgb8Tables t = srgb8_tables();
     for (int k = 0; k < 255; ++k) {
-        // Invert the ACES fit approximately by bisection, then take neighbours.
+        // Invert the ACES fit and the encoding approximately by bisection, then take neighbours.
         float lo = 0.0f, hi = 100.0f;
         for (int i = 0; i < 60; ++i) {
             const float mid = 0.5f * (lo + hi);
-            (shaders::tone_map_aces(glm::vec3(mid)).x < t.threshold[k] ? lo : hi) = mid;
+            (shaders::composite_fragment(glm::vec3(mid), {1.0f}).r <= k ? lo : hi) = mid;
         }
         for (float x = std::nextafter(lo, 0.0f), n = 0; n < 4; x = std::nextafter(x, 1e9f), ++n) v.push_back(x);
     }
@@ -47,23 +46,14 @@ TEST(CompositeWide, EqualsTheScalarShaderBitForBit) {
         const auto at = [&](int k) { return values[static_cast<std::size_t>(k) % values.size()]; };
         hdr.data()[i] = glm::vec3(at(i), at(i * 7 + 1), at(i * 13 + 2));
     }
-    const Srgb8Tables t = srgb8_tables();
     for (simd::Isa isa : simd::available_isas())
         for (float exposure : {1.0f, 0.37f, 4.0f}) {
             SCOPED_TRACE(simd::isa_name(isa) + " exposure " + std::to_string(exposure));
             ImageRGBA8 out(w, h, glm::u8vec4(1, 2, 3, 4));
-            simd::CompositeWideFrame f;
-            f.hdr = &hdr.data()->x;
-            f.width = w;
-            f.height = h;
-            f.exposure = exposure;
-            f.srgb_threshold = t.threshold;
-            f.srgb_bucket_code = t.bucket_code;
-            f.srgb_first_bucket = t.first_bucket;
-            f.srgb_shift = t.shift;
-            f.out = &out.data()->x;
-            simd::composite_wide_rows(isa, f, 0, h / 3);
-            simd::composite_wide_rows(isa, f, h / 3, h);
+            simd::with_lane_type(isa, [&]<class Float>() {
+                shaders::composite_block<Float>({0, w, 0, h / 3, 1}, hdr, {exposure}, out);
+                shaders::composite_block<Float>({0, w, h / 3, h, 1}, hdr, {exposure}, out);
+            });
             int differing = 0;
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x) {
@@ -74,6 +64,21 @@ TEST(CompositeWide, EqualsTheScalarShaderBitForBit) {
                 }
             EXPECT_EQ(differing, 0);
         }
+}
+
+// The composite encodes with the sRGB formula itself (no table); the G-buffer's albedo table
+// is derived from the same formula, so the two never disagree on a code.
+TEST(CompositeShader, EncodesWithTheSrgbFormula) {
+    for (float c = 0.0f; c <= 1.0f; c += 1.0f / 4096.0f) {
+        const int want = static_cast<int>(unorm8(linear_to_srgb(c)));
+        EXPECT_EQ(static_cast<int>(linear_to_srgb8(c)), want) << c;
+    }
+    // Against the standard's curve in double precision: within half a code everywhere.
+    for (int i = 0; i <= 1000; ++i) {
+        const double c = i / 1000.0;
+        const double exact = (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055) * 255.0;
+        EXPECT_NEAR(static_cast<double>(shaders::linear_to_srgb(static_cast<float>(c))) * 255.0, exact, 1e-3) << c;
+    }
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
-// The vectorised lighting (engine/simd/) against the shader it copies
-// (shaders_cpp/lighting.cpp): bit for bit on every pixel, for every instruction set this CPU
-// has, with point lights (with and without a range), spot and directional lights, emissive
+// The lighting shader's lane instantiations (shaders_cpp/lighting.cpp) against its scalar
+// instantiation: bit for bit on every pixel, for every instruction set this CPU has, with point lights (with and without a range), spot and directional lights, emissive
 // and AO inputs, background, grazing and back-facing normals, and a light at the surface.
 #include <cmath>
 #include <cstring>
@@ -13,7 +12,7 @@
 #include "core/color.hpp"
 #include "core/rng.hpp"
 #include "shaders_cpp/lighting.hpp"
-#include "simd/lighting_wide_inputs.hpp"
+#include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
@@ -67,11 +66,11 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
         normal.at(3, 0) = glm::vec3(std::numeric_limits<float>::quiet_NaN());
     }
     const shaders::LightingUniforms u = lights_of_every_kind();
-    std::vector<simd::LightWide> lights;
-    const simd::LightingWideFrame f = simd::lighting_wide_frame(
-        {position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr, out}, u, lights);
-    simd::lighting_wide_rows(isa, f, 0, h / 2);
-    simd::lighting_wide_rows(isa, f, h / 2, h);
+    const shaders::LightingImages g{position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr};
+    simd::with_lane_type(isa, [&]<class Float>() {
+        shaders::lighting_block<Float>({0, w, 0, h / 2, 1}, g, u, out);
+        shaders::lighting_block<Float>({0, w, h / 2, h, 1}, g, u, out);
+    });
 
     const float* srgb = srgb8_to_linear_table();
     int differing = 0, lit = 0;
@@ -100,6 +99,36 @@ TEST(LightingWide, EqualsTheScalarShaderBitForBit) {
         expect_same_as_scalar(7, 5, true, false, isa);
         expect_same_as_scalar(1, 1, false, false, isa);
     }
+}
+
+// Review fixes: a NaN that reaches the lighting stays NaN (the frame check must see it, not a
+// black pixel), negative radiance still becomes 0, and an orthographic camera's view vector is
+// +Z everywhere (so the specular highlight does not depend on where the pixel is).
+TEST(LightingShader, NanStaysNanNegativeBecomesZero) {
+    shaders::LightingUniforms u;
+    u.ambient = glm::vec3(1.0f);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const glm::vec3 c = shaders::lighting_fragment({{0, 0, -1}, {0, 0, 1}, {nan, 0.5f, -1.0f}, glm::vec3(0.0f), 1.0f}, u);
+    EXPECT_TRUE(std::isnan(c.r));
+    EXPECT_GT(c.g, 0.0f);
+    EXPECT_EQ(c.b, 0.0f);
+}
+
+TEST(LightingShader, OrthographicViewVectorIsPlusZ) {
+    shaders::LightingUniforms u;
+    u.ambient = glm::vec3(0.0f);
+    u.specular = 1.0f;
+    shaders::ViewLight sun;
+    sun.type = shaders::ViewLight::Type::Directional;
+    sun.direction = {0.0f, 0.0f, -1.0f};
+    u.lights = {sun};
+    u.orthographic = true;
+    const shaders::LightingInputs centre{{0, 0, -1}, {0, 0, 1}, glm::vec3(0.0f), glm::vec3(0.0f), 1.0f};
+    const shaders::LightingInputs off_axis{{5, 3, -1}, {0, 0, 1}, glm::vec3(0.0f), glm::vec3(0.0f), 1.0f};
+    // Light, normal and view all along +Z: the full specular peak, wherever the pixel is.
+    EXPECT_EQ(shaders::lighting_fragment(centre, u), shaders::lighting_fragment(off_axis, u));
+    u.orthographic = false;
+    EXPECT_GT(shaders::lighting_fragment(centre, u).r, shaders::lighting_fragment(off_axis, u).r) << "perspective: the view vector is -P";
 }
 
 }  // namespace
