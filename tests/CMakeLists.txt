@@ -12,6 +12,7 @@ add_executable(tessera_unit_tests
   unit/test_blur_wide.cpp
   unit/test_lighting_wide.cpp
   unit/test_composite_wide.cpp
+  unit/test_shader_math.cpp
   unit/test_raster_wide.cpp
   unit/test_gbuffer_wide.cpp
   unit/test_pipeline.cpp
@@ -73,9 +74,9 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
     list(GET case 0 stage)
     list(GET case 1 shader)
     list(GET case 2 args)
-    add_test(NAME debugger.break_in_${shader}
+    add_test(NAME debugger.break_in_${stage}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/debugger/gdb_break_in_shader.sh $<TARGET_FILE:tessera> ${stage} ${shader} ${args})
-    set_tests_properties(debugger.break_in_${shader} PROPERTIES LABELS debugger)
+    set_tests_properties(debugger.break_in_${stage} PROPERTIES LABELS debugger)
   endforeach()
   add_test(NAME debugger.pretty_printers
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/debugger/gdb_pretty_printers.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tessera>)

@@ -45,7 +45,10 @@ inline Float exp2(Float x) {
 // |t| <= 0.1716, by its odd series to t^11 (truncation error < 2e-10).
 template <class Float>
 inline Float log2(Float x) {
-    const IntOf<Float> bits = simd::bits_of(x);
+    // Bit arithmetic on a positive normal float only (1 stands in for the rest, whose result
+    // the selects at the end replace), so no integer below can overflow.
+    const Float xs = select(x >= 1.17549435e-38f, min(x, Float{} + 3.40282347e+38f), Float{} + 1.0f);
+    const IntOf<Float> bits = simd::bits_of(xs);
     // Exponent and mantissa, with the mantissa moved into [sqrt(1/2), sqrt(2)).
     const IntOf<Float> shifted = bits - 0x3f3504f3;  // bits of sqrt(1/2)
     const IntOf<Float> e = shifted >> 23;

@@ -32,12 +32,18 @@ public:
         frame.report.shader_paths.emplace_back("blur", simd::path_name(isa));
         if (!isa) {
             const BreakAt stop = break_at(frame.settings, "blur");
-            for_each_pixel(frame.pool, w, h, [&](int x, int y) {
-                const shaders::Invocation<float> pixel{x, y, 1, 1};
-                // One line: at --break-pixel, `finish` returns here and `step` enters the shader.
-                out.at(x, y) = (TESSERA_BREAK(stop, x, y), bilateral ? shaders::blur_bilateral4_fragment<float>(pixel, in.ao, *in.position, u.sigma, nullptr)
-                                                                     : shaders::blur_box4_fragment<float>(pixel, in.ao, nullptr));
-            });
+            // One line each: at --break-pixel, `finish` returns there and `step` enters the shader.
+            if (bilateral) {
+                for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+                    const shaders::Invocation<float> pixel{x, y, 1, 1};
+                    out.at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::blur_bilateral4_fragment<float>(pixel, in.ao, *in.position, u.sigma, nullptr));
+                });
+            } else {
+                for_each_pixel(frame.pool, w, h, [&](int x, int y) {
+                    const shaders::Invocation<float> pixel{x, y, 1, 1};
+                    out.at(x, y) = (TESSERA_BREAK(stop, x, y), shaders::blur_box4_fragment<float>(pixel, in.ao, nullptr));
+                });
+            }
             return;
         }
         constexpr int kBand = 8;
