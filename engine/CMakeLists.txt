@@ -1,12 +1,21 @@
 # The engine: scene loading, the rasterizer, the pass graph, image I/O, the references.
 # Compiled once as an object library, so a lab grader (labs/CMakeLists.txt) can link every
 # object but the one file the lab replaces with the student's.
-add_library(tessera_engine_objects OBJECT
+# The core library below the shaders and the engine alike: images, colour, errors, the thread
+# pool. The shaders (shaders_cpp/) link it and nothing else of the engine, so there is no cycle.
+add_library(tessera_core_objects OBJECT
   core/error.cpp
   core/debug_break.cpp
   core/color.cpp
   core/thread_pool.cpp
-  core/allocator.cpp
+  core/allocator.cpp)
+target_include_directories(tessera_core_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(tessera_core_objects PUBLIC glm::glm Threads::Threads PRIVATE tessera_warnings)
+add_library(tessera_core STATIC $<TARGET_OBJECTS:tessera_core_objects>)
+target_include_directories(tessera_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+target_link_libraries(tessera_core PUBLIC glm::glm Threads::Threads)
+
+add_library(tessera_engine_objects OBJECT
   scene/scene.cpp
   scene/cornell.cpp
   scene/gltf_accessor.cpp

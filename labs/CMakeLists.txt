@@ -44,6 +44,7 @@ foreach(line IN LISTS lab_lines)
       $<TARGET_OBJECTS:tessera_lab_common>
       $<FILTER:$<TARGET_OBJECTS:tessera_engine_objects>,EXCLUDE,${pattern}>
       $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects>,EXCLUDE,${pattern}>
+      $<TARGET_OBJECTS:tessera_core_objects>
       ${isa_objects})
     target_include_directories(${lab}_grader PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR})
     target_link_libraries(${lab}_grader PRIVATE ${tessera_engine_deps} tessera_warnings)

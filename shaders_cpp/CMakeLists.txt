@@ -11,7 +11,7 @@
 # (engine/simd/isa_namespace.hpp).
 set(tessera_shader_sources gbuffer.cpp texture.cpp ssao_kernel.cpp ssao.cpp gtao.cpp blur.cpp lighting.cpp composite.cpp)
 # The shaders the engine also runs on lanes.
-set(tessera_lane_shader_sources ssao.cpp blur.cpp lighting.cpp composite.cpp)
+set(tessera_lane_shader_sources gbuffer.cpp ssao.cpp blur.cpp lighting.cpp composite.cpp)
 list(TRANSFORM tessera_lane_shader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(tessera_lane_shader_sources ${tessera_lane_shader_sources} PARENT_SCOPE)
 
@@ -52,3 +52,5 @@ foreach(isa IN LISTS tessera_shader_isas)
   add_library(tessera_shaders_${isa} STATIC $<TARGET_OBJECTS:tessera_shader_objects_${isa}>)
   target_link_libraries(tessera_shaders PUBLIC tessera_shaders_${isa})
 endforeach()
+# The core library last: the shaders use its colour tables and images, never the engine.
+target_link_libraries(tessera_shaders PUBLIC tessera_core)

@@ -8,7 +8,10 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/image.hpp"
 #include "scene/scene.hpp"
+#include "shaders_cpp/lib/invocation.hpp"
+#include "shaders_cpp/lib/vec.hpp"
 
 namespace tessera::shaders {
 
@@ -43,6 +46,54 @@ struct GBufferVertexOutput {
 
 GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUniforms& u);
 
+// The fragment shader's input, for one pixel (Float = float) or W pixels of one triangle's run
+// of a row (the triangle, hence front_facing, is the same for every lane).
+template <class Float>
+struct GBufferFragmentIn {
+    vec3<Float> view_position;
+    vec3<Float> view_normal;
+    vec2<Float> uv;
+    bool front_facing = true;
+};
+
+template <class Float>
+struct GBufferFragmentOut {
+    vec3<Float> view_position;
+    vec3<Float> view_normal;  // unit length
+    vec4<Float> albedo;       // linear
+    vec3<Float> emissive;
+};
+
+template <class Float>
+GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, const GBufferUniforms& u);
+
+// The G-buffer's targets (null where the frame does not write one) and how a fragment is
+// stored in them: position with w = 1, albedo as 8-bit sRGB (GL_SRGB8_ALPHA8).
+struct GBufferTargets {
+    ImageRGBA32F* position = nullptr;
+    ImageRGB32F* normal = nullptr;
+    ImageRGBA8* albedo = nullptr;
+    ImageRGB32F* emissive = nullptr;
+};
+
+// A run of pixels x .. x + count - 1 of row y that one triangle covers, with its varyings
+// already interpolated by the rasterizer, one plane per varying: plane k holds varying k of
+// each pixel (the layout's slots; -1 = not interpolated).
+struct GBufferRun {
+    int x = 0, y = 0, count = 0;
+    bool front_facing = true;
+    const float* varyings = nullptr;  // `count` floats per varying
+    int position = -1, normal = -1, uv = -1;
+};
+
+// The fragment shader over a run, one pixel (Float = float) or W at a time, and the stores.
+template <class Float>
+void gbuffer_run(const GBufferRun& run, const GBufferUniforms& u, const GBufferTargets& out);
+
+// Stores one pixel's fragment (the scalar instantiation's store, for the per-fragment path).
+void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmentOut<float>& o);
+
+// One pixel through the scalar instantiation, with glm types (tests and graders).
 struct GBufferFragmentInput {
     GBufferVaryings varyings;
     bool front_facing = true;
@@ -55,6 +106,11 @@ struct GBufferFragmentOutput {
     glm::vec3 emissive;
 };
 
-GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBufferUniforms& u);
+inline GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBufferUniforms& u) {
+    const GBufferVaryings& v = in.varyings;
+    const GBufferFragmentOut<float> o =
+        gbuffer_fragment<float>({vec3<float>(v.view_position), vec3<float>(v.view_normal), {v.uv.x, v.uv.y}, in.front_facing}, u);
+    return {o.view_position, o.view_normal, {o.albedo.x, o.albedo.y, o.albedo.z, o.albedo.w}, o.emissive};
+}
 
 }  // namespace tessera::shaders

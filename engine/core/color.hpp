@@ -19,11 +19,4 @@ inline std::uint8_t unorm8(float v) { return static_cast<std::uint8_t>(shaders::
 // Decoding table for 8-bit sRGB texels.
 const float* srgb8_to_linear_table();
 
-// unorm8(linear_to_srgb(c)), bit for bit, without the pow: a table lookup among the 255
-// linear values where the 8-bit code steps up (found once by bisection over float bit
-// patterns, which is exact because the encoding is monotonic). The G-buffer pass encodes
-// every fragment's albedo with it.
-std::uint8_t linear_to_srgb8(float c);
-
-
 }  // namespace tessera

@@ -40,9 +40,15 @@ struct TileRect {
 };
 
 // The fragment with perspective-correct weights w0..w2: varyings interpolated from the corners.
+// Varying k of a fragment with perspective-correct weights w0, w1, w2 from the corners v (nv
+// floats each): the one interpolation formula, used by every path that interpolates.
+inline float interpolate_varying(float w0, float w1, float w2, const float* v, std::size_t nv, std::size_t k) {
+    return w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
+}
+
 inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
                               std::size_t nv, float* interpolated) {
-    for (std::size_t k = 0; k < nv; ++k) interpolated[k] = w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
+    for (std::size_t k = 0; k < nv; ++k) interpolated[k] = interpolate_varying(w0, w1, w2, v, nv, k);
     Fragment f;
     f.x = x;
     f.y = y;

@@ -1,7 +1,7 @@
-// Which vectorised path this CPU runs: each is compiled for three instruction sets
-// (kernels_<isa>.cpp) and chosen here, at run time.
+// Which instruction set this CPU runs, and the dispatch of the rasterizer's visibility
+// kernels, each compiled for three instruction sets (kernels_<isa>.cpp) and chosen here, at run
+// time. The shaders' lane instantiations are dispatched by with_lane_type (dispatch.hpp).
 #include "simd/coverage_wide.hpp"
-#include "simd/gbuffer_wide.hpp"
 
 namespace tessera::simd {
 
@@ -11,9 +11,6 @@ void resolve_row_avx512(const CoverageRow& row);
 void barycentrics_row_sse2(const BarycentricRow& row);
 void barycentrics_row_avx2(const BarycentricRow& row);
 void barycentrics_row_avx512(const BarycentricRow& row);
-void gbuffer_wide_row_sse2(const GBufferWideRow& row);
-void gbuffer_wide_row_avx2(const GBufferWideRow& row);
-void gbuffer_wide_row_avx512(const GBufferWideRow& row);
 
 std::vector<Isa> available_isas() {
     std::vector<Isa> isas;
@@ -50,15 +47,6 @@ void barycentrics_row(Isa isa, const BarycentricRow& row) {
         case Isa::Sse2x4: break;
     }
     barycentrics_row_sse2(row);
-}
-
-void gbuffer_wide_row(Isa isa, const GBufferWideRow& row) {
-    switch (isa) {
-        case Isa::Avx512x16: return gbuffer_wide_row_avx512(row);
-        case Isa::Avx2x8: return gbuffer_wide_row_avx2(row);
-        case Isa::Sse2x4: break;
-    }
-    gbuffer_wide_row_sse2(row);
 }
 
 }  // namespace tessera::simd

@@ -1,12 +1,9 @@
-// The vectorised paths compiled for avx2, 8 lanes (compile flags: engine/CMakeLists.txt).
+// The rasterizer's vectorised visibility kernels compiled for avx2, 8 lanes (compile flags: engine/CMakeLists.txt).
 #include "simd/coverage_wide_isa.hpp"
-#include "simd/gbuffer_wide_isa.hpp"
 
 namespace tessera::simd {
 
 void resolve_row_avx2(const CoverageRow& row) { resolve_row_lanes<4>(row); }
 void barycentrics_row_avx2(const BarycentricRow& row) { barycentrics_row_lanes<4>(row); }
-
-void gbuffer_wide_row_avx2(const GBufferWideRow& row) { gbuffer_row_lanes<8>(row); }
 
 }  // namespace tessera::simd

@@ -1,43 +1,100 @@
 // Lab 1: the geometry pass. Edit this file only; see README.md in this folder.
+//
+// The fragment shader's `Float` is float for one pixel (what you step through) and a vector
+// of W pixels' values when tessera render runs fast: the same code for both. Where one pixel
+// would branch on its own value, compute both sides and pick per lane with select(mask, a, b);
+// a branch on a uniform (u.double_sided) or on the triangle (in.front_facing) is fine.
 #include "shaders_cpp/gbuffer.hpp"
-
-#include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/lib/texture.hpp"
 #include "shaders_cpp/texture.hpp"
 
 namespace tessera::shaders {
 
+// The vertex shader runs one vertex at a time, so only the base object (the one with the
+// scalar instantiations) compiles it; the others hold only this file's lane instantiations.
+#if TESSERA_ISA_IS_BASE
 GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUniforms& u) {
     GBufferVertexOutput out;
     // Given: object space -> clip space, so the rasterizer has something to draw.
     out.clip_position = u.projection * u.model_view * glm::vec4(in.position, 1.0f);
-    // TODO 1: the view-space position of the vertex (model_view takes object space to view space).
+    // TODO 1: the vertex's position in view space (the space the G-buffer stores).
     out.varyings.view_position = glm::vec3(0.0f);
-    // TODO 2: the view-space normal. Which matrix keeps normals perpendicular to the surface
-    // when the model is scaled non-uniformly?
+    // TODO 2: the view-space normal, by the matrix that keeps normals perpendicular to the
+    // surface under non-uniform scale (the lecture's "normal matrix"; it is in the uniforms).
     out.varyings.view_normal = glm::vec3(0.0f, 0.0f, 1.0f);
-    // TODO 3: pass the texture coordinates through.
+    // TODO 3: the texture coordinates, which the rasterizer interpolates unchanged.
     out.varyings.uv = glm::vec2(0.0f);
     return out;
 }
+#endif
 
-GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBufferUniforms& u) {
-    GBufferFragmentOutput out;
-    // TODO 4: the interpolated view-space position.
-    out.view_position = glm::vec3(0.0f);
-    // TODO 5: interpolation shortens normals: renormalise. Guard against a zero or NaN normal
-    // (bad input data) by falling back to (0, 0, 1), the direction towards the camera.
-    // TODO 6: a double-sided material seen from behind (!in.front_facing) shows its back:
-    // flip the normal (glTF 2.0, section 3.9.5).
-    out.view_normal = glm::vec3(0.0f, 0.0f, 1.0f);
-    // TODO 7: the albedo is the base colour times the base colour texture, if there is one
-    // (texture(*u.base_color_texture, uv)); the emission likewise with the emissive texture.
-    out.albedo = u.base_color;
-    out.emissive = u.emissive;
+template <class Float>
+GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, const GBufferUniforms& u) {
+    GBufferFragmentOut<Float> out;
+    // TODO 4: the G-buffer stores the surface's view-space position.
+    out.view_position = vec3<Float>(glm::vec3(0.0f));
+    // TODO 5: the stored normal has unit length, although interpolation shortens it. A zero,
+    // denormal-small or NaN normal (bad input data) must not spread NaN into SSAO and lighting:
+    // store (0, 0, 1), the direction towards the camera, instead.
+    // TODO 6: a double-sided material seen from behind shows its back face (glTF 2.0, 3.9.5).
+    out.view_normal = vec3<Float>(glm::vec3(0.0f, 0.0f, 1.0f));
+    // TODO 7: glTF's base colour is the factor times the base colour texture where there is
+    // one (sample(*u.base_color_texture, in.uv)); the emission likewise.
+    out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
+    out.emissive = vec3<Float>(u.emissive);
     (void)in;
     return out;
 }
+TESSERA_SCALAR_ONLY(template GBufferFragmentOut<float> gbuffer_fragment<float>(const GBufferFragmentIn<float>&, const GBufferUniforms&);)
+
+// Given from here on: how a fragment is stored, and the run the engine hands the shader.
+namespace {
+
+template <class Float>
+void store_fragment(const GBufferTargets& t, const Invocation<Float>& inv, const GBufferFragmentOut<Float>& o) {
+    if (t.position) store(*t.position, inv, vec4<Float>{o.view_position.x, o.view_position.y, o.view_position.z, Float{} + 1.0f});
+    if (t.normal) store(*t.normal, inv, o.view_normal);
+    if (t.albedo)
+        store(*t.albedo, inv, vec4<IntOf<Float>>{unorm8(linear_to_srgb(o.albedo.x)), unorm8(linear_to_srgb(o.albedo.y)),
+                                                 unorm8(linear_to_srgb(o.albedo.z)), unorm8(o.albedo.w)});
+    if (t.emissive) store(*t.emissive, inv, o.emissive);
+}
+
+template <class Float>
+Float varying(const GBufferRun& r, int slot, int c, int i, int n) {
+    const float* p = r.varyings + static_cast<std::ptrdiff_t>(slot + c) * r.count + i;
+    if constexpr (kScalar<Float>) return *p;
+    else return simd::load_first<Float>(p, n);
+}
+
+}  // namespace
+
+TESSERA_SCALAR_ONLY(void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmentOut<float>& o) {
+    store_fragment<float>(out, Invocation<float>{x, y, 1, 1}, o);
+})
+
+template <class Float>
+void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
+    constexpr int W = kWidth<Float>;
+    for (int i = 0; i < r.count; i += W) {
+        const int n = r.count - i < W ? r.count - i : W;
+        GBufferFragmentIn<Float> in;
+        const auto v3 = [&](int slot, const glm::vec3& otherwise) {
+            return slot < 0 ? vec3<Float>(otherwise) : vec3<Float>{varying<Float>(r, slot, 0, i, n), varying<Float>(r, slot, 1, i, n), varying<Float>(r, slot, 2, i, n)};
+        };
+        in.view_position = v3(r.position, glm::vec3(0.0f));
+        in.view_normal = v3(r.normal, glm::vec3(0.0f, 0.0f, 1.0f));
+        in.uv = r.uv < 0 ? vec2<Float>{Float{} + 0.0f, Float{} + 0.0f} : vec2<Float>{varying<Float>(r, r.uv, 0, i, n), varying<Float>(r, r.uv, 1, i, n)};
+        in.front_facing = r.front_facing;
+        Invocation<Float> inv;
+        inv.i0 = r.x + i, inv.j = r.y, inv.count = n;
+        store_fragment(out, inv, gbuffer_fragment(in, u));
+    }
+}
+TESSERA_SHADER_ENTRY(gbuffer_run, const GBufferRun&, const GBufferUniforms&, const GBufferTargets&)
 
 }  // namespace tessera::shaders

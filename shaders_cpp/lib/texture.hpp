@@ -8,6 +8,7 @@
 #include "core/color.hpp"
 #include "core/image.hpp"
 #include "shaders_cpp/lib/invocation.hpp"
+#include "shaders_cpp/texture.hpp"
 #include "shaders_cpp/lib/vec.hpp"
 #include "simd/interleave.hpp"
 
@@ -141,6 +142,34 @@ inline void store(ImageRGB32F& out, const Invocation<Float>& inv, const vec3<Flo
     } else {
         const Float planes[3] = {value.x, value.y, value.z};
         simd::store_planes<kWidth<Float>, 3>(p, planes, inv.count);
+    }
+}
+
+template <class Float>
+inline void store(ImageRGBA32F& out, const Invocation<Float>& inv, const vec4<Float>& value) {
+    float* p = &out.data()[static_cast<std::ptrdiff_t>(inv.j) * out.width() + inv.i0].x;
+    if constexpr (kScalar<Float>) {
+        p[0] = value.x, p[1] = value.y, p[2] = value.z, p[3] = value.w;
+    } else {
+        const Float planes[4] = {value.x, value.y, value.z, value.w};
+        simd::store_planes<kWidth<Float>, 4>(p, planes, inv.count);
+    }
+}
+
+// GLSL's texture(sampler, uv) for each lane: the sampler (shaders_cpp/texture.cpp: wrap modes,
+// filtering) is the texture unit, run for one lane's coordinates at a time.
+template <class Float>
+inline vec4<Float> sample(const Texture& tex, const vec2<Float>& uv) {
+    if constexpr (kScalar<Float>) {
+        const glm::vec4 t = texture(tex, glm::vec2(uv.x, uv.y));
+        return {t.r, t.g, t.b, t.a};
+    } else {
+        vec4<Float> r{};
+        for (int l = 0; l < kWidth<Float>; ++l) {
+            const glm::vec4 t = texture(tex, glm::vec2(uv.x[l], uv.y[l]));
+            r.x[l] = t.r, r.y[l] = t.g, r.z[l] = t.b, r.w[l] = t.a;
+        }
+        return r;
     }
 }
 

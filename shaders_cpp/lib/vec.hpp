@@ -66,6 +66,8 @@ template <class T, class S> inline vec3<T> operator*(S s, const vec3<T>& a) { re
 template <class T, class S> inline vec3<T> operator/(const vec3<T>& a, S s) { return {a.x / s, a.y / s, a.z / s}; }
 template <class T> inline vec3<T>& operator+=(vec3<T>& a, const vec3<T>& b) { return a = a + b; }
 
+template <class T> inline vec4<T> operator*(const vec4<T>& a, const vec4<T>& b) { return {a.x * b.x, a.y * b.y, a.z * b.z, a.w * b.w}; }
+
 template <class T> inline T dot(const vec3<T>& a, const vec3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 template <class T>
 inline vec3<T> cross(const vec3<T>& a, const vec3<T>& b) {

@@ -66,13 +66,8 @@ TEST(CompositeWide, EqualsTheScalarShaderBitForBit) {
         }
 }
 
-// The composite encodes with the sRGB formula itself (no table); the G-buffer's albedo table
-// is derived from the same formula, so the two never disagree on a code.
+// The composite encodes with the sRGB formula itself (no table), as the G-buffer's albedo does.
 TEST(CompositeShader, EncodesWithTheSrgbFormula) {
-    for (float c = 0.0f; c <= 1.0f; c += 1.0f / 4096.0f) {
-        const int want = static_cast<int>(unorm8(linear_to_srgb(c)));
-        EXPECT_EQ(static_cast<int>(linear_to_srgb8(c)), want) << c;
-    }
     // Against the standard's curve in double precision: within half a code everywhere.
     for (int i = 0; i <= 1000; ++i) {
         const double c = i / 1000.0;

@@ -1,8 +1,8 @@
-// The G-buffer's vectorised shading (simd/gbuffer_wide) against the shader it copies
-// (shaders_cpp/gbuffer.cpp): bit for bit for every run length and instruction set this CPU
-// has, with zero, tiny, huge and NaN normals and the double-sided flip; and whole frames,
-// vectorised against --scalar-shaders, with overlapping, back-facing, emissive and textured
-// draws (the textured one is shaded pixel by pixel through the shader).
+// The G-buffer fragment shader's lane instantiations (shaders_cpp/gbuffer.cpp, on a triangle's
+// run of a row) against its scalar instantiation: bit for bit for every run length and
+// instruction set this CPU has, with zero, tiny, huge and NaN normals and the double-sided
+// flip; and whole frames, lanes against --scalar-shaders, with overlapping, back-facing,
+// emissive and textured draws.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -11,13 +11,14 @@
 
 #include <gtest/gtest.h>
 
+#include "core/color.hpp"
 #include "core/rng.hpp"
 #include "pipeline/renderer.hpp"
 #include "raster/tile_raster.hpp"
 #include "scene/analytic_scenes.hpp"
 #include "scene/cornell.hpp"
 #include "shaders_cpp/gbuffer.hpp"
-#include "simd/gbuffer_wide.hpp"
+#include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
@@ -42,21 +43,23 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
         if (i % 7 == 3) a = 1.0f, b = 0.0f;  // on a corner
         w[0].push_back(a), w[1].push_back(b), w[2].push_back(1.0f - a - b);
     }
-    std::vector<glm::vec4> position(static_cast<std::size_t>(count));
-    std::vector<glm::vec3> normal(static_cast<std::size_t>(count));
-    simd::GBufferWideRow row;
-    for (int k = 0; k < 3; ++k) row.w[k] = w[k].data();
-    row.corners = corners.data();
-    row.stride = kStride;
-    row.position = 0, row.normal = 3;
-    row.flip_normal = flip;
-    row.count = count;
-    row.position_out = &position[0].x;
-    row.normal_out = &normal[0].x;
-    simd::gbuffer_wide_row(isa, row);
-
+    ImageRGBA32F position(count, 1);
+    ImageRGB32F normal(count, 1);
+    ImageRGBA8 albedo(count, 1);
     shaders::GBufferUniforms u;
     u.double_sided = flip;
+    u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
+    // The run's varyings in planes, as the pass interpolates them.
+    std::vector<float> planes(static_cast<std::size_t>(kStride * count));
+    for (int k = 0; k < kStride; ++k)
+        for (int i = 0; i < count; ++i)
+            planes[static_cast<std::size_t>(k * count + i)] = raster::interpolate_varying(
+                w[0][static_cast<std::size_t>(i)], w[1][static_cast<std::size_t>(i)], w[2][static_cast<std::size_t>(i)], corners.data(), kStride,
+                static_cast<std::size_t>(k));
+    const shaders::GBufferRun run{0, 0, count, !flip, planes.data(), 0, 3, -1};
+    const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
+    simd::with_lane_type(isa, [&]<class Float>() { shaders::gbuffer_run<Float>(run, u, targets); });
+
     raster::SetupTriangle t;
     t.front_facing = !flip;
     float interpolated[raster::kMaxVaryings];
@@ -67,12 +70,14 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
         const shaders::GBufferVaryings v{{f.varyings[0], f.varyings[1], f.varyings[2]}, {f.varyings[3], f.varyings[4], f.varyings[5]}, {}};
         const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment({v, f.front_facing}, u);
         const glm::vec4 p(o.view_position, 1.0f);
-        ASSERT_EQ(std::memcmp(&position[static_cast<std::size_t>(i)], &p, sizeof p), 0)
+        ASSERT_EQ(std::memcmp(&position.at(i, 0), &p, sizeof p), 0)
             << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count;
-        ASSERT_EQ(std::memcmp(&normal[static_cast<std::size_t>(i)], &o.view_normal, sizeof o.view_normal), 0)
-            << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count << ": (" << normal[static_cast<std::size_t>(i)].x
-            << ", " << normal[static_cast<std::size_t>(i)].y << ", " << normal[static_cast<std::size_t>(i)].z << ") against ("
+        ASSERT_EQ(std::memcmp(&normal.at(i, 0), &o.view_normal, sizeof o.view_normal), 0)
+            << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count << ": (" << normal.at(i, 0).x
+            << ", " << normal.at(i, 0).y << ", " << normal.at(i, 0).z << ") against ("
             << o.view_normal.x << ", " << o.view_normal.y << ", " << o.view_normal.z << ")";
+        const glm::u8vec4 a(unorm8(linear_to_srgb(o.albedo.r)), unorm8(linear_to_srgb(o.albedo.g)), unorm8(linear_to_srgb(o.albedo.b)), unorm8(o.albedo.a));
+        ASSERT_EQ(albedo.at(i, 0), a) << what << " " << simd::isa_name(isa) << " pixel " << i;
     }
 }
 

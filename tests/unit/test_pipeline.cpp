@@ -224,30 +224,27 @@ TEST(Settings, BadValuesNameTheOption) {
 namespace tessera {
 namespace {
 
-// The G-buffer's table-driven sRGB encoding must give exactly the codes of the formula: on
-// every 256th float in [0, 1], on the floats around every step, and on the edge cases.
-TEST(Srgb, TableEncodingEqualsTheFormulaBitForBit) {
-    auto bits = [](float f) { std::uint32_t b; std::memcpy(&b, &f, 4); return b; };
+// The 8-bit sRGB encoding (the shader library's formula, used by the G-buffer's albedo and the
+// composite) never steps down as the linear value grows, reaches every code, and clamps the edge
+// cases: a display ramp without bands that go backwards.
+TEST(Srgb, EncodingIsMonotonicAndReachesEveryCode) {
     auto from = [](std::uint32_t b) { float f; std::memcpy(&f, &b, 4); return f; };
-    int checked = 0;
-    for (std::uint32_t b = 0; b <= bits(1.0f); b += 256, ++checked) {
-        const float c = from(b);
-        ASSERT_EQ(linear_to_srgb8(c), unorm8(linear_to_srgb(c))) << "at " << c;
+    std::uint32_t one;
+    const float f1 = 1.0f;
+    std::memcpy(&one, &f1, 4);
+    int previous = 0;
+    std::vector<bool> seen(256, false);
+    for (std::uint32_t b = 0; b <= one; b += 64) {
+        const int code = unorm8(linear_to_srgb(from(b)));
+        ASSERT_GE(code, previous) << "at " << from(b);
+        previous = code;
+        seen[static_cast<std::size_t>(code)] = true;
     }
-    for (int k = 1; k < 256; ++k) {
-        // Find the step to code k by the formula, then check 64 floats either side of it.
-        std::uint32_t lo = 0, hi = bits(1.0f);
-        while (hi - lo > 1) {
-            const std::uint32_t mid = lo + (hi - lo) / 2;
-            (unorm8(linear_to_srgb(from(mid))) >= k ? hi : lo) = mid;
-        }
-        for (std::uint32_t b = hi - 64; b <= hi + 64; ++b, ++checked)
-            ASSERT_EQ(linear_to_srgb8(from(b)), unorm8(linear_to_srgb(from(b)))) << "near the step to " << k;
-    }
-    for (float c : {0.0f, -0.0f, -1.0f, 1.0f, 2.0f, std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN(),
-                    std::numeric_limits<float>::denorm_min()})
-        EXPECT_EQ(linear_to_srgb8(c), unorm8(linear_to_srgb(c))) << c;
-    EXPECT_GT(checked, 4000000);
+    for (int k = 0; k < 256; ++k) EXPECT_TRUE(seen[static_cast<std::size_t>(k)]) << "code " << k;
+    EXPECT_EQ(unorm8(linear_to_srgb(-1.0f)), 0);
+    EXPECT_EQ(unorm8(linear_to_srgb(2.0f)), 255);
+    EXPECT_EQ(unorm8(linear_to_srgb(std::numeric_limits<float>::infinity())), 255);
+    EXPECT_EQ(unorm8(linear_to_srgb(std::numeric_limits<float>::quiet_NaN())), 0);
 }
 
 }  // namespace

@@ -5,18 +5,16 @@
 // Varyings are packed into a flat float array whose layout depends on what is needed:
 // a depth-only frame interpolates nothing, an untextured scene no UVs.
 #include <algorithm>
-#include <atomic>
 #include <cstring>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "core/color.hpp"
 #include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "pipeline/passes/vector_path.hpp"
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"
-#include "simd/gbuffer_wide.hpp"
+#include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
@@ -36,133 +34,51 @@ struct VaryingLayout {
         if (normal >= 0) for (int i = 0; i < 3; ++i) out[normal + i] = v.view_normal[i];
         if (uv >= 0) for (int i = 0; i < 2; ++i) out[uv + i] = v.uv[i];
     }
-    // The fragment's varyings, interpolated here from the corners with the rasterizer's formula
-    // (the same bits as Fragment::varyings): reading back the rasterizer's freshly stored
-    // array stalls on store-to-load forwarding, and most frames need only some of them.
-    shaders::GBufferVaryings interpolate(const raster::Fragment& f) const {
+    // The fragment shader's input, interpolated here from the corners with the rasterizer's
+    // formula (the same bits as Fragment::varyings): reading back the rasterizer's freshly
+    // stored array stalls on store-to-load forwarding, and most frames need only some of them.
+    shaders::GBufferFragmentIn<float> interpolate(const raster::Fragment& f) const {
         const auto n = static_cast<std::size_t>(count);
-        const float w0 = f.barycentric[0], w1 = f.barycentric[1], w2 = f.barycentric[2];
-        const float* c = f.corners;
         auto at = [&](int k) {
-            const auto i = static_cast<std::size_t>(k);
-            return w0 * c[i] + w1 * c[n + i] + w2 * c[2 * n + i];
+            return raster::interpolate_varying(f.barycentric[0], f.barycentric[1], f.barycentric[2], f.corners, n, static_cast<std::size_t>(k));
         };
-        shaders::GBufferVaryings v{glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, 1.0f), glm::vec2(0.0f)};
-        if (position >= 0) v.view_position = glm::vec3(at(position), at(position + 1), at(position + 2));
-        if (normal >= 0) v.view_normal = glm::vec3(at(normal), at(normal + 1), at(normal + 2));
-        if (uv >= 0) v.uv = glm::vec2(at(uv), at(uv + 1));
-        return v;
+        shaders::GBufferFragmentIn<float> in{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}, f.front_facing};
+        if (position >= 0) in.view_position = {at(position), at(position + 1), at(position + 2)};
+        if (normal >= 0) in.view_normal = {at(normal), at(normal + 1), at(normal + 2)};
+        if (uv >= 0) in.uv = {at(uv), at(uv + 1)};
+        return in;
     }
 };
 
-// The targets a frame writes (null where it does not need one), and how a fragment shader's
-// output is stored in them: the albedo as 8-bit sRGB (GL_SRGB8_ALPHA8), the position with w = 1.
-struct Targets {
-    ImageRGBA32F* position = nullptr;
-    ImageRGB32F* normal = nullptr;
-    ImageRGBA8* albedo = nullptr;
-    ImageRGB32F* emissive = nullptr;
+// Pixels x .. x + count - 1 of row y: the clear values (nothing covers them).
+void clear_targets(const shaders::GBufferTargets& t, int x, int y, int count) {
+    if (t.position) std::fill_n(&t.position->at(x, y), count, glm::vec4(0.0f));
+    if (t.normal) std::fill_n(&t.normal->at(x, y), count, glm::vec3(0.0f));
+    if (t.albedo) std::fill_n(&t.albedo->at(x, y), count, glm::u8vec4(0));
+    if (t.emissive) std::fill_n(&t.emissive->at(x, y), count, glm::vec3(0.0f));
+}
 
-    static glm::u8vec4 encode(const glm::vec4& c) {
-        return {linear_to_srgb8(c.r), linear_to_srgb8(c.g), linear_to_srgb8(c.b), unorm8(c.a)};
-    }
-    void store(int x, int y, const shaders::GBufferFragmentOutput& o) const {
-        if (position) position->at(x, y) = glm::vec4(o.view_position, 1.0f);
-        if (normal) normal->at(x, y) = o.view_normal;
-        if (albedo) albedo->at(x, y) = encode(o.albedo);
-        if (emissive) emissive->at(x, y) = o.emissive;
-    }
-    // Pixels x .. x + count - 1 of row y: the clear values (nothing covers them).
-    void clear(int x, int y, int count) const {
-        if (position) std::fill_n(&position->at(x, y), count, glm::vec4(0.0f));
-        if (normal) std::fill_n(&normal->at(x, y), count, glm::vec3(0.0f));
-        if (albedo) std::fill_n(&albedo->at(x, y), count, glm::u8vec4(0));
-        if (emissive) std::fill_n(&emissive->at(x, y), count, glm::vec3(0.0f));
-    }
-    // Whether (x, y) holds exactly the bits store(x, y, o) would write.
-    bool holds(int x, int y, const shaders::GBufferFragmentOutput& o) const {
-        auto same = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
-        return (!position || same(position->at(x, y), glm::vec4(o.view_position, 1.0f))) &&
-               (!normal || same(normal->at(x, y), o.view_normal)) && (!albedo || same(albedo->at(x, y), encode(o.albedo))) &&
-               (!emissive || same(emissive->at(x, y), o.emissive));
-    }
-};
+// The tile loop's sink on the fast path: each run of pixels one triangle owns is interpolated
+// into one plane per varying (the rasterizer's formula), then shaded by the fragment shader's
+// lane instantiation (shaders_cpp/gbuffer.cpp), which also stores it.
+template <class Float, class Fragment>
+struct GBufferRunSink {
+    const Fragment& fragment;  // one fragment at a time: never called while shade_run takes every run
+    const std::vector<shaders::GBufferUniforms>& uniforms;
+    const VaryingLayout& layout;
+    const shaders::GBufferTargets& targets;
 
-// The vectorised shading of whole owner runs (simd/gbuffer_wide), for draws without textures:
-// their albedo and emissive are the material's constants, and the position and normal are
-// interpolated on lanes. On a sparse grid of pixels (one in 256) it also runs gbuffer_fragment
-// and compares bits, so that an edited shader is noticed (`mismatch`) and the pass redone with it.
-class RunShading {
-public:
-    RunShading(simd::Isa isa, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
-               const Targets& targets)
-        : isa_(isa), uniforms_(uniforms), layout_(layout), targets_(targets) {
-        for (const shaders::GBufferUniforms& u : uniforms)
-            constants_.push_back({u.base_color_texture == nullptr && u.emissive_texture == nullptr, Targets::encode(u.base_color),
-                                  u.emissive});
-    }
-
+    void operator()(const raster::Fragment& f) const { fragment(f); }
     bool shade_run(const raster::FragmentRun& r) const {
-        const raster::SetupTriangle& t = *r.triangle;
-        const DrawConstants& k = constants_[t.draw];
-        if (!k.untextured) return false;
-        const shaders::GBufferUniforms& u = uniforms_[t.draw];
-        simd::GBufferWideRow row;
-        for (int i = 0; i < 3; ++i) row.w[i] = r.w[i];
-        row.corners = r.corners;
-        row.stride = layout_.count;
-        row.count = r.count;
-        row.flip_normal = u.double_sided && !t.front_facing;
-        if (targets_.position) row.position = layout_.position, row.position_out = &targets_.position->at(r.x, r.y).x;
-        if (targets_.normal) row.normal = layout_.normal, row.normal_out = &targets_.normal->at(r.x, r.y).x;
-        simd::gbuffer_wide_row(isa_, row);
-        if (targets_.albedo) std::fill_n(&targets_.albedo->at(r.x, r.y), r.count, k.albedo);
-        if (targets_.emissive) std::fill_n(&targets_.emissive->at(r.x, r.y), r.count, k.emissive);
-        check(r, u);
+        thread_local std::vector<float> planes;
+        const auto nv = static_cast<std::size_t>(layout.count), n = static_cast<std::size_t>(r.count);
+        planes.resize(nv * n);
+        for (std::size_t k = 0; k < nv; ++k)
+            for (std::size_t i = 0; i < n; ++i) planes[k * n + i] = raster::interpolate_varying(r.w[0][i], r.w[1][i], r.w[2][i], r.corners, nv, k);
+        const shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, planes.data(), layout.position, layout.normal, layout.uv};
+        shaders::gbuffer_run<Float>(run, uniforms[r.triangle->draw], targets);
         return true;
     }
-
-    bool mismatch() const { return mismatch_.load(std::memory_order_relaxed); }
-
-private:
-    struct DrawConstants {
-        bool untextured;
-        glm::u8vec4 albedo;
-        glm::vec3 emissive;
-    };
-
-    // The checked pixels: every 8th row, every 32nd pixel, shifted by 13 from one checked row
-    // to the next (a fixed set, so the result does not depend on tiles or threads; 3 600 pixels
-    // at 1280x720).
-    void check(const raster::FragmentRun& r, const shaders::GBufferUniforms& u) const {
-        if ((r.y & 7) != 0) return;
-        const int phase = ((r.y >> 3) * 13) & 31;
-        float interpolated[raster::kMaxVaryings];
-        const auto nv = static_cast<std::size_t>(layout_.count);
-        for (int i = (phase - r.x) & 31; i < r.count; i += 32) {
-            const raster::Fragment f = raster::make_fragment(*r.triangle, r.x + i, r.y, r.depth[i], r.w[0][i], r.w[1][i],
-                                                             r.w[2][i], r.corners, nv, interpolated);
-            const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment({layout_.interpolate(f), f.front_facing}, u);
-            if (!targets_.holds(f.x, f.y, o)) mismatch_.store(true, std::memory_order_relaxed);
-        }
-    }
-
-    simd::Isa isa_;
-    const std::vector<shaders::GBufferUniforms>& uniforms_;
-    const VaryingLayout& layout_;
-    Targets targets_;
-    std::vector<DrawConstants> constants_;
-    mutable std::atomic<bool> mismatch_{false};
-};
-
-// The tile loop's sink with run shading: whole owner runs on lanes, and one fragment at a time
-// through the shader for the runs RunShading leaves (textured draws).
-template <class Fragment>
-struct GBufferSink {
-    const Fragment& fragment;
-    const RunShading& runs;
-    void operator()(const raster::Fragment& f) const { fragment(f); }
-    bool shade_run(const raster::FragmentRun& r) const { return runs.shade_run(r); }
 };
 
 class GBufferPass final : public Pass {
@@ -181,12 +97,12 @@ public:
         // Allocated uninitialised: each tile writes every one of its pixels, in parallel, either
         // the fragment shader's output or, where nothing covers it, the clear values.
         b.depth.emplace(w, h, Uninitialized{});
-        Targets targets;
+        shaders::GBufferTargets targets;
         if (out.count("position")) targets.position = &b.position.emplace(w, h, Uninitialized{});
         if (out.count("normal")) targets.normal = &b.normal.emplace(w, h, Uninitialized{});
         if (out.count("albedo")) targets.albedo = &b.albedo.emplace(w, h, Uninitialized{});
         if (out.count("emissive")) targets.emissive = &b.emissive.emplace(w, h, Uninitialized{});
-        auto background = [&](int x, int y, int count) { targets.clear(x, y, count); };
+        auto background = [&](int x, int y, int count) { clear_targets(targets, x, y, count); };
 
         VaryingLayout layout;
         if (targets.position) layout.add(layout.position, 3, "view_position");
@@ -225,9 +141,10 @@ public:
         frame.report.shader_paths.emplace_back("gbuffer_visibility", isa ? simd::isa_name(*isa) : "scalar");
         auto fragment = [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
-            const shaders::GBufferFragmentInput in{layout.interpolate(f), f.front_facing};
-            const shaders::GBufferFragmentOutput o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment(in, u));
-            targets.store(f.x, f.y, o);
+            const shaders::GBufferFragmentIn<float> in = layout.interpolate(f);
+            // One line: at --break-pixel, `finish` returns here and `step` enters the shader.
+            const shaders::GBufferFragmentOut<float> o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment<float>(in, u));
+            shaders::gbuffer_store(targets, f.x, f.y, o);
         };
         if (!shade) {
             rasterizer.execute_visible(*b.depth, depth_clear, background, [](const raster::Fragment&) {}, isa);
@@ -238,17 +155,13 @@ public:
             rasterizer.execute(*b.depth, fragment);
         } else if (!isa) {
             rasterizer.execute_visible(*b.depth, depth_clear, background, fragment, isa);
-            frame.report.shader_paths.emplace_back("gbuffer_shading", "scalar");
         } else {
-            const RunShading runs(*isa, uniforms, layout, targets);
-            rasterizer.execute_visible(*b.depth, depth_clear, background, GBufferSink<decltype(fragment)>{fragment, runs}, isa);
-            if (runs.mismatch()) {
-                warn("gbuffer: the vectorised G-buffer shading (engine/simd/) differs from shaders_cpp/gbuffer.cpp "
-                     "(was the shader edited?); this frame uses the scalar shader (--scalar-shaders skips the check)");
-                rasterizer.execute_visible(*b.depth, depth_clear, background, fragment, isa);
-            }
-            frame.report.shader_paths.emplace_back("gbuffer_shading", runs.mismatch() ? "scalar" : simd::isa_name(*isa));
+            simd::with_lane_type(isa, [&]<class Float>() {
+                const GBufferRunSink<Float, decltype(fragment)> sink{fragment, uniforms, layout, targets};
+                rasterizer.execute_visible(*b.depth, depth_clear, background, sink, isa);
+            });
         }
+        if (shade) frame.report.shader_paths.emplace_back("gbuffer_shading", simd::path_name(isa));
     }
 
 private:
