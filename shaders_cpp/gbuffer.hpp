@@ -76,13 +76,15 @@ struct GBufferTargets {
     ImageRGB32F* emissive = nullptr;
 };
 
-// A run of pixels x .. x + count - 1 of row y that one triangle covers, with its varyings
-// already interpolated by the rasterizer, one plane per varying: plane k holds varying k of
-// each pixel (the layout's slots; -1 = not interpolated).
+// A run of pixels x .. x + count - 1 of row y that one triangle covers: its perspective-correct
+// barycentric weights per pixel and the triangle's corner varyings (3 x stride floats), with
+// the layout's slots (-1 = not interpolated).
 struct GBufferRun {
     int x = 0, y = 0, count = 0;
     bool front_facing = true;
-    const float* varyings = nullptr;  // `count` floats per varying
+    const float* w[3] = {};           // `count` weights each
+    const float* corners = nullptr;
+    int stride = 0;
     int position = -1, normal = -1, uv = -1;
 };
 

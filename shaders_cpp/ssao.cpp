@@ -46,6 +46,28 @@ IntOf<Float> pixel_of(Float v, float last) {
     return simd::to_int(min(select(v > 0.0f, v, Float{} + 0.0f), Float{} + last));
 }
 
+// The projection followed by the window transform (NDC [-1, 1] to pixels, y down), as three
+// rows that give homogeneous pixel coordinates (x w, y w, w) of a view-space point.
+struct WindowRows {
+    glm::vec4 x, y, w;
+    template <class Float>
+    vec3<Float> point(const vec3<Float>& p) const {  // (c0 x + c1 y) + (c2 z + c3), as glm sums
+        const auto row = [&](const glm::vec4& r) { return (r.x * p.x + r.y * p.y) + (r.z * p.z + r.w); };
+        return {row(x), row(y), row(w)};
+    }
+    template <class Float>
+    vec3<Float> direction(const vec3<Float>& d) const {  // the linear part only
+        const auto row = [&](const glm::vec4& r) { return (r.x * d.x + r.y * d.y) + r.z * d.z; };
+        return {row(x), row(y), row(w)};
+    }
+};
+
+WindowRows window_rows(const glm::mat4& projection, int width, int height) {
+    const auto row = [&](int r) { return glm::vec4(projection[0][r], projection[1][r], projection[2][r], projection[3][r]); };
+    // pixel x = (ndc_x + 1) W / 2 = (clip x + clip w) (W / 2) / clip w; pixel y = (clip w - clip y) (H / 2) / clip w.
+    return {(row(0) + row(3)) * (0.5f * static_cast<float>(width)), (row(3) - row(1)) * (0.5f * static_cast<float>(height)), row(3)};
+}
+
 }  // namespace
 
 template <class Float>
@@ -69,38 +91,43 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
     if constexpr (kScalar<Float>)
         if (trace) *trace = {random_vec, tbn[0], tbn[1], {}, 1.0f};
 
+    // Each sample is P + TBN k radius, projected to the screen. Both steps are linear in k,
+    // so the matrices are applied once per pixel, not once per sample: the pixel's position
+    // and its radius-scaled basis vectors, taken by the projection and the window transform to
+    // homogeneous pixel coordinates (x right, y down, w), and each sample's is then their
+    // k-weighted sum (docs/pipeline.md, "SSAO: what the fast path changed").
     const int width = in.view_depth.width(), height = in.view_depth.height();
+    const WindowRows window = window_rows(u.projection, width, height);
+    const vec3 centre = window.point(frag_pos);
+    const vec3 along_t = window.direction(tbn[0] * u.radius), along_b = window.direction(tbn[1] * u.radius),
+               along_n = window.direction(tbn[2] * u.radius);
     Float occlusion = Float{} + 0.0f;
     for (const glm::vec3& k : *u.kernel) {
-        // The sample in view space: the kernel rotated onto the normal's hemisphere and scaled
-        // by the radius (scaled first: one uniform product instead of one per pixel).
-        const vec3 rotated = tbn * shaders::vec3<float>(k);
-        const vec3 sample_pos = frag_pos + rotated * u.radius;
-        // Project it to the screen to find the pixel whose depth it is compared with. One
-        // reciprocal of w serves both coordinates.
-        const vec4<Float> offset = transform_point(u.projection, sample_pos);
-        const MaskOf<Float> in_front = offset.w > 0.0f;  // not behind the camera (radius > depth)
-        const Float inv_w = 1.0f / offset.w;
-        const Float ndc_x = offset.x * inv_w, ndc_y = offset.y * inv_w;
-        const MaskOf<Float> on_screen = in_front & simd::is_finite(ndc_x) & simd::is_finite(ndc_y);
-        const IntOf<Float> sx = pixel_of((ndc_x * 0.5f + 0.5f) * static_cast<float>(width), width - 1.0f);
-        const IntOf<Float> sy = pixel_of((0.5f - ndc_y * 0.5f) * static_cast<float>(height), height - 1.0f);
+        // The sample in view space (its z is what the depth buffer is compared with)...
+        const Float sample_z = frag_pos.z + (tbn[0].z * k.x + tbn[1].z * k.y + tbn[2].z * k.z) * u.radius;
+        // ...and on the screen: homogeneous pixel coordinates, then one reciprocal of w.
+        const vec3 screen = centre + along_t * k.x + along_b * k.y + along_n * k.z;
+        const MaskOf<Float> in_front = screen.z > 0.0f;  // not behind the camera (radius > depth)
+        const Float inv_w = 1.0f / screen.z;
+        const Float px = screen.x * inv_w, py = screen.y * inv_w;
+        const MaskOf<Float> on_screen = in_front & simd::is_finite(px) & simd::is_finite(py);
+        const IntOf<Float> sx = pixel_of(px, width - 1.0f), sy = pixel_of(py, height - 1.0f);
         const Float sample_depth = texel_at<Float>(in.view_depth, sx, sy);
         // Occluded when the surface seen at that pixel is in front of the sample (view space
         // z grows toward the camera). Background (-infinity) is in front of nothing.
-        const MaskOf<Float> occluded = on_screen & (sample_depth >= sample_pos.z + u.bias);
+        const MaskOf<Float> occluded = on_screen & (sample_depth >= sample_z + u.bias);
         // The range check fades out occluders much farther away than the radius, which would
         // otherwise darken silhouettes (halos): smoothstep(0, 1, radius / |dz|), which is 1
-        // wherever |dz| <= radius, so the division is done only if some lane needs it.
+        // wherever |dz| <= radius.
         const Float dz = abs(frag_pos.z - sample_depth);
-        Float range = Float{} + 1.0f;
-        if (any(occluded & (dz > u.radius))) range = select(dz > u.radius, smoothstep01(u.radius / dz), range);
+        const Float range = select(dz > u.radius, smoothstep01(u.radius / dz), Float{} + 1.0f);
         occlusion += select(occluded, range, Float{} + 0.0f);
         if constexpr (kScalar<Float>)
             if (trace) {
                 const bool background = sample_depth == -__builtin_inff();
-                trace->samples.push_back({k, rotated, sample_pos, in_front ? sx : -1, in_front ? sy : -1, background ? 0.0f : sample_depth,
-                                          background || !on_screen ? 0.0f : range, occluded,
+                const vec3 rotated = tbn * shaders::vec3<float>(k);
+                trace->samples.push_back({k, rotated, frag_pos + rotated * u.radius, in_front ? sx : -1, in_front ? sy : -1,
+                                          background ? 0.0f : sample_depth, background || !on_screen ? 0.0f : range, occluded,
                                           !in_front ? "behind the camera" : (!on_screen ? "off the screen" : (background ? "lands on background" : ""))});
             }
     }

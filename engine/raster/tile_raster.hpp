@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "shaders_cpp/lib/invocation.hpp"
 #include "core/image.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/setup.hpp"
@@ -43,7 +44,7 @@ struct TileRect {
 // Varying k of a fragment with perspective-correct weights w0, w1, w2 from the corners v (nv
 // floats each): the one interpolation formula, used by every path that interpolates.
 inline float interpolate_varying(float w0, float w1, float w2, const float* v, std::size_t nv, std::size_t k) {
-    return w0 * v[k] + w1 * v[nv + k] + w2 * v[2 * nv + k];
+    return shaders::interpolate(w0, w1, w2, v[k], v[nv + k], v[2 * nv + k]);
 }
 
 inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,

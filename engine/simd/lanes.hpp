@@ -193,8 +193,9 @@ inline T select(M mask, T if_true, T if_false) {
     if constexpr (std::is_arithmetic_v<T>) {
         return mask ? if_true : if_false;
     } else {
-        using Int = decltype(mask);
-        return reinterpret_cast<T>((reinterpret_cast<Int>(if_true) & mask) | (reinterpret_cast<Int>(if_false) & ~mask));
+        // The vector conditional (GCC and Clang): one blend instruction, where the and-or
+        // spelling became two.
+        return mask ? if_true : if_false;
     }
 }
 

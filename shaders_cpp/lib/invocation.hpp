@@ -29,6 +29,14 @@ struct Invocation {
 
 inline namespace TESSERA_ISA_NAMESPACE {
 
+// The rasterizer's attribute interpolation: the corners' values c0, c1, c2 weighted by the
+// fragment's perspective-correct barycentrics, summed in this order. The one formula for every
+// path (raster::make_fragment, the G-buffer's runs), so a varying has the same bits in each.
+template <class Float>
+inline Float interpolate(Float w0, Float w1, Float w2, float c0, float c1, float c2) {
+    return w0 * c0 + w1 * c1 + w2 * c2;
+}
+
 // Every invocation of a block, row by row, left to right.
 template <class Float, class Fn>
 inline void for_each_invocation(const Block& b, Fn&& fn) {

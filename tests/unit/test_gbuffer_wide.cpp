@@ -49,14 +49,7 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
     shaders::GBufferUniforms u;
     u.double_sided = flip;
     u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
-    // The run's varyings in planes, as the pass interpolates them.
-    std::vector<float> planes(static_cast<std::size_t>(kStride * count));
-    for (int k = 0; k < kStride; ++k)
-        for (int i = 0; i < count; ++i)
-            planes[static_cast<std::size_t>(k * count + i)] = raster::interpolate_varying(
-                w[0][static_cast<std::size_t>(i)], w[1][static_cast<std::size_t>(i)], w[2][static_cast<std::size_t>(i)], corners.data(), kStride,
-                static_cast<std::size_t>(k));
-    const shaders::GBufferRun run{0, 0, count, !flip, planes.data(), 0, 3, -1};
+    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1};
     const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
     simd::with_lane_type(isa, [&]<class Float>() { shaders::gbuffer_run<Float>(run, u, targets); });
 

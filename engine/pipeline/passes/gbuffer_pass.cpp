@@ -58,9 +58,9 @@ void clear_targets(const shaders::GBufferTargets& t, int x, int y, int count) {
     if (t.emissive) std::fill_n(&t.emissive->at(x, y), count, glm::vec3(0.0f));
 }
 
-// The tile loop's sink on the fast path: each run of pixels one triangle owns is interpolated
-// into one plane per varying (the rasterizer's formula), then shaded by the fragment shader's
-// lane instantiation (shaders_cpp/gbuffer.cpp), which also stores it.
+// The tile loop's sink on the fast path: each run of pixels one triangle owns goes to the
+// fragment shader's lane instantiation (shaders_cpp/gbuffer.cpp), which interpolates the
+// varyings it needs from the corners, shades and stores.
 template <class Float, class Fragment>
 struct GBufferRunSink {
     const Fragment& fragment;  // one fragment at a time: never called while shade_run takes every run
@@ -70,12 +70,8 @@ struct GBufferRunSink {
 
     void operator()(const raster::Fragment& f) const { fragment(f); }
     bool shade_run(const raster::FragmentRun& r) const {
-        thread_local std::vector<float> planes;
-        const auto nv = static_cast<std::size_t>(layout.count), n = static_cast<std::size_t>(r.count);
-        planes.resize(nv * n);
-        for (std::size_t k = 0; k < nv; ++k)
-            for (std::size_t i = 0; i < n; ++i) planes[k * n + i] = raster::interpolate_varying(r.w[0][i], r.w[1][i], r.w[2][i], r.corners, nv, k);
-        const shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, planes.data(), layout.position, layout.normal, layout.uv};
+        const shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count,
+                                      layout.position, layout.normal, layout.uv};
         shaders::gbuffer_run<Float>(run, uniforms[r.triangle->draw], targets);
         return true;
     }
