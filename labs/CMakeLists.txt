@@ -10,6 +10,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/KIT)
   set(tessera_lab_kit ON)
 endif()
 
+# The instructor's check that a kit holds no solution in any form (scripts/lab.sh kit).
+add_executable(tessera_solution_check tools/solution_check.cpp)
+target_link_libraries(tessera_solution_check PRIVATE tessera_warnings)
+
 add_library(tessera_lab_common OBJECT common/grader.cpp)
 target_link_libraries(tessera_lab_common PUBLIC tessera_engine_objects PRIVATE tessera_warnings)
 

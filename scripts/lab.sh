@@ -72,11 +72,15 @@ case $cmd in
       rm "$dest/labs/$lab/$(basename "$real")"
     done
     echo "Student kit: the lab files are at their place in the engine; see labs/README.md." >"$dest/labs/KIT"
-    # Nothing in the kit may still hold a solution.
-    labs | while read -r lab real; do
-      cmp -s "$real" "$dest/$real" && { echo "lab.sh: $dest/$real is still the solution" >&2; exit 1; }
-      true
-    done
+    # The lecture map quotes the solutions' lines: in the kit, those rows point at the file only.
+    awk -F' [|] ' -v files="$(labs | awk '{ print $2 }' | tr '\n' ' ')" '
+      BEGIN { n = split(files, f, " "); for (i = 1; i <= n; i++) lab[f[i]] = 1 }
+      /^[|] / { for (k in lab) if (index($0, "[`" k ":") > 0) { sub(/ [|] `[^|]*` [|]$/, " | (your code: the lab) |"); break } }
+      { print }' docs/lecture-to-code.md >"$dest/docs/lecture-to-code.md"
+    # Nothing in the kit may hold a solution, in any file and any form (labs/tools/solution_check.cpp).
+    check=${SOLUTION_CHECK:-}
+    [[ -n $check ]] || { build tessera_solution_check; check=build/release/labs/tessera_solution_check; }
+    "$check" labs/labs.txt . "$dest" >&2 || { echo "lab.sh: the kit in $dest holds solution code (above)" >&2; exit 1; }
     echo "wrote a student kit to $dest (labs: $(labs | wc -l)); build and grade there with scripts/lab.sh grade LAB" ;;
   *)
     sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'

@@ -1,8 +1,10 @@
 #pragma once
 // The coverage rules of one sample, written out plainly: the edge function and the top-left
-// fill rule (D3D11 functional spec 3.4.2.1). The rasterizer's tile loop evaluates the same
-// rules incrementally (setup.cpp, tile_raster.hpp); these are for explaining one pixel
-// (`tessera trace`) and for lab 6, which re-implements this file.
+// fill rule (D3D11 functional spec 3.4.2.1). The rasterizer's setup calls edge_function for
+// each triangle's area (hence its winding) and is_top_left for each edge's bias, and the tile
+// loop then steps the edge functions incrementally (tile_raster.hpp); classify_coverage
+// explains one pixel (`tessera trace`). Lab 6 has students write this file: what they write
+// is what the frame rasterizes with.
 #include <cstdint>
 
 namespace tessera::raster {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "raster/coverage_rules.hpp"
 #include "raster/fixed_point.hpp"
 
 namespace tessera::raster {
@@ -38,7 +39,10 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
         t.inv_w[i] = static_cast<float>(inv_w);
         order[i] = i;
     }
-    std::int64_t area = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.y[1] - t.y[0]) * (t.x[2] - t.x[0]);
+    // The coverage rules are lab 6's file (coverage_rules.cpp), called once per triangle and
+    // edge here, so the rules a student writes are the ones every frame rasterizes with.
+    const Fixed2 p[3] = {{t.x[0], t.y[0]}, {t.x[1], t.y[1]}, {t.x[2], t.y[2]}};
+    std::int64_t area = edge_function(p[0], p[1], p[2]);
     // Cull only on an exactly zero fixed-point area: a triangle smaller than a pixel can still
     // cover a pixel centre, and dropping it would open holes in finely tessellated meshes.
     if (area == 0) return SetupResult::ZeroArea;
@@ -56,11 +60,9 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
     t.area = area;
     for (int i = 0; i < 3; ++i) {
         const int from = (i + 1) % 3, to = (i + 2) % 3;
-        const std::int64_t dx = t.x[to] - t.x[from], dy = t.y[to] - t.y[from];
-        // Top-left rule for this winding (clockwise on a y-down screen): a left edge goes up,
-        // a top edge is horizontal and goes right. Samples exactly on other edges are outside.
-        const bool top_left = dy < 0 || (dy == 0 && dx > 0);
-        t.bias[i] = top_left ? 0 : -1;
+        // The fill rule (D3D11 3.4.2.1) for this winding: samples exactly on an edge that is not
+        // top or left are outside, which the tile loop applies as a bias of -1 on that edge.
+        t.bias[i] = is_top_left({t.x[from], t.y[from]}, {t.x[to], t.y[to]}) ? 0 : -1;
     }
     const std::int64_t min_x = first_pixel(std::min({t.x[0], t.x[1], t.x[2]}));
     const std::int64_t max_x = last_pixel(std::max({t.x[0], t.x[1], t.x[2]}));

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../common/lab_inputs.hpp"
@@ -14,7 +15,7 @@ using lab::format;
 namespace {
 
 glm::mat4 some_model_view(Pcg32& rng) {
-    auto r = [&] { return rng.next_float() * 2.0f - 1.0f; };
+    auto r = [&] { return 2.0f * (rng.next_float() - 0.5f); };  // in [-1, 1)
     glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(r(), r(), r() - 3.0f));
     m = glm::rotate(m, 3.0f * r(), glm::normalize(glm::vec3(r(), r(), r()) + glm::vec3(0.01f)));
     return glm::scale(m, glm::vec3(0.5f + rng.next_float(), 0.2f + 2.0f * rng.next_float(), 0.5f + rng.next_float()));
@@ -128,10 +129,45 @@ int main(int argc, char** argv) {
         return "";
     });
 
-    // Golden images: the Cornell box's G-buffer through the student's shaders.
-    const FrameResult frame = lab::cornell_gbuffer();
-    g.compare(3, "Cornell box: view-space positions", lab::to_float_image(*frame.buffers.position), "position", 1e-4f, 0.002f);
-    g.compare(2, "Cornell box: view-space normals", lab::to_float_image(*frame.buffers.normal), "normal", 1e-3f, 0.002f);
-    g.compare(1, "Cornell box: albedo", lab::albedo_image(*frame.buffers.albedo), "albedo", 1.5f / 255.0f, 0.002f);
+    // Golden images: the Cornell box's G-buffer through the student's shaders, on the fragments
+    // the reference rasterized (expected/fragments.exr), so lab 6's rules play no part here.
+    const lab::FloatImage fragments = g.input("fragments", [] { return lab::cornell_fragments(); });
+    const Scene cornell = make_cornell_box();
+    const FrameCamera cam = resolve_camera(cornell, lab::cornell_settings());
+    ImageRGBA32F position(fragments.width, fragments.height, glm::vec4(0.0f)), albedo(fragments.width, fragments.height, glm::vec4(0.0f));
+    ImageRGB32F normal(fragments.width, fragments.height, glm::vec3(0.0f));
+    for (int y = 0; y < fragments.height; ++y)
+        for (int x = 0; x < fragments.width; ++x) {
+            if (fragments.at(x, y, 0) == 0.0f) continue;  // nothing drawn there
+            const MeshInstance& inst = cornell.instances[static_cast<std::size_t>(fragments.at(x, y, 0)) - 1];
+            const Mesh& mesh = cornell.meshes[static_cast<std::size_t>(inst.mesh)];
+            const Material& m = cornell.material_of(mesh);
+            shaders::GBufferUniforms u;
+            u.model_view = cam.view * inst.world;
+            u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
+            u.projection = cam.projection;
+            u.base_color = m.base_color;
+            u.emissive = m.emissive;
+            u.double_sided = m.double_sided;
+            // The student's vertex shader at the three corners, interpolated as the rasterizer does.
+            float corners[3 * 8];
+            for (int k = 0; k < 3; ++k) {
+                const auto v = static_cast<std::size_t>(fragments.at(x, y, 1 + k));
+                const shaders::GBufferVaryings o = shaders::gbuffer_vertex({mesh.positions[v], mesh.normals[v], glm::vec2(0.0f)}, u).varyings;
+                const float packed[8] = {o.view_position.x, o.view_position.y, o.view_position.z, o.view_normal.x, o.view_normal.y, o.view_normal.z, o.uv.x, o.uv.y};
+                std::copy(packed, packed + 8, corners + 8 * k);
+            }
+            const auto at = [&](std::size_t c) {
+                return raster::interpolate_varying(fragments.at(x, y, 4), fragments.at(x, y, 5), fragments.at(x, y, 6), corners, 8, c);
+            };
+            const shaders::GBufferFragmentInput in{{{at(0), at(1), at(2)}, {at(3), at(4), at(5)}, {at(6), at(7)}}, fragments.at(x, y, 7) != 0.0f};
+            const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment(in, u);
+            position.at(x, y) = glm::vec4(o.view_position, 1.0f);
+            normal.at(x, y) = o.view_normal;
+            albedo.at(x, y) = o.albedo;
+        }
+    g.compare(3, "Cornell box: view-space positions", lab::to_float_image(position), "position", 1e-4f, 0.002f);
+    g.compare(2, "Cornell box: view-space normals", lab::to_float_image(normal), "normal", 1e-3f, 0.002f);
+    g.compare(1, "Cornell box: albedo", lab::to_float_image(albedo), "albedo", 1e-4f, 0.002f);
     return g.finish();
 }

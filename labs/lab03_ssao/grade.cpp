@@ -108,9 +108,8 @@ int main(int argc, char** argv) {
         return "";
     });
 
-    const FrameResult reference = lab::cornell_gbuffer();
-    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*reference.buffers.position); }));
-    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*reference.buffers.normal); }));
+    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*lab::cornell_gbuffer().buffers.position); }));
+    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*lab::cornell_gbuffer().buffers.normal); }));
     u.projection = resolve_camera(make_cornell_box(), lab::cornell_settings()).projection;
     const ImageR32F depth = shaders::view_depth_of(position);
     const shaders::SsaoInputs in{position, normal, depth};

@@ -115,10 +115,9 @@ int main(int argc, char** argv) {
     });
 
     // Golden image: the Cornell box lit by its light, from the reference G-buffer and AO.
-    const FrameResult ref = lab::cornell_gbuffer();
-    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*ref.buffers.position); }));
-    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*ref.buffers.normal); }));
-    const ImageRGBA32F albedo = lab::to_rgba32f(g.input("albedo", [&] { return lab::albedo_image(*ref.buffers.albedo); }));
+    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*lab::cornell_gbuffer().buffers.position); }));
+    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*lab::cornell_gbuffer().buffers.normal); }));
+    const ImageRGBA32F albedo = lab::to_rgba32f(g.input("albedo", [&] { return lab::albedo_image(*lab::cornell_gbuffer().buffers.albedo); }));
     const ImageR32F ao = lab::to_r32f(g.input("ao", [] {
         RenderSettings s = lab::cornell_settings();
         s.outputs = {"ssao_blur"};

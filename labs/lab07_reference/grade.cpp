@@ -80,9 +80,8 @@ int main(int argc, char** argv) {
 
     // The Cornell box: the student's ground truth from the reference G-buffer, then the SSAO
     // images (4, 16 and 64 samples, reference SSAO) measured against it.
-    const FrameResult ref = lab::cornell_gbuffer();
-    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*ref.buffers.position); }));
-    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*ref.buffers.normal); }));
+    const ImageRGBA32F position = lab::to_rgba32f(g.input("position", [&] { return lab::to_float_image(*lab::cornell_gbuffer().buffers.position); }));
+    const ImageRGB32F normal = lab::to_rgb32f(g.input("normal", [&] { return lab::to_float_image(*lab::cornell_gbuffer().buffers.normal); }));
     const Scene cornell = make_cornell_box();
     const reference::RayScene cornell_rays(cornell);
     ThreadPool pool(2);

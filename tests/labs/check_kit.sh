@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# check_kit.sh ROOT DIR: `scripts/lab.sh kit` writes a kit with every lab file replaced by its
-# starter, no tests and no solution anywhere, and the kit configures with the graders only.
+# check_kit.sh ROOT DIR SOLUTION_CHECK: `scripts/lab.sh kit` writes a kit with every lab file
+# replaced by its starter, no tests and no solution anywhere (by content: SOLUTION_CHECK,
+# labs/tools/solution_check.cpp), and the kit configures with the graders only.
 set -u
 root=$1 kit=$2
+export SOLUTION_CHECK=$3
 rm -rf "$kit"
 cd "$root"
 scripts/lab.sh kit "$kit" || { echo "FAIL: the kit command failed"; exit 1; }
@@ -27,5 +29,10 @@ grep -q 'lab03_ssao_grader$' <<<"$targets" || { echo "FAIL: no lab03_ssao_grader
 ! grep -q '_grader_solution' <<<"$targets" || { echo "FAIL: the kit has solution graders"; fail=1; }
 ! grep -q 'tessera_unit_tests' <<<"$targets" || { echo "FAIL: the kit builds the test suite"; fail=1; }
 rm -f "$kit.solution"
+# The content check can fail: run on this tree, where the solutions are, it finds each lab's.
+found=$("$SOLUTION_CHECK" labs/labs.txt . . 2>&1 | tail -1)
+while read -r lab real; do
+  grep -q " $lab:[1-9]" <<<"$found" || { echo "FAIL: the content check does not find $lab's solution in the tree that holds it: $found"; fail=1; }
+done < <(grep -E '^lab' labs/labs.txt)
 [[ $fail -eq 0 ]] && echo "kit OK: $kit"
 exit $fail

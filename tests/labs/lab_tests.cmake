@@ -9,5 +9,6 @@ foreach(lab IN LISTS tessera_labs)
             ${CMAKE_CURRENT_BINARY_DIR}/lab_out/${lab}_solution)
   set_tests_properties(lab.${lab}.starter_fails lab.${lab}.solution_passes PROPERTIES LABELS lab)
 endforeach()
-add_test(NAME lab.kit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_kit.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/lab_kit)
+add_test(NAME lab.kit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_kit.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/lab_kit
+                              $<TARGET_FILE:tessera_solution_check>)
 set_tests_properties(lab.kit PROPERTIES LABELS lab TIMEOUT 300)
