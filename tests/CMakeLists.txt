@@ -24,6 +24,27 @@ target_link_libraries(tessera_unit_tests PRIVATE tessera_engine GTest::gtest_mai
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# A student-style edit: shaders_cpp/ssao.cpp with one row of its output changed, built into a
+# test in place of the real file (base and every instruction set's object, as a lab grader
+# links a student's file), to show the edit renders on the lanes too.
+file(READ ${PROJECT_SOURCE_DIR}/shaders_cpp/ssao.cpp tessera_ssao_source)
+string(REPLACE "    return ao;\n" "    return inv.j == 17 ? Float{} + 0.25f : ao;  // the edit: one row\n" tessera_ssao_edited "${tessera_ssao_source}")
+if(tessera_ssao_edited STREQUAL tessera_ssao_source)
+  message(FATAL_ERROR "tests/CMakeLists.txt: the edit test no longer finds `return ao;` in shaders_cpp/ssao.cpp")
+endif()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/edited/ssao.cpp CONTENT "${tessera_ssao_edited}" @ONLY)
+set(edited_objects $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects>,EXCLUDE,/ssao\.cpp\.o$> $<TARGET_OBJECTS:tessera_core_objects>)
+tessera_shader_isa_objects(tessera_edited_ssao ${CMAKE_CURRENT_BINARY_DIR}/edited/ssao.cpp)
+foreach(isa IN LISTS tessera_shader_isas)
+  list(APPEND edited_objects $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects_${isa}>,EXCLUDE,/ssao\.cpp\.o$>
+       $<TARGET_OBJECTS:tessera_edited_ssao_${isa}>)
+endforeach()
+add_executable(tessera_edit_tests edits/test_edited_ssao.cpp ${CMAKE_CURRENT_BINARY_DIR}/edited/ssao.cpp
+  $<TARGET_OBJECTS:tessera_engine_objects> ${edited_objects})
+target_include_directories(tessera_edit_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR})
+target_link_libraries(tessera_edit_tests PRIVATE ${tessera_engine_deps} GTest::gtest_main tessera_warnings)
+gtest_discover_tests(tessera_edit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # The extreme-case numerical stability suite (docs/numerics.md).
 add_executable(tessera_numerics_tests
   numerics/test_numerics.cpp

@@ -13,7 +13,10 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
         ->capture_default_str();
     cmd->add_option("--tile", o->settings.tile, "tile edge in pixels")->capture_default_str();
     cmd->add_flag("--scalar-shaders", o->settings.scalar_shaders,
-                  "run only the scalar shaders of shaders_cpp/ (the same image; slower)");
+                  "run every shader one pixel at a time (its scalar instantiation: the same image, slower)");
+    cmd->add_option("--lanes", o->settings.lanes,
+                    "the lane width worker threads run the shaders on: auto (the widest), avx512x16, avx2x8 or sse2x4")
+        ->capture_default_str();
     cmd->add_option("--camera", o->settings.camera, "camera index in traversal order (default: the first)");
     cmd->add_option("--ssao-method", o->method, "kernel: the lecture's SSAO; gtao: horizon-based (Jimenez 2016)")
         ->check(CLI::IsMember({"kernel", "gtao"}))

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "pipeline/draw_uniforms.hpp"
 #include "raster/clipper.hpp"
 #include "raster/coverage_rules.hpp"
 #include "raster/fixed_point.hpp"
@@ -11,10 +12,6 @@
 
 namespace tessera::debug {
 namespace {
-
-glm::mat4 model_view(const RenderSettings& s, const FrameCamera& cam, const MeshInstance& inst) {
-    return s.camera_relative ? glm::mat4(cam.view_d * glm::dmat4(inst.world)) : cam.view * inst.world;
-}
 
 // Tests one clip-space triangle (already inside the clip volume) against the pixel centre with
 // the engine's own setup (snapping, winding) and the coverage rules of coverage_rules.hpp.
@@ -54,11 +51,16 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
     for (std::size_t ii = 0; ii < scene.instances.size(); ++ii) {
         const MeshInstance& inst = scene.instances[ii];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-        const glm::mat4 mvp = cam.projection * model_view(s, cam, inst);
+        // The frame's own vertex shader and uniforms, so the clip positions are the frame's to
+        // the bit and the owner named here is the owner the frame drew.
+        const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst);
         const bool double_sided = scene.material_of(mesh).double_sided;
         for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
             glm::vec4 clip[3];
-            for (int k = 0; k < 3; ++k) clip[k] = mvp * glm::vec4(mesh.positions[mesh.indices[t + static_cast<std::size_t>(k)]], 1.0f);
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = mesh.indices[t + static_cast<std::size_t>(k)];
+                clip[k] = shaders::gbuffer_vertex({mesh.positions[v], mesh.normals[v], mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[v]}, u).clip_position;
+            }
             const raster::ClipResult cr = raster::classify(clip[0], clip[1], clip[2], planes);
             if (cr == raster::ClipResult::Outside) continue;
             // A triangle that crosses a clip plane is tested piece by piece, as the rasterizer

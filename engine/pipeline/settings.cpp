@@ -1,5 +1,7 @@
 #include "pipeline/settings.hpp"
 
+#include "simd/isa.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,6 +33,17 @@ void validate(const RenderSettings& s) {
     if (s.height < 1 || s.height > raster::kMaxViewport)
         bad("--height " + std::to_string(s.height) + ": must be in [1, " + std::to_string(raster::kMaxViewport) + "]");
     if (s.tile < 8 || s.tile > 1024) bad("--tile " + std::to_string(s.tile) + ": must be in [8, 1024]");
+    if (s.lanes != "auto") {
+        // Built with append: GCC 12 warns falsely on "literal" + std::string here (bug 105329).
+        std::string message = "--lanes ";
+        message.append(s.lanes).append(": this CPU runs auto");
+        bool found = false;
+        for (simd::Isa isa : simd::available_isas()) {
+            found = found || simd::isa_name(isa) == s.lanes;
+            message.append(", ").append(simd::isa_name(isa));
+        }
+        if (!found) bad(message);
+    }
     if (s.threads > 256) bad("--threads " + std::to_string(s.threads) + ": must be in [0, 256]");
     if (s.ssao.samples < 1 || s.ssao.samples > 1024)
         bad("--ssao-samples " + std::to_string(s.ssao.samples) + ": must be in [1, 1024]");

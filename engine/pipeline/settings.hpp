@@ -56,10 +56,12 @@ struct RenderSettings {
     std::uint64_t memory_budget = 0;
     // Scenes with more triangles (counting every instance) are refused.
     std::uint64_t max_triangles = 200'000'000;
-    // Run only the scalar shaders of shaders_cpp/, never the engine's vectorised copies
-    // (engine/simd/). Off, the vectorised SSAO runs where it applies; it gives the same image
-    // bit for bit and is checked against the scalar shader on every frame.
+    // Run every shader's scalar instantiation (one pixel at a time) at any thread count; off,
+    // worker threads run the lane instantiation (the same source, the same bits).
     bool scalar_shaders = false;
+    // The lane instantiation worker threads run: "auto" (the widest this CPU has), or an
+    // instruction set by name (simd::isa_name: "avx512x16", "avx2x8", "sse2x4") it must have.
+    std::string lanes = "auto";
     // --break-pixel: stop a debugger at this pixel's shader in this stage ("" = every stage).
     int break_x = -1, break_y = -1;
     std::string break_stage;

@@ -13,6 +13,7 @@
 #include "pipeline/renderer.hpp"
 #include "scene/cornell.hpp"
 #include "scene/gltf_loader.hpp"
+#include "simd/isa.hpp"
 
 namespace tessera {
 namespace {
@@ -92,15 +93,32 @@ TEST_P(SceneTest, NoNanOrInfInAnyBufferAndAoInUnitInterval) {
     EXPECT_GT(covered, 120 * 80 / 5);
 }
 
-TEST_P(SceneTest, BitIdenticalForAnyThreadCountAndTileSize) {
+// Every stage's shader, for the frame's path: the scalar instantiation, or the lanes.
+void expect_paths(const FrameResult& f, const std::string& path, const std::string& what) {
+    for (const char* stage : {"gbuffer_shading", "ssao", "blur", "lighting", "composite"})
+        EXPECT_EQ(f.report.shader_path(stage), path) << stage << ", " << what;
+}
+
+TEST_P(SceneTest, BitIdenticalForAnyThreadCountTileSizeAndLaneWidth) {
     const Scene scene = load();
     const FrameResult ref = render_frame(scene, small(0, 64));
+    expect_paths(ref, "scalar", "threads 0");
     for (unsigned threads : {0u, 1u, 2u, 4u, 8u})
         for (int tile : {16, 64}) {
             if (threads == 0 && tile == 64) continue;
             const FrameResult f = render_frame(scene, small(threads, tile));
-            expect_identical(ref.buffers, f.buffers, "threads " + std::to_string(threads) + " tile " + std::to_string(tile));
+            const std::string what = "threads " + std::to_string(threads) + " tile " + std::to_string(tile);
+            expect_paths(f, threads == 0 ? "scalar" : simd::isa_name(simd::available_isas().front()), what);
+            expect_identical(ref.buffers, f.buffers, what);
         }
+    // Every lane width this CPU runs, against the scalar instantiation.
+    for (simd::Isa isa : simd::available_isas()) {
+        RenderSettings s = small(2, 64);
+        s.lanes = simd::isa_name(isa);
+        const FrameResult f = render_frame(scene, s);
+        expect_paths(f, s.lanes, "--lanes " + s.lanes);
+        expect_identical(ref.buffers, f.buffers, "--lanes " + s.lanes);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(OwnedScenes, SceneTest, testing::Values("cornell", "blocks.gltf", "textured_ortho.gltf"),

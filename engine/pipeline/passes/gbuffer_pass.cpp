@@ -7,10 +7,9 @@
 #include <algorithm>
 #include <cstring>
 
-#include <glm/gtc/matrix_inverse.hpp>
-
 #include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
+#include "pipeline/draw_uniforms.hpp"
 #include "pipeline/passes/vector_path.hpp"
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"
@@ -111,7 +110,7 @@ public:
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
         std::vector<shaders::GBufferUniforms> uniforms;
         for (const MeshInstance& inst : frame.scene.instances)
-            uniforms.push_back(draw_uniforms(frame, inst));
+            uniforms.push_back(gbuffer_draw_uniforms(frame.scene, frame.settings, frame.camera, inst));
         // Every draw's vertices, then every draw's triangles, each in one parallel loop.
         const std::size_t draws = frame.scene.instances.size();
         std::vector<std::vector<glm::vec4>> clip(draws);
@@ -178,26 +177,6 @@ private:
             if (period > 0.0f && (u.base_color_texture || u.emissive_texture)) out.push_back({layout.uv + axis, period});
         }
         return out;
-    }
-
-    static shaders::GBufferUniforms draw_uniforms(const FrameContext& frame, const MeshInstance& inst) {
-        const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(inst.mesh)];
-        const Material& mat = frame.scene.material_of(mesh);
-        shaders::GBufferUniforms u;
-        // Composed in double: for geometry 10^5 m from the origin seen from 1 m away, the two
-        // large translations cancel exactly instead of leaving float rounding (~8 mm) behind.
-        u.model_view = frame.settings.camera_relative ? glm::mat4(frame.camera.view_d * glm::dmat4(inst.world))
-                                                      : frame.camera.view * inst.world;
-        u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
-        u.projection = frame.camera.projection;
-        u.base_color = mat.base_color;
-        if (mat.base_color_texture >= 0 && !mesh.uv0.empty())
-            u.base_color_texture = &frame.scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
-        u.emissive = mat.emissive;
-        if (mat.emissive_texture >= 0 && !mesh.uv0.empty())
-            u.emissive_texture = &frame.scene.textures[static_cast<std::size_t>(mat.emissive_texture)];
-        u.double_sided = mat.double_sided;
-        return u;
     }
 
     // The vertex stage: every vertex of every draw, in parallel (each is independent), in

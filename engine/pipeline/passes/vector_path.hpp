@@ -14,7 +14,9 @@ namespace tessera {
 // --scalar-shaders, --threads 0 (the debugger's mode) and --break-pixel in that stage.
 inline std::optional<simd::Isa> vector_isa(const RenderSettings& s, const char* stage) {
     if (s.scalar_shaders || s.threads == 0 || break_at(s, stage).x >= 0) return {};
-    return simd::available_isas().front();
+    for (simd::Isa isa : simd::available_isas())
+        if (simd::isa_name(isa) == s.lanes) return isa;
+    return simd::available_isas().front();  // "auto" (validate() refuses an unknown name)
 }
 
 }  // namespace tessera
