@@ -35,12 +35,17 @@ find_package(embree 3 REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 # No fused multiply-add contraction anywhere: a*b+c rounds twice, as written, whatever the
-# compiler flags or CPU, so the vectorised paths (engine/simd/) reproduce the scalar shaders
-# bit for bit and an image does not change with -march.
+# compiler flags or CPU, so a shader's lane instantiations (compiled with -mavx2, -mavx512f)
+# round exactly as its scalar one and an image does not change with -march.
 add_compile_options(-ffp-contract=off)
 
 add_library(tessera_warnings INTERFACE)
 target_compile_options(tessera_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# A one-pixel shader's masks are bools, combined with & as the lane masks are (a lane needs
+# both sides evaluated): Clang's advice to use && there does not apply.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(tessera_warnings INTERFACE -Wno-bitwise-instead-of-logical)
+endif()
 if(TESSERA_WERROR)
   target_compile_options(tessera_warnings INTERFACE -Werror)
 endif()

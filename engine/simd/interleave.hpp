@@ -12,11 +12,21 @@
 namespace tessera::simd {
 inline namespace TESSERA_ISA_NAMESPACE {
 
+// The two-source shuffle with constant lane indices Fn{}(0), ..., Fn{}(W - 1) (indices past W
+// take from b), as __builtin_shufflevector, which GCC (12 and later) and Clang both have.
+template <int W, class Fn, class V, std::size_t... J>
+inline V shuffle(V a, V b, std::index_sequence<J...>) {
+    return __builtin_shufflevector(a, b, Fn{}(static_cast<int>(J))...);
+}
+template <int W, class Fn, class V>
+inline V shuffle(V a, V b) {
+    return shuffle<W, Fn>(a, b, std::make_index_sequence<W>{});
+}
+
 // Channel Offset of the W pixels whose C channels (C = 3 or 4) lie interleaved across
 // v[0] .. v[C-1]: lane j = element C j + Offset of the vectors laid end to end.
 template <int W, int C, int Offset, class V>
 inline V deinterleave(const V (&v)[C]) {
-    constexpr auto lanes = std::make_index_sequence<W>{};
     struct FromAB {  // the elements in v[0], v[1] (the others are don't-cares)
         constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? C * j + Offset : 0; }
     };
@@ -29,16 +39,15 @@ inline V deinterleave(const V (&v)[C]) {
     struct Pick {
         constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? j : W + j; }
     };
-    const V ab = __builtin_shuffle(v[0], v[1], mask_of<W, FromAB>(lanes));
-    if constexpr (C == 3) return __builtin_shuffle(ab, v[2], mask_of<W, ThenC>(lanes));
-    else return __builtin_shuffle(ab, __builtin_shuffle(v[2], v[3], mask_of<W, FromCD>(lanes)), mask_of<W, Pick>(lanes));
+    const V ab = shuffle<W, FromAB>(v[0], v[1]);
+    if constexpr (C == 3) return shuffle<W, ThenC>(ab, v[2]);
+    else return shuffle<W, Pick>(ab, shuffle<W, FromCD>(v[2], v[3]));
 }
 
 // Output vector K of the planes' texels interleaved: lane j is channel c of pixel p, where
 // q = K W + j, p = q / C, c = q % C.
 template <int W, int C, int K>
 inline F<W> interleave(const F<W> (&plane)[C]) {
-    constexpr auto lanes = std::make_index_sequence<W>{};
     struct Pixel {
         constexpr int operator()(int j) const { return (K * W + j) / C; }
     };
@@ -57,9 +66,9 @@ inline F<W> interleave(const F<W> (&plane)[C]) {
     struct ThenZW {  // x and y kept, z and w from the ZW vector
         constexpr int operator()(int j) const { return Comp{}(j) < 2 ? j : W + j; }
     };
-    const F<W> xy = __builtin_shuffle(plane[0], plane[1], mask_of<W, XY>(lanes));
-    if constexpr (C == 3) return __builtin_shuffle(xy, plane[2], mask_of<W, ThenZ>(lanes));
-    else return __builtin_shuffle(xy, __builtin_shuffle(plane[2], plane[3], mask_of<W, ZW>(lanes)), mask_of<W, ThenZW>(lanes));
+    const F<W> xy = shuffle<W, XY>(plane[0], plane[1]);
+    if constexpr (C == 3) return shuffle<W, ThenZ>(xy, plane[2]);
+    else return shuffle<W, ThenZW>(xy, shuffle<W, ZW>(plane[2], plane[3]));
 }
 
 // The C planes of n <= W pixels whose texels start at `in`.

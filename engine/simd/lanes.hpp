@@ -161,11 +161,6 @@ inline void store_first(T* p, const V& v, int n) {
     else for (int l = 0; l < n; ++l) p[l] = v[l];
 }
 
-// A constant mask for __builtin_shuffle: lane j holds Fn{}(j).
-template <int W, class Fn, std::size_t... J>
-constexpr I<W> mask_of(std::index_sequence<J...>) {
-    return I<W>{Fn{}(static_cast<int>(J))...};
-}
 
 // ---- Type-generic operations: Float is float (one pixel) or F<W> (W pixels). ----
 
