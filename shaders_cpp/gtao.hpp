@@ -6,6 +6,7 @@
 // integrates the cosine-weighted visible arc between the two horizons in closed form. The
 // result estimates the same quantity as the cosine-weighted ray-traced reference.
 #include "core/image.hpp"
+#include "shaders_cpp/lib/invocation.hpp"
 #include "shaders_cpp/ssao.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
 
@@ -22,12 +23,21 @@ struct GtaoUniforms {
     float radius = 0.1f;  // scene units: occluders farther than this do not count
     int slices = 2;       // directions per pixel (each walked both ways)
     int steps = 4;        // depth taps per side of a slice
-    int pixel_step = 1;   // as SsaoUniforms::pixel_step
 };
 
 // The slice and step counts for a budget of `samples` depth taps (slices x 2 x steps).
 void gtao_budget(int samples, int& slices, int& steps);
 
-float gtao_fragment(int x, int y, const GtaoInputs& in, const GtaoUniforms& u);
+// The AO of one invocation (one pixel, or W pixels of a row), and the shader over a block of
+// the AO grid (block.step 2: half resolution).
+template <class Float>
+Float gtao_fragment(const Invocation<Float>& inv, const GtaoInputs& in, const GtaoUniforms& u);
+template <class Float>
+void gtao_block(const Block& block, const GtaoInputs& in, const GtaoUniforms& u, ImageR32F& out);
+
+// One pixel (x, y) = cell (i, j) * step, through the scalar instantiation.
+inline float gtao_at(int i, int j, const GtaoInputs& in, const GtaoUniforms& u, int step = 1) {
+    return gtao_fragment<float>(Invocation<float>{i, j, step, 1}, in, u);
+}
 
 }  // namespace tessera::shaders

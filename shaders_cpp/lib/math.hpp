@@ -83,6 +83,79 @@ inline Float exp(Float x) {
     return exp2(x * 1.44269504088896f);
 }
 
+// Round to the nearest integer (ties to even), for |x| < 2^22; NaN stays NaN.
+template <class Float>
+inline Float round_nearest(Float x) {
+    const Float big = Float{} + 12582912.0f;  // 1.5 * 2^23
+    return (x + big) - big;
+}
+
+// sin and cos. x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, Cody & Waite 1980, so r
+// is exact to float precision for |x| up to about 10^4), then the Taylor series of sin r and
+// cos r to degree 9 and 8 (truncation error < 3e-9), and the quadrant k picks and signs them.
+template <class Float>
+inline void sincos(Float x, Float& sin_x, Float& cos_x) {
+    const Float k = round_nearest(x * 0.636619772367581f);
+    Float r = x - k * 1.5703125f;  // pi/2 = 1.5703125 + 4.83751296997e-4 + 7.54978995489e-8
+    r = r - k * 4.83751296997e-4f;
+    r = r - k * 7.54978995489e-8f;
+    const Float r2 = r * r;
+    const Float s = r + r * r2 * (-1.0f / 6.0f + r2 * (1.0f / 120.0f + r2 * (-1.0f / 5040.0f + r2 * (1.0f / 362880.0f))));
+    const Float c = 1.0f + r2 * (-0.5f + r2 * (1.0f / 24.0f + r2 * (-1.0f / 720.0f + r2 * (1.0f / 40320.0f))));
+    const IntOf<Float> q = simd::to_int(select(k == k, k, Float{} + 0.0f));  // the quadrant (NaN: 0)
+    const MaskOf<Float> swap = (q & 1) != 0;
+    const Float sin_r = select(swap, c, s), cos_r = select(swap, s, c);
+    sin_x = select((q & 2) != 0, -sin_r, sin_r);
+    cos_x = select(((q + 1) & 2) != 0, -cos_r, cos_r);
+}
+template <class Float>
+inline Float sin(Float x) {
+    Float s, c;
+    sincos(x, s, c);
+    return s;
+}
+template <class Float>
+inline Float cos(Float x) {
+    Float s, c;
+    sincos(x, s, c);
+    return c;
+}
+
+// atan(t) for |t| <= 1: past tan(pi/8), atan t = pi/4 + atan((t - 1)/(t + 1)), which leaves
+// |t'| <= tan(pi/8); then the odd series to t^19 (truncation error < 1e-8).
+template <class Float>
+inline Float atan_unit(Float t) {
+    const Float a = abs(t);
+    const MaskOf<Float> far = a > 0.414213562f;
+    const Float u = select(far, (a - 1.0f) / (a + 1.0f), a);
+    const Float u2 = u * u;
+    // p = 1 - u^2/3 + u^4/5 - ... - u^18/19, by Horner from the top term.
+    Float p = Float{} - 1.0f / 19.0f;
+    for (float c : {1.0f / 17.0f, -1.0f / 15.0f, 1.0f / 13.0f, -1.0f / 11.0f, 1.0f / 9.0f, -1.0f / 7.0f, 1.0f / 5.0f, -1.0f / 3.0f, 1.0f})
+        p = p * u2 + c;
+    const Float r = select(far, 0.785398163f + u * p, u * p);
+    return simd::sign_of(t) * r;
+}
+
+// GLSL's atan(y, x): the angle of (x, y) in [-pi, pi]; (0, 0) gives 0.
+template <class Float>
+inline Float atan2(Float y, Float x) {
+    const Float ax = abs(x), ay = abs(y);
+    const Float hi = max(ax, ay), lo = min(ax, ay);
+    Float a = atan_unit(select(hi > 0.0f, lo / hi, Float{} + 0.0f));
+    a = select(ay > ax, 1.57079633f - a, a);
+    a = select(x < 0.0f, 3.14159265f - a, a);
+    return simd::sign_of(y) * a;
+}
+
+// acos(x) for x in [-1, 1] (clamped), as atan2(sqrt((1 - x)(1 + x)), x): accurate near +-1,
+// where the series of acos converges slowly.
+template <class Float>
+inline Float acos(Float x) {
+    const Float c = clamp(x, Float{} - 1.0f, Float{} + 1.0f);
+    return atan2(sqrt((1.0f - c) * (1.0f + c)), c);
+}
+
 // GLSL's smoothstep(0, 1, x): 0 below 0, 1 above 1, the cubic 3t^2 - 2t^3 between.
 template <class Float>
 inline Float smoothstep01(Float x) {

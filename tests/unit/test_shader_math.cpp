@@ -57,6 +57,25 @@ TEST(ShaderMath, PowForSpecularLobesAndTheSrgbCurve) {
     EXPECT_EQ(shaders::pow(0.7f, 0.0f), 1.0f);
 }
 
+TEST(ShaderMath, TrigonometryForGtao) {
+    double worst_sin = 0.0, worst_cos = 0.0, worst_atan = 0.0, worst_acos = 0.0;
+    for (float x = -20.0f; x < 20.0f; x += 0.0123f) {
+        worst_sin = std::max(worst_sin, std::fabs(shaders::sin(x) - std::sin(static_cast<double>(x))));
+        worst_cos = std::max(worst_cos, std::fabs(shaders::cos(x) - std::cos(static_cast<double>(x))));
+    }
+    for (float y = -3.0f; y <= 3.0f; y += 0.0371f)
+        for (float x = -3.0f; x <= 3.0f; x += 0.0413f)
+            worst_atan = std::max(worst_atan, std::fabs(shaders::atan2(y, x) - std::atan2(static_cast<double>(y), static_cast<double>(x))));
+    for (float x = -1.0f; x <= 1.0f; x += 0.00097f) worst_acos = std::max(worst_acos, std::fabs(shaders::acos(x) - std::acos(static_cast<double>(x))));
+    EXPECT_LT(worst_sin, 5e-7);
+    EXPECT_LT(worst_cos, 5e-7);
+    EXPECT_LT(worst_atan, 5e-7);
+    EXPECT_LT(worst_acos, 1e-6);
+    EXPECT_EQ(shaders::atan2(0.0f, 0.0f), 0.0f);
+    EXPECT_NEAR(shaders::acos(1.0f), 0.0f, 1e-7f);
+    EXPECT_NEAR(shaders::acos(-1.0f), 3.14159265f, 1e-6f);
+}
+
 // The same bits from one pixel and from every lane width (where this CPU runs it).
 template <int W>
 void expect_lanes_equal_scalar(const std::vector<float>& xs) {

@@ -16,6 +16,7 @@
 #include "core/rng.hpp"
 #include "pipeline/renderer.hpp"
 #include "scene/cornell.hpp"
+#include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
 #include "simd/dispatch.hpp"
 
@@ -100,7 +101,37 @@ void expect_same_as_scalar(const Case& c, simd::Isa isa) {
     EXPECT_GT(occluded, out.width() * out.height() / 10) << "the scene should be occluded in places, or it tests little";
 }
 
+// GTAO's lanes against its scalar instantiation, on the same G-buffers (walks that leave the
+// screen at different steps in different lanes, background taps, half resolution).
+void expect_gtao_same_as_scalar(const Case& c, simd::Isa isa) {
+    SCOPED_TRACE(std::string(c.name) + " GTAO on " + simd::isa_name(isa));
+    const GBuffer g(c.width, c.height, 7);
+    const shaders::NoiseTexture noise = c.constant_noise ? shaders::make_constant_noise() : shaders::make_ssao_noise(c.samples, 3);
+    shaders::GtaoUniforms u;
+    u.noise = &noise;
+    u.projection = glm::perspective(glm::radians(60.0f), static_cast<float>(c.width) / c.height, 0.1f, 100.0f);
+    u.radius = 0.3f;
+    shaders::gtao_budget(c.samples, u.slices, u.steps);
+    const shaders::GtaoInputs in{g.position, g.normal};
+    ImageR32F out((c.width + c.step - 1) / c.step, (c.height + c.step - 1) / c.step, -7.0f);
+    simd::with_lane_type(isa, [&]<class Float>() { shaders::gtao_block<Float>({0, out.width(), 0, out.height(), c.step}, in, u, out); });
+    int differing = 0, occluded = 0;
+    for (int j = 0; j < out.height(); ++j)
+        for (int i = 0; i < out.width(); ++i) {
+            const float scalar = shaders::gtao_at(i, j, in, u, c.step);
+            occluded += scalar < 1.0f;
+            if (std::memcmp(&scalar, &out.at(i, j), sizeof(float)) != 0 && ++differing <= 5)
+                ADD_FAILURE() << "pixel (" << i * c.step << ", " << j * c.step << "): scalar " << scalar << ", lanes " << out.at(i, j);
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(occluded, out.width() * out.height() / 10);
+}
+
 class SsaoWide : public testing::TestWithParam<Case> {};
+
+TEST_P(SsaoWide, GtaoEqualsItsScalarInstantiationBitForBit) {
+    for (simd::Isa isa : simd::available_isas()) expect_gtao_same_as_scalar(GetParam(), isa);
+}
 
 TEST_P(SsaoWide, EqualsTheScalarShaderBitForBit) {
     for (simd::Isa isa : simd::available_isas()) expect_same_as_scalar(GetParam(), isa);

@@ -40,8 +40,9 @@ float upsample_nearest_depth(int x, int y, const ImageR32F& low, const ImageRGBA
 
 // The lane type the kernel SSAO runs on this frame (none: one pixel at a time).
 std::optional<simd::Isa> ssao_isa(const RenderSettings& s) {
-    // The depth reads are gathers with 32-bit offsets.
-    if (static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height) >= (1ull << 31)) return {};
+    // The depth reads are gathers with 32-bit offsets (GTAO's, of 4-float position texels).
+    const std::uint64_t texels = static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height);
+    if (texels * (s.ssao.method == AoMethod::Gtao ? 4u : 1u) >= (1ull << 31)) return {};
     return vector_isa(s, "ssao");
 }
 
@@ -129,13 +130,26 @@ private:
         g.noise = &*b.ssao_noise;
         g.projection = frame.camera.projection;
         g.radius = s.radius;
-        g.pixel_step = step;
         shaders::gtao_budget(s.samples, g.slices, g.steps);
         const shaders::GtaoInputs in{*b.position, *b.normal};
-        frame.report.shader_paths.emplace_back("ssao", "scalar");
-        const BreakAt stop = break_at(frame.settings, "ssao");
-        for_each_pixel(frame.pool, out.width(), out.height(), [&](int i, int j) {
-            out.at(i, j) = (TESSERA_BREAK(stop, i * step, j * step), shaders::gtao_fragment(i * step, j * step, in, g));
+        const std::optional<simd::Isa> isa = ssao_isa(frame.settings);
+        frame.report.shader_paths.emplace_back("ssao", simd::path_name(isa));
+        if (!isa) {
+            const BreakAt stop = break_at(frame.settings, "ssao");
+            for_each_pixel(frame.pool, out.width(), out.height(), [&](int i, int j) {
+                const shaders::Invocation<float> pixel{i, j, step, 1};
+                out.at(i, j) = (TESSERA_BREAK(stop, i * step, j * step), shaders::gtao_fragment<float>(pixel, in, g));
+            });
+            return;
+        }
+        constexpr int kBlockW = 64, kBlockH = 16;
+        const int cols = (out.width() + kBlockW - 1) / kBlockW, rows = (out.height() + kBlockH - 1) / kBlockH;
+        simd::with_lane_type(isa, [&]<class Float>() {
+            frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
+                const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
+                const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
+                shaders::gtao_block<Float>({i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step}, in, g, out);
+            });
         });
     }
 };
