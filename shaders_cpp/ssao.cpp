@@ -23,6 +23,8 @@ vec3<Float> any_perpendicular(const vec3<Float>& n) {
 
 }  // namespace
 
+// Gram-Schmidt. When the noise vector is (nearly) parallel to the normal, any vector
+// perpendicular to the normal is used instead, so the basis is never NaN.
 template <class Float>
 mat3<Float> ssao_tbn(const vec3<Float>& normal, const vec3<Float>& noise) {
     // Gram-Schmidt: remove from the noise vector its component along the normal.
@@ -138,12 +140,6 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
 }
 TESSERA_SCALAR_ONLY(template float ssao_fragment<float>(const Invocation<float>&, const SsaoInputs&, const SsaoUniforms&, SsaoTrace*);)
 
-// Gram-Schmidt. When the noise vector is (nearly) parallel to the normal, any vector
-// perpendicular to the normal is used instead, so the basis is never NaN.
-template <class Float>
-void ssao_block(const Block& block, const SsaoInputs& in, const SsaoUniforms& u, ImageR32F& out, SsaoTrace* trace) {
-    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) { store(out, inv, ssao_fragment(inv, in, u, trace)); });
-}
-TESSERA_SHADER_ENTRY(ssao_block, const Block&, const SsaoInputs&, const SsaoUniforms&, ImageR32F&, SsaoTrace*)
-
 }  // namespace tessera::shaders
+
+#include "shaders_cpp/ssao_entry.inl"

@@ -51,70 +51,7 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
 }
 TESSERA_SCALAR_ONLY(template GBufferFragmentOut<float> gbuffer_fragment<float>(const GBufferFragmentIn<float>&, const GBufferUniforms&);)
 
-// Given from here on: how a fragment is stored, and the run the engine hands the shader.
-namespace {
-
-// The albedo as GL_SRGB8_ALPHA8 stores it: sRGB-encoded colour, linear alpha, 8 bits each.
-template <class Float>
-vec4<IntOf<Float>> encode_albedo(const vec4<Float>& a) {
-    return {unorm8(linear_to_srgb(a.x)), unorm8(linear_to_srgb(a.y)), unorm8(linear_to_srgb(a.z)), unorm8(a.w)};
-}
-
-template <class Float>
-void store_fragment(const GBufferTargets& t, const Invocation<Float>& inv, const GBufferFragmentOut<Float>& o,
-                    const vec4<IntOf<Float>>* albedo_codes = nullptr) {
-    if (t.position) store(*t.position, inv, vec4<Float>{o.view_position.x, o.view_position.y, o.view_position.z, Float{} + 1.0f});
-    if (t.normal) store(*t.normal, inv, o.view_normal);
-    if (t.albedo) store(*t.albedo, inv, albedo_codes ? *albedo_codes : encode_albedo(o.albedo));
-    if (t.emissive) store(*t.emissive, inv, o.emissive);
-}
-
-// Varying `slot` + c of the run's pixels i .. i + W - 1, interpolated from the corners.
-template <class Float>
-Float varying(const GBufferRun& r, int slot, int c, int i, int n) {
-    const auto weight = [&](int k) {
-        if constexpr (kScalar<Float>) return r.w[k][i];
-        else return simd::load_first<Float>(r.w[k] + i, n);
-    };
-    const float* v = r.corners + slot + c;
-    return interpolate(weight(0), weight(1), weight(2), v[0], v[r.stride], v[2 * r.stride]);
-}
-
-}  // namespace
-
-TESSERA_SCALAR_ONLY(void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmentOut<float>& o) {
-    store_fragment<float>(out, Invocation<float>{x, y, 1, 1}, o);
-})
-
-template <class Float>
-void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
-    constexpr int W = kWidth<Float>;
-    // Without a texture the albedo is the material's base colour in every lane: its codes are
-    // encoded once (the same function on the same value, so the same bits), and kept while
-    // the runs are of the same colour.
-    thread_local glm::vec4 encoded_colour{-1.0f};
-    thread_local vec4<std::int32_t> codes{};
-    vec4<IntOf<Float>> flat{};
-    if (u.base_color_texture == nullptr) {
-        if (u.base_color != encoded_colour)
-            encoded_colour = u.base_color, codes = encode_albedo(vec4<float>{u.base_color.r, u.base_color.g, u.base_color.b, u.base_color.a});
-        flat = {IntOf<Float>{} + codes.x, IntOf<Float>{} + codes.y, IntOf<Float>{} + codes.z, IntOf<Float>{} + codes.w};
-    }
-    for (int i = 0; i < r.count; i += W) {
-        const int n = r.count - i < W ? r.count - i : W;
-        GBufferFragmentIn<Float> in;
-        const auto v3 = [&](int slot, const glm::vec3& otherwise) {
-            return slot < 0 ? vec3<Float>(otherwise) : vec3<Float>{varying<Float>(r, slot, 0, i, n), varying<Float>(r, slot, 1, i, n), varying<Float>(r, slot, 2, i, n)};
-        };
-        in.view_position = v3(r.position, glm::vec3(0.0f));
-        in.view_normal = v3(r.normal, glm::vec3(0.0f, 0.0f, 1.0f));
-        in.uv = r.uv < 0 ? vec2<Float>{Float{} + 0.0f, Float{} + 0.0f} : vec2<Float>{varying<Float>(r, r.uv, 0, i, n), varying<Float>(r, r.uv, 1, i, n)};
-        in.front_facing = r.front_facing;
-        Invocation<Float> inv;
-        inv.i0 = r.x + i, inv.j = r.y, inv.count = n;
-        store_fragment(out, inv, gbuffer_fragment(in, u), u.base_color_texture == nullptr ? &flat : nullptr);
-    }
-}
-TESSERA_SHADER_ENTRY(gbuffer_run, const GBufferRun&, const GBufferUniforms&, const GBufferTargets&)
-
 }  // namespace tessera::shaders
+
+// Given: how the engine runs your fragment shader and stores what it returns.
+#include "shaders_cpp/gbuffer_entry.inl"

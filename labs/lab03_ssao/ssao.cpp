@@ -80,11 +80,7 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
 }
 TESSERA_SCALAR_ONLY(template float ssao_fragment<float>(const Invocation<float>&, const SsaoInputs&, const SsaoUniforms&, SsaoTrace*);)
 
-// Given: the engine runs the shader over blocks of pixels, one or W at a time.
-template <class Float>
-void ssao_block(const Block& block, const SsaoInputs& in, const SsaoUniforms& u, ImageR32F& out, SsaoTrace* trace) {
-    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) { store(out, inv, ssao_fragment(inv, in, u, trace)); });
-}
-TESSERA_SHADER_ENTRY(ssao_block, const Block&, const SsaoInputs&, const SsaoUniforms&, ImageR32F&, SsaoTrace*)
-
 }  // namespace tessera::shaders
+
+// Given: how the engine runs your shader.
+#include "shaders_cpp/ssao_entry.inl"

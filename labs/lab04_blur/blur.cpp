@@ -37,13 +37,7 @@ Float blur_bilateral4_fragment(const Invocation<Float>& inv, const ImageR32F& ao
 TESSERA_SCALAR_ONLY(template float blur_bilateral4_fragment<float>(const Invocation<float>&, const ImageR32F&, const ImageRGBA32F&, float,
                                                                    BlurTrace*);)
 
-// Given: the engine runs the blur over blocks of pixels, one or W at a time.
-template <class Float>
-void blur_block(const Block& block, const BlurInputs& in, const BlurUniforms& u, ImageR32F& out) {
-    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) {
-        store(out, inv, u.bilateral ? blur_bilateral4_fragment(inv, in.ao, *in.position, u.sigma, nullptr) : blur_box4_fragment(inv, in.ao, nullptr));
-    });
-}
-TESSERA_SHADER_ENTRY(blur_block, const Block&, const BlurInputs&, const BlurUniforms&, ImageR32F&)
-
 }  // namespace tessera::shaders
+
+// Given: how the engine runs your blur.
+#include "shaders_cpp/blur_entry.inl"

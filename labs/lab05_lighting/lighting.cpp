@@ -54,26 +54,7 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
 }
 TESSERA_SCALAR_ONLY(template vec3<float> lighting_fragment<float>(const SurfaceInputs<float>&, const LightingUniforms&, LightingTrace*);)
 
-// Given: the G-buffer's values at the invocation's pixels.
-template <class Float>
-SurfaceInputs<Float> lighting_inputs(const LightingImages& g, const Invocation<Float>& inv, MaskOf<Float>& covered) {
-    const vec4<Float> p = texel(g.position, inv);
-    covered = p.w != 0.0f;
-    return {p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv), g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)),
-            g.ambient_occlusion ? texel(*g.ambient_occlusion, inv) : Float{} + 1.0f};
-}
-TESSERA_SCALAR_ONLY(template SurfaceInputs<float> lighting_inputs<float>(const LightingImages&, const Invocation<float>&, bool&);)
-
-// Given: the engine runs the shader over blocks of pixels, one or W at a time.
-template <class Float>
-void lighting_block(const Block& block, const LightingImages& g, const LightingUniforms& u, ImageRGB32F& out) {
-    for_each_invocation<Float>(block, [&](const Invocation<Float>& inv) {
-        MaskOf<Float> covered;
-        const SurfaceInputs<Float> in = lighting_inputs(g, inv, covered);
-        const vec3<Float> black(glm::vec3(0.0f));
-        store(out, inv, any(covered) ? select(covered, lighting_fragment(in, u, nullptr), black) : black);
-    });
-}
-TESSERA_SHADER_ENTRY(lighting_block, const Block&, const LightingImages&, const LightingUniforms&, ImageRGB32F&)
-
 }  // namespace tessera::shaders
+
+// Given: how the engine feeds your shader the G-buffer and runs it.
+#include "shaders_cpp/lighting_entry.inl"

@@ -46,6 +46,20 @@ std::optional<simd::Isa> ssao_isa(const RenderSettings& s) {
     return vector_isa(s, "ssao");
 }
 
+// fn(block) for every block of 64 x 16 cells of the AO grid `out`, in parallel. Blocks keep the
+// depth their samples read (a radius around the block) in the core's cache, where whole rows
+// of the screen would not.
+template <class Fn>
+void for_each_block(FrameContext& frame, const ImageR32F& out, int step, const Fn& fn) {
+    constexpr int kBlockW = 64, kBlockH = 16;
+    const int cols = (out.width() + kBlockW - 1) / kBlockW, rows = (out.height() + kBlockH - 1) / kBlockH;
+    frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
+        const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
+        const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
+        fn(shaders::Block{i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step});
+    });
+}
+
 // The depth buffer the samples are compared with: view-space z, -infinity where nothing was drawn.
 void make_view_depth(FrameContext& frame) {
     FrameBuffers& b = frame.buffers;
@@ -109,17 +123,8 @@ private:
             });
             return;
         }
-        // Blocks of 64 x 16 AO values: the depth their samples read (a radius around the block)
-        // then stays in the core's cache, where whole rows of the screen would not.
-        constexpr int kBlockW = 64, kBlockH = 16;
-        const int cols = (out.width() + kBlockW - 1) / kBlockW, rows = (out.height() + kBlockH - 1) / kBlockH;
         simd::with_lane_type(isa, [&]<class Float>() {
-            frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
-                const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
-                const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
-                const shaders::Block block{i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step};
-                shaders::ssao_block<Float>(block, in, u, out, nullptr);
-            });
+            for_each_block(frame, out, step, [&](const shaders::Block& block) { shaders::ssao_block<Float>(block, in, u, out, nullptr); });
         });
     }
 
@@ -142,14 +147,8 @@ private:
             });
             return;
         }
-        constexpr int kBlockW = 64, kBlockH = 16;
-        const int cols = (out.width() + kBlockW - 1) / kBlockW, rows = (out.height() + kBlockH - 1) / kBlockH;
         simd::with_lane_type(isa, [&]<class Float>() {
-            frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
-                const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
-                const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
-                shaders::gtao_block<Float>({i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step}, in, g, out);
-            });
+            for_each_block(frame, out, step, [&](const shaders::Block& block) { shaders::gtao_block<Float>(block, in, g, out); });
         });
     }
 };
