@@ -21,15 +21,12 @@ void store_fragment(const GBufferTargets& t, const Invocation<Float>& inv, const
     if (t.emissive) store(*t.emissive, inv, o.emissive);
 }
 
-// Varying `slot` + c of the run's pixels i .. i + W - 1, interpolated from the corners.
+// Varying `slot` + c of the run's pixels, interpolated from the corners with the pixels'
+// weights w (loaded once per invocation).
 template <class Float>
-Float varying(const GBufferRun& r, int slot, int c, int i, int n) {
-    const auto weight = [&](int k) {
-        if constexpr (kScalar<Float>) return r.w[k][i];
-        else return simd::load_first<Float>(r.w[k] + i, n);
-    };
+Float varying(const GBufferRun& r, int slot, int c, const Float (&w)[3]) {
     const float* v = r.corners + slot + c;
-    return interpolate(weight(0), weight(1), weight(2), v[0], v[r.stride], v[2 * r.stride]);
+    return interpolate(w[0], w[1], w[2], v[0], v[r.stride], v[2 * r.stride]);
 }
 
 }  // namespace
@@ -54,13 +51,18 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
     }
     for (int i = 0; i < r.count; i += W) {
         const int n = r.count - i < W ? r.count - i : W;
+        Float w[3];
+        for (int k = 0; k < 3; ++k) {
+            if constexpr (kScalar<Float>) w[k] = r.w[k][i];
+            else w[k] = simd::load_first<Float>(r.w[k] + i, n);
+        }
         GBufferFragmentIn<Float> in;
         const auto v3 = [&](int slot, const glm::vec3& otherwise) {
-            return slot < 0 ? vec3<Float>(otherwise) : vec3<Float>{varying<Float>(r, slot, 0, i, n), varying<Float>(r, slot, 1, i, n), varying<Float>(r, slot, 2, i, n)};
+            return slot < 0 ? vec3<Float>(otherwise) : vec3<Float>{varying(r, slot, 0, w), varying(r, slot, 1, w), varying(r, slot, 2, w)};
         };
         in.view_position = v3(r.position, glm::vec3(0.0f));
         in.view_normal = v3(r.normal, glm::vec3(0.0f, 0.0f, 1.0f));
-        in.uv = r.uv < 0 ? vec2<Float>{Float{} + 0.0f, Float{} + 0.0f} : vec2<Float>{varying<Float>(r, r.uv, 0, i, n), varying<Float>(r, r.uv, 1, i, n)};
+        in.uv = r.uv < 0 ? vec2<Float>{Float{} + 0.0f, Float{} + 0.0f} : vec2<Float>{varying(r, r.uv, 0, w), varying(r, r.uv, 1, w)};
         in.front_facing = r.front_facing;
         Invocation<Float> inv;
         inv.i0 = r.x + i, inv.j = r.y, inv.count = n;

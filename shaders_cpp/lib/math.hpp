@@ -52,7 +52,7 @@ inline Float log2(Float x) {
     // Exponent and mantissa, with the mantissa moved into [sqrt(1/2), sqrt(2)).
     const IntOf<Float> shifted = bits - 0x3f3504f3;  // bits of sqrt(1/2)
     const IntOf<Float> e = shifted >> 23;
-    const Float m = simd::from_bits<Float>(bits - (e << 23));
+    const Float m = simd::from_bits<Float>(bits - e * (1 << 23));  // (a multiply: e may be negative)
     const Float t = (m - 1.0f) / (m + 1.0f);
     const Float t2 = t * t;
     Float s = Float{} + 1.0f / 11.0f;
