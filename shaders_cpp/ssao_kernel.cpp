@@ -21,7 +21,7 @@ glm::vec3 kernel_sample(Pcg32& rng, int i, int n, KernelShape shape) {
     // Normalising puts it on the hemisphere (a zero vector, probability 2^-72, becomes +Z).
     sample = len > 0.0f ? sample / len : glm::vec3(0.0f, 0.0f, 1.0f);
     sample *= random_length;  // ... and a random length puts it inside.
-    if (shape != KernelShape::Uniform) {
+    if (shape != KernelShape::Unbiased) {
         const float t = static_cast<float>(i) / static_cast<float>(n);
         sample *= lerp(0.1f, 1.0f, t * t);
     }

@@ -11,7 +11,8 @@ namespace tessera::shaders {
 
 enum class KernelShape {
     Biased,   // lerp(0.1, 1, (i/N)^2) pulls samples toward the centre, where they matter most
-    Uniform,  // scale by random(0, 1) only
+    Unbiased, // scale by random(0, 1) only, no centre bias. (Not uniform in direction: the
+              // directions are normalised points of a box, denser towards its corners.)
     Sphere,   // the lecture's first method (Crytek 2007): a full sphere, z in [-1, 1], centre-
               // biased as Biased. About half
               // its samples lie below the surface and read as occluded, so a flat open wall

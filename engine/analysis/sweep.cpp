@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 const char* kernel_name(shaders::KernelShape k) {
-    return k == shaders::KernelShape::Uniform ? "uniform" : (k == shaders::KernelShape::Sphere ? "sphere" : "biased");
+    return k == shaders::KernelShape::Unbiased ? "unbiased" : (k == shaders::KernelShape::Sphere ? "sphere" : "biased");
 }
 const char* blur_name(BlurMode b) { return b == BlurMode::None ? "none" : (b == BlurMode::Bilateral ? "bilateral" : "box4"); }
 
@@ -99,7 +99,7 @@ SsaoSettings SweepConfig::apply(SsaoSettings s) const {
 std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
     std::vector<SweepConfig> out;
     using K = shaders::KernelShape;
-    for (K k : {K::Biased, K::Uniform, K::Sphere})
+    for (K k : {K::Biased, K::Unbiased, K::Sphere})
         for (int n : counts) out.push_back({AoMethod::Kernel, k, n, true, BlurMode::Box4, false});
     for (int n : counts) out.push_back({AoMethod::Gtao, K::Biased, n, true, BlurMode::Box4, false});
     // The variants, at the default sample count and at the largest (or the two middle) counts.

@@ -26,7 +26,7 @@ std::string csv(const SweepResult& r) {
     for (const SweepRow& row : r.rows) {
         const SweepConfig& c = row.config;
         const char* kernel = c.method == AoMethod::Gtao ? "-"
-                             : c.kernel == shaders::KernelShape::Uniform ? "uniform"
+                             : c.kernel == shaders::KernelShape::Unbiased ? "unbiased"
                              : c.kernel == shaders::KernelShape::Sphere  ? "sphere"
                                                                          : "biased";
         // (Appended piece by piece: GCC 12 warns falsely on "literal" + std::string, bug 105329.)

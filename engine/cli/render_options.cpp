@@ -24,8 +24,9 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
     cmd->add_option("--ssao-samples", o->settings.ssao.samples, "SSAO kernel size (GTAO: depth taps)")->capture_default_str();
     cmd->add_option("--ssao-radius", o->settings.ssao.radius, "SSAO radius in scene units")->capture_default_str();
     cmd->add_option("--ssao-bias", o->settings.ssao.bias, "SSAO depth bias in scene units")->capture_default_str();
-    cmd->add_option("--ssao-kernel", o->kernel, "kernel: centre-biased hemisphere, uniform hemisphere, full sphere")
-        ->check(CLI::IsMember({"biased", "uniform", "sphere"}))
+    cmd->add_option("--ssao-kernel", o->kernel,
+                    "kernel: centre-biased hemisphere, unbiased hemisphere (random lengths only; 'uniform', its old name, still works), full sphere")
+        ->check(CLI::IsMember({"biased", "unbiased", "uniform", "sphere"}))
         ->capture_default_str();
     cmd->add_option("--ssao-noise", o->noise, "per-pixel kernel rotation: the 4x4 noise texture, or none")
         ->check(CLI::IsMember({"4x4", "none"}))
@@ -59,7 +60,7 @@ RenderSettings resolve_render_settings(RenderOptions& o) {
     RenderSettings& s = o.settings;
     s.ssao.enabled = !o.no_ssao;
     s.ssao.method = o.method == "gtao" ? AoMethod::Gtao : AoMethod::Kernel;
-    s.ssao.kernel = o.kernel == "uniform"  ? shaders::KernelShape::Uniform
+    s.ssao.kernel = o.kernel == "unbiased" || o.kernel == "uniform" ? shaders::KernelShape::Unbiased
                     : o.kernel == "sphere" ? shaders::KernelShape::Sphere
                                            : shaders::KernelShape::Biased;
     s.ssao.noise = o.noise != "none";

@@ -64,7 +64,7 @@ std::string settings_as_options(const RenderSettings& s) {
     if (s.ssao.samples != d.ssao.samples) o << " --ssao-samples " << s.ssao.samples;
     if (s.ssao.radius != d.ssao.radius) o << " --ssao-radius " << s.ssao.radius;
     if (s.ssao.bias != d.ssao.bias) o << " --ssao-bias " << s.ssao.bias;
-    if (s.ssao.kernel == shaders::KernelShape::Uniform) o << " --ssao-kernel uniform";
+    if (s.ssao.kernel == shaders::KernelShape::Unbiased) o << " --ssao-kernel unbiased";
     if (s.ssao.kernel == shaders::KernelShape::Sphere) o << " --ssao-kernel sphere";
     if (!s.ssao.noise) o << " --ssao-noise none";
     if (s.ssao.half_resolution) o << " --ssao-resolution half";

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
         return "";
     });
     g.check(2, "every sample is in the +Z hemisphere", []() -> std::string {
-        for (auto shape : {KernelShape::Biased, KernelShape::Uniform}) {
+        for (auto shape : {KernelShape::Biased, KernelShape::Unbiased}) {
             const auto k = shaders::make_ssao_kernel(64, shape, 1);
             for (std::size_t i = 0; i < k.size(); ++i)
                 if (k[i].z < 0.0f) return format("kernel sample %zu has z = %.3f < 0: it is outside the hemisphere", i, k[i].z);
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
         return "";
     });
     g.check(2, "every sample is inside the unit sphere, and they are not all zero", []() -> std::string {
-        const auto k = shaders::make_ssao_kernel(64, KernelShape::Uniform, 1);
+        const auto k = shaders::make_ssao_kernel(64, KernelShape::Unbiased, 1);
         float longest = 0.0f;
         for (std::size_t i = 0; i < k.size(); ++i) {
             const float len = glm::length(k[i]);
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
         return longest > 0.5f ? "" : "every sample is (nearly) zero: did you draw the random vector and its length?";
     });
     g.check(2, "samples are scaled by a random length in [0, 1)", []() -> std::string {
-        const auto k = shaders::make_ssao_kernel(256, KernelShape::Uniform, 3);
+        const auto k = shaders::make_ssao_kernel(256, KernelShape::Unbiased, 3);
         double mean = 0.0;
         for (const auto& v : k) mean += glm::length(v);
         mean /= static_cast<double>(k.size());
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     });
     g.check(2, "the centre bias scales sample i by lerp(0.1, 1, (i/N)^2)", []() -> std::string {
         const int n = 32;
-        const auto b = shaders::make_ssao_kernel(n, KernelShape::Biased, 5), u = shaders::make_ssao_kernel(n, KernelShape::Uniform, 5);
+        const auto b = shaders::make_ssao_kernel(n, KernelShape::Biased, 5), u = shaders::make_ssao_kernel(n, KernelShape::Unbiased, 5);
         for (int i = 0; i < n; ++i) {
             const float t = static_cast<float>(i) / n, scale = 0.1f + 0.9f * t * t;
             if (glm::length(b[static_cast<std::size_t>(i)] - u[static_cast<std::size_t>(i)] * scale) > 1e-5f)

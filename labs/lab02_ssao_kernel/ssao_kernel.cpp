@@ -16,7 +16,7 @@ glm::vec3 kernel_sample(Pcg32& rng, int i, int n, KernelShape shape) {
     // in that order, with rng.next_float() (uniform in [0, 1)).
     // TODO 2: normalise the vector (a zero vector becomes (0, 0, 1)), then scale it by a
     // fourth random number in [0, 1).
-    // TODO 3: unless the shape is Uniform, pull the sample towards the centre: scale it by
+    // TODO 3: unless the shape is Unbiased, pull the sample towards the centre: scale it by
     // lerp(0.1, 1, (i / n)^2).
     (void)rng, (void)i, (void)n, (void)shape, (void)lerp;
     return glm::vec3(0.0f);

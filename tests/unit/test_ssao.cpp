@@ -30,7 +30,7 @@ TEST(Pcg32, FloatsAreInTheUnitInterval) {
 class KernelTest : public testing::TestWithParam<int> {};
 
 TEST_P(KernelTest, EverySampleIsInTheUnitHemisphere) {
-    for (auto shape : {shaders::KernelShape::Biased, shaders::KernelShape::Uniform}) {
+    for (auto shape : {shaders::KernelShape::Biased, shaders::KernelShape::Unbiased}) {
         const auto k = shaders::make_ssao_kernel(GetParam(), shape, 1);
         ASSERT_EQ(k.size(), static_cast<std::size_t>(GetParam()));
         for (std::size_t i = 0; i < k.size(); ++i) {
@@ -43,7 +43,7 @@ TEST_P(KernelTest, EverySampleIsInTheUnitHemisphere) {
 TEST_P(KernelTest, CentreBiasScalesSampleIByLerpOfISquared) {
     const int n = GetParam();
     const auto biased = shaders::make_ssao_kernel(n, shaders::KernelShape::Biased, 5);
-    const auto uniform = shaders::make_ssao_kernel(n, shaders::KernelShape::Uniform, 5);
+    const auto uniform = shaders::make_ssao_kernel(n, shaders::KernelShape::Unbiased, 5);
     for (int i = 0; i < n; ++i) {
         const float t = static_cast<float>(i) / n;
         const float scale = 0.1f + 0.9f * t * t;
