@@ -90,7 +90,7 @@ set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABE
 # The debugger recipe (docs/debugging.md), in gdb batch mode: needs a build with debug info
 # and no optimisation, so it runs in the `debug` preset (`ctest --preset debug -L debugger`).
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-  foreach(case "ssao;ssao_fragment<float>;inv=" "gbuffer;gbuffer_fragment;in=" "blur;blur_box4_fragment<float>;inv="
+  foreach(case "ssao;ssao_fragment<float>;inv=" "gbuffer;gbuffer_fragment<float>;in=" "blur;blur_box4_fragment<float>;inv="
                 "lighting;lighting_fragment<float>;in=" "composite;composite_fragment<float>;hdr=")
     list(GET case 0 stage)
     list(GET case 1 shader)
