@@ -31,7 +31,7 @@ add_library(tessera_engine_objects OBJECT
   pipeline/renderer.cpp
   pipeline/frame_checks.cpp
   pipeline/view_lights.cpp
-  pipeline/draw_uniforms.cpp
+  pipeline/pass_uniforms.cpp
   pipeline/passes/gbuffer_pass.cpp
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pipeline/draw_uniforms.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "raster/clipper.hpp"
 #include "raster/coverage_rules.hpp"
 #include "raster/fixed_point.hpp"

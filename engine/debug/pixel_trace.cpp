@@ -8,6 +8,7 @@
 #include "core/color.hpp"
 #include "core/error.hpp"
 #include "debug/fragment_history.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/renderer.hpp"
 #include "pipeline/view_lights.hpp"
 #include "shaders_cpp/blur.hpp"
@@ -31,13 +32,7 @@ void trace_ssao(const FrameResult& f, const FrameCamera& cam, const RenderSettin
         t.ssao_method += " (half resolution: this pixel's AO is upsampled from its neighbours; trace an even pixel)";
         return;
     }
-    shaders::SsaoUniforms u;
-    u.kernel = &*b.ssao_kernel;
-    u.noise = &*b.ssao_noise;
-    u.projection = cam.projection;
-    u.radius = s.ssao.radius;
-    u.bias = s.ssao.bias;
-    u.center_offset = s.ssao.center_offset;
+    const shaders::SsaoUniforms u = ssao_uniforms(b, cam, s);
     const shaders::SsaoInputs in{*b.position, *b.normal, *b.ssao_view_z};
     shaders::SsaoTrace trace;
     shaders::ssao_at(t.x / step, t.y / step, in, u, step, &trace);
@@ -55,13 +50,14 @@ void trace_ssao(const FrameResult& f, const FrameCamera& cam, const RenderSettin
 // The blur shader run once more for this pixel, recording the taps it read.
 void trace_blur(const FrameResult& f, const RenderSettings& s, PixelTrace& t) {
     const FrameBuffers& b = f.buffers;
-    const bool bilateral = s.blur == BlurMode::Bilateral;
+    const shaders::BlurUniforms u = blur_uniforms(s);
+    const bool bilateral = u.bilateral;
     t.blur = bilateral ? "bilateral" : "box4";
     t.ao_blurred = b.ssao_blur->at(t.x, t.y);
     if (bilateral && b.position->at(t.x, t.y).w == 0.0f) return;  // a background pixel keeps its AO
     shaders::BlurTrace trace;
     const shaders::Invocation<float> pixel{t.x, t.y, 1, 1};
-    const float again = bilateral ? shaders::blur_bilateral4_fragment<float>(pixel, *b.ssao, *b.position, 0.5f * s.ssao.radius, &trace)
+    const float again = bilateral ? shaders::blur_bilateral4_fragment<float>(pixel, *b.ssao, *b.position, u.sigma, &trace)
                                   : shaders::blur_box4_fragment<float>(pixel, *b.ssao, &trace);
     for (const shaders::BlurTap& tap : trace.taps) t.taps.push_back({tap.x, tap.y, tap.ao, tap.weight});
     if (again != t.ao_blurred) t.mismatches.push_back("blur");
@@ -73,8 +69,7 @@ void trace_lighting(const FrameResult& f, const Scene& scene, const FrameCamera&
     const FrameBuffers& b = f.buffers;
     t.lit_shader = b.lighting->at(t.x, t.y);
     if (!t.covered) return;
-    const ImageR32F* ao = !s.ssao.enabled ? nullptr : (s.blur == BlurMode::None ? &*b.ssao : &*b.ssao_blur);
-    const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, ao};
+    const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, s)};
     const shaders::LightingUniforms u = lighting_uniforms(scene, cam, s);
     bool covered = false;
     const shaders::SurfaceInputs<float> in = shaders::lighting_inputs<float>(g, {t.x, t.y, 1, 1}, covered);

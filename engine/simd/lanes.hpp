@@ -9,10 +9,10 @@
 // off FMA contraction (-ffp-contract=off), so a vectorised path can reproduce a scalar shader
 // bit for bit. Everything here is in the instruction set's own namespace (isa_namespace.hpp).
 //
-// Two spellings of the same operations: W-templated ones (select<W>, splat<W>, ...) for the
-// engine's own row kernels, and type-generic ones (select, min, sqrt, to_int, ...) that take
-// `float` as well as F<W>, so one shader template instantiates on a single pixel (float,
-// bool masks: what a student steps through) and on W pixels in lockstep (F<W>, I<W> masks).
+// The operations are type-generic (select, min, sqrt, to_int, ...): they take `float` as well as
+// F<W>, so one shader template instantiates on a single pixel (float, bool masks: what a
+// student steps through) and on W pixels in lockstep (F<W>, I<W> masks). The few W-templated
+// ones below them (sqrt<W>, gather<W>, gather_words<W>) are the instructions they map to.
 #include <bit>
 #include <cmath>
 #include <cstddef>
@@ -37,39 +37,8 @@ struct Lanes {
 template <int W> using F = typename Lanes<W>::F;
 template <int W> using I = typename Lanes<W>::I;
 
-// A comparison of lanes gives -1 (all bits set) where true and 0 where false.
-template <int W>
-inline F<W> select(I<W> mask, F<W> if_true, F<W> if_false) {
-    return reinterpret_cast<F<W>>((reinterpret_cast<I<W>>(if_true) & mask) | (reinterpret_cast<I<W>>(if_false) & ~mask));
-}
-template <int W>
-inline I<W> select(I<W> mask, I<W> if_true, I<W> if_false) {
-    return (if_true & mask) | (if_false & ~mask);
-}
-
-template <int W> inline F<W> splat(float v) { return F<W>{} + v; }
-template <int W> inline I<W> splat_int(std::int32_t v) { return I<W>{} + v; }
-
-// 0, 1, ..., W-1.
-template <int W>
-inline I<W> lane_index() {
-    I<W> r{};
-    for (int l = 0; l < W; ++l) r[l] = l;
-    return r;
-}
-
-// glm::min and glm::max, operand order included: min(a, b) = b < a ? b : a.
-template <int W> inline F<W> min(F<W> a, F<W> b) { return select<W>(b < a, b, a); }
-template <int W> inline F<W> max(F<W> a, F<W> b) { return select<W>(a < b, b, a); }
-template <int W> inline F<W> clamp(F<W> x, F<W> lo, F<W> hi) { return min<W>(max<W>(x, lo), hi); }
-
-template <int W>
-inline F<W> abs(F<W> x) {
-    return reinterpret_cast<F<W>>(reinterpret_cast<I<W>>(x) & splat_int<W>(0x7fffffff));
-}
-
-// std::isfinite, lane by lane (false for NaN and for +-infinity).
-template <int W> inline I<W> is_finite(F<W> x) { return abs<W>(x) <= splat<W>(3.40282347e+38f); }
+// A comparison of lanes gives -1 (all bits set) where true and 0 where false: the masks that
+// the type-generic select, any and all below take.
 
 // Correctly rounded square root, as std::sqrt.
 template <int W>
@@ -88,9 +57,6 @@ inline F<W> sqrt(F<W> x) {
     return r;
 }
 
-// Truncation toward zero, as static_cast<int>(float) (lanes must be within int's range).
-template <int W> inline I<W> to_int(F<W> x) { return __builtin_convertvector(x, I<W>); }
-
 // base[index[l]] for every lane l (a gather). Each index must be valid.
 template <int W>
 inline F<W> gather(const float* base, I<W> index) {
@@ -105,22 +71,6 @@ inline F<W> gather(const float* base, I<W> index) {
 #endif
     F<W> r{};
     for (int l = 0; l < W; ++l) r[l] = base[index[l]];
-    return r;
-}
-
-// The bytes at base + offset[l]; base must have 3 readable bytes after the last one asked for.
-template <int W>
-inline I<W> gather_bytes(const std::uint8_t* base, I<W> offset) {
-#if defined(__AVX512F__)
-    if constexpr (W == 16)
-        return reinterpret_cast<I<W>>(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), 0xFFFF, reinterpret_cast<__m512i>(offset), base, 1)) & 0xff;
-#endif
-#if defined(__AVX2__)
-    if constexpr (W == 8)
-        return reinterpret_cast<I<W>>(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), reinterpret_cast<__m256i>(offset), 1)) & 0xff;
-#endif
-    I<W> r{};
-    for (int l = 0; l < W; ++l) r[l] = base[offset[l]];
     return r;
 }
 

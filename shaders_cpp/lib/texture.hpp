@@ -16,30 +16,13 @@ namespace tessera::shaders {
 inline namespace TESSERA_ISA_NAMESPACE {
 
 namespace texture_detail {
-// The C channels of each lane's own pixel, from an image of C floats per texel.
+// The C channels (of an image of C floats per texel) of the texel at offset (dx, dy) from each
+// lane's own pixel, the coordinates clamped to the image (GL_CLAMP_TO_EDGE; lanes past the
+// invocation's count read an edge texel, never stored). A row's lanes share y, so only x can
+// need clamping, and only near the left and right edges: elsewhere, at full resolution, the
+// lanes' texels are adjacent and load as whole vectors.
 template <int C, class Float, class Texel>
-inline void load_channels(const Image<Texel>& image, const Invocation<Float>& inv, Float (&out)[C]) {
-    const float* texels = reinterpret_cast<const float*>(image.data());
-    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(inv.j) * inv.step * image.width();
-    if constexpr (kScalar<Float>) {
-        const float* t = texels + C * (row + static_cast<std::ptrdiff_t>(inv.i0) * inv.step);
-        for (int c = 0; c < C; ++c) out[c] = t[c];
-    } else if (inv.step == 1) {
-        if constexpr (C == 1) out[0] = simd::load_first<Float>(texels + row + inv.i0, inv.count);
-        else simd::load_planes<kWidth<Float>, C>(texels + C * (row + inv.i0), inv.count, out);
-    } else {
-        // Lanes past the image read its last cell (they are never stored).
-        const IntOf<Float> cell = simd::select(inv.cell_x() < inv.i0 + inv.count, inv.cell_x(), IntOf<Float>{} + (inv.i0 + inv.count - 1));
-        const IntOf<Float> index = (cell * inv.step + static_cast<int>(row)) * C;
-        for (int c = 0; c < C; ++c) out[c] = simd::gather<Float>(texels + c, index);
-    }
-}
-
-// The C channels of the texel at offset (dx, dy) from each lane's own pixel, the coordinates
-// clamped to the image (GL_CLAMP_TO_EDGE). A row's lanes share y, so only x can need clamping,
-// and only near the left and right edges: elsewhere the lanes' texels are adjacent.
-template <int C, class Float, class Texel>
-inline void load_channels_clamped(const Image<Texel>& image, const Invocation<Float>& inv, int dx, int dy, Float (&out)[C]) {
+inline void load_channels(const Image<Texel>& image, const Invocation<Float>& inv, int dx, int dy, Float (&out)[C]) {
     const float* texels = reinterpret_cast<const float*>(image.data());
     const int w = image.width(), h = image.height();
     const int y = std::clamp(inv.j * inv.step + dy, 0, h - 1);
@@ -68,19 +51,19 @@ inline void load_channels_clamped(const Image<Texel>& image, const Invocation<Fl
 template <class Float>
 inline Float texel(const ImageR32F& image, const Invocation<Float>& inv) {
     Float c[1];
-    texture_detail::load_channels<1>(image, inv, c);
+    texture_detail::load_channels<1>(image, inv, 0, 0, c);
     return c[0];
 }
 template <class Float>
 inline vec3<Float> texel(const ImageRGB32F& image, const Invocation<Float>& inv) {
     Float c[3];
-    texture_detail::load_channels<3>(image, inv, c);
+    texture_detail::load_channels<3>(image, inv, 0, 0, c);
     return {c[0], c[1], c[2]};
 }
 template <class Float>
 inline vec4<Float> texel(const ImageRGBA32F& image, const Invocation<Float>& inv) {
     Float c[4];
-    texture_detail::load_channels<4>(image, inv, c);
+    texture_detail::load_channels<4>(image, inv, 0, 0, c);
     return {c[0], c[1], c[2], c[3]};
 }
 
@@ -89,13 +72,13 @@ inline vec4<Float> texel(const ImageRGBA32F& image, const Invocation<Float>& inv
 template <class Float>
 inline Float texel_clamped(const ImageR32F& image, const Invocation<Float>& inv, int dx, int dy) {
     Float c[1];
-    texture_detail::load_channels_clamped<1>(image, inv, dx, dy, c);
+    texture_detail::load_channels<1>(image, inv, dx, dy, c);
     return c[0];
 }
 template <class Float>
 inline vec4<Float> texel_clamped(const ImageRGBA32F& image, const Invocation<Float>& inv, int dx, int dy) {
     Float c[4];
-    texture_detail::load_channels_clamped<4>(image, inv, dx, dy, c);
+    texture_detail::load_channels<4>(image, inv, dx, dy, c);
     return {c[0], c[1], c[2], c[3]};
 }
 

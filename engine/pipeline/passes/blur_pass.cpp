@@ -2,6 +2,7 @@
 // a time (--threads 0, --break-pixel, --scalar-shaders) or on the CPU's widest lanes, the same
 // source either way.
 #include "core/error.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "pipeline/passes/vector_path.hpp"
 #include "shaders_cpp/blur.hpp"
@@ -25,9 +26,9 @@ public:
         const int w = frame.settings.width, h = frame.settings.height;
         frame.buffers.ssao_blur.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         ImageR32F& out = *frame.buffers.ssao_blur;
-        const bool bilateral = frame.settings.blur == BlurMode::Bilateral;
+        const shaders::BlurUniforms u = blur_uniforms(frame.settings);
+        const bool bilateral = u.bilateral;
         const shaders::BlurInputs in{*frame.buffers.ssao, bilateral ? &*frame.buffers.position : nullptr};
-        const shaders::BlurUniforms u{bilateral, 0.5f * frame.settings.ssao.radius};
         const std::optional<simd::Isa> isa = vector_isa(frame.settings, "blur");
         frame.report.shader_paths.emplace_back("blur", simd::path_name(isa));
         if (!isa) {

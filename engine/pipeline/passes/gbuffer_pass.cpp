@@ -9,7 +9,7 @@
 
 #include "core/error.hpp"
 #include "pipeline/passes/passes.hpp"
-#include "pipeline/draw_uniforms.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/passes/vector_path.hpp"
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"

@@ -2,6 +2,7 @@
 // shaders_cpp/lighting.cpp, one pixel at a time (--threads 0, --break-pixel, --scalar-shaders)
 // or on the CPU's widest lanes, the same source either way.
 #include "core/error.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "pipeline/passes/vector_path.hpp"
 #include "pipeline/view_lights.hpp"
@@ -11,17 +12,11 @@
 namespace tessera {
 namespace {
 
-// The AO buffer lighting reads: blurred if there is a blur, raw otherwise, none without SSAO.
-const char* ao_input(const RenderSettings& s) {
-    if (!s.ssao.enabled) return nullptr;
-    return s.blur == BlurMode::None ? "ssao" : "ssao_blur";
-}
-
 class LightingPass final : public Pass {
 public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"lighting", {"position", "normal", "albedo"}, {{"lighting", "rgb32f"}}, {}};
-        if (const char* ao = ao_input(frame.settings)) d.inputs.emplace_back(ao);
+        if (const char* ao = lighting_ao_name(frame.settings)) d.inputs.emplace_back(ao);
         if (frame.scene.uses_emission()) d.inputs.emplace_back("emissive");
         return d;
     }
@@ -30,9 +25,7 @@ public:
         const int w = frame.settings.width, h = frame.settings.height;
         b.lighting.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         const shaders::LightingUniforms u = lighting_uniforms(frame.scene, frame.camera, frame.settings);
-        const char* ao_name = ao_input(frame.settings);
-        const ImageR32F* ao = ao_name == nullptr ? nullptr : (std::string(ao_name) == "ssao" ? &*b.ssao : &*b.ssao_blur);
-        const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, ao};
+        const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, frame.settings)};
         const std::optional<simd::Isa> isa = lighting_isa(frame.settings);
         frame.report.shader_paths.emplace_back("lighting", simd::path_name(isa));
         if (!isa) {

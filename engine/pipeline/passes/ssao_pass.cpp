@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "pipeline/passes/vector_path.hpp"
 #include "shaders_cpp/gtao.hpp"
@@ -104,13 +105,7 @@ private:
     static void run_kernel(FrameContext& frame, ImageR32F& out, int step) {
         FrameBuffers& b = frame.buffers;
         make_view_depth(frame);
-        shaders::SsaoUniforms u;
-        u.kernel = &*b.ssao_kernel;
-        u.noise = &*b.ssao_noise;
-        u.projection = frame.camera.projection;
-        u.radius = frame.settings.ssao.radius;
-        u.bias = frame.settings.ssao.bias;
-        u.center_offset = frame.settings.ssao.center_offset;
+        const shaders::SsaoUniforms u = ssao_uniforms(b, frame.camera, frame.settings);
         const shaders::SsaoInputs in{*b.position, *b.normal, *b.ssao_view_z};
         const std::optional<simd::Isa> isa = ssao_isa(frame.settings);
         frame.report.shader_paths.emplace_back("ssao", simd::path_name(isa));

@@ -1,4 +1,6 @@
-#include "pipeline/draw_uniforms.hpp"
+#include "pipeline/pass_uniforms.hpp"
+
+#include <string_view>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -21,6 +23,30 @@ shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderS
     if (mat.emissive_texture >= 0 && !mesh.uv0.empty()) u.emissive_texture = &scene.textures[static_cast<std::size_t>(mat.emissive_texture)];
     u.double_sided = mat.double_sided;
     return u;
+}
+
+shaders::SsaoUniforms ssao_uniforms(const FrameBuffers& b, const FrameCamera& camera, const RenderSettings& s) {
+    shaders::SsaoUniforms u;
+    u.kernel = &*b.ssao_kernel;
+    u.noise = &*b.ssao_noise;
+    u.projection = camera.projection;
+    u.radius = s.ssao.radius;
+    u.bias = s.ssao.bias;
+    u.center_offset = s.ssao.center_offset;
+    return u;
+}
+
+shaders::BlurUniforms blur_uniforms(const RenderSettings& s) { return {s.blur == BlurMode::Bilateral, 0.5f * s.ssao.radius}; }
+
+const char* lighting_ao_name(const RenderSettings& s) {
+    if (!s.ssao.enabled) return nullptr;
+    return s.blur == BlurMode::None ? "ssao" : "ssao_blur";
+}
+
+const ImageR32F* lighting_ao(const FrameBuffers& b, const RenderSettings& s) {
+    const char* name = lighting_ao_name(s);
+    if (name == nullptr) return nullptr;
+    return std::string_view(name) == "ssao" ? &*b.ssao : &*b.ssao_blur;
 }
 
 }  // namespace tessera

@@ -1,0 +1,26 @@
+#pragma once
+// The uniforms the passes give their shaders, defined once for the pass and for `tessera
+// trace`, which re-runs a shader for one pixel and must see what the frame's shader saw.
+// (The lighting pass's lights: lighting_uniforms, pipeline/view_lights.hpp.)
+#include "pipeline/frame.hpp"
+#include "shaders_cpp/blur.hpp"
+#include "shaders_cpp/gbuffer.hpp"
+#include "shaders_cpp/ssao.hpp"
+
+namespace tessera {
+
+shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
+                                               const MeshInstance& instance);
+
+// The kernel SSAO's: the frame's kernel and noise, the camera's projection, the settings.
+shaders::SsaoUniforms ssao_uniforms(const FrameBuffers& buffers, const FrameCamera& camera, const RenderSettings& settings);
+
+// The blur's: box or bilateral, and the bilateral's depth scale (half the SSAO radius).
+shaders::BlurUniforms blur_uniforms(const RenderSettings& settings);
+
+// The AO the lighting reads: blurred if there is a blur, raw otherwise; none without SSAO. By
+// name ("ssao_blur", "ssao" or null, for the pass's declared inputs) and as the buffer.
+const char* lighting_ao_name(const RenderSettings& settings);
+const ImageR32F* lighting_ao(const FrameBuffers& buffers, const RenderSettings& settings);
+
+}  // namespace tessera
