@@ -21,7 +21,8 @@ run() {  # NAME SCENE [extra options]
   "$tessera" sweep "$scene" --out "$out" "${common[@]}" "$@"
   mkdir -p "$docs/$name"
   for f in sweep.csv report.md error_vs_time.svg error_vs_time.png realism_vs_time.svg realism_vs_time.png \
-           ground_truth_ao.png pathtrace.png deferred_final.png final_error.png; do
+           ground_truth_ao.png pathtrace.png deferred_final.png final_error.png deferred_final_ao_all.png \
+           final_error_ao_all.png deferred_final_no_ssao.png final_error_no_ssao.png; do
     cp "$out/$f" "$docs/$name/$f"
   done
 }

@@ -32,8 +32,10 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
     const vec3 n = in.view_normal;
     // Towards the eye: the view-space origin, or +Z everywhere for an orthographic camera.
     const vec3 v = u.orthographic ? vec3(glm::vec3(0.0f, 0.0f, 1.0f)) : normalize(-in.view_position);
-    // The ambient term: a constant, darkened where SSAO finds occlusion.
-    vec3 colour = vec3(u.ambient) * in.albedo * in.ambient_occlusion;
+    // The ambient term: a constant, darkened where SSAO finds occlusion (AoApply::Ambient), or
+    // left whole here when the AO darkens the whole result below (AoApply::All).
+    const bool ao_on_all = u.ao_apply == AoApply::All;
+    vec3 colour = vec3(u.ambient) * in.albedo * (ao_on_all ? Float{} + 1.0f : in.ambient_occlusion);
     if constexpr (kScalar<Float>)
         if (trace) trace->v = v, trace->ambient = colour;
     for (const ViewLight& light : u.lights) {
@@ -69,6 +71,12 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
                                          lit ? vec3(specular, specular, specular) * irradiance * n_dot_l : none});
     }
     colour += in.emissive;
+    // The lecture's last step: multiply the final SSAO map into the final lighting result.
+    if (ao_on_all) {
+        if constexpr (kScalar<Float>)
+            if (trace) trace->unoccluded = colour;
+        colour = colour * in.ambient_occlusion;
+    }
     // A light of absurd intensity must not turn into Inf (and NaN after tone mapping):
     // radiance is capped far above anything a display or an 8-bit file can show. Negative
     // values become 0; a NaN stays NaN, so the frame check finds the pixel that made it.

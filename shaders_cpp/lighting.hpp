@@ -1,12 +1,14 @@
 #pragma once
 // Stage 4: deferred lighting. Blinn-Phong per light, in view space, with inverse-square
-// attenuation, plus an ambient term that the (blurred) AO darkens. Linear HDR out.
+// attenuation, plus an ambient term; the (blurred) AO darkens the ambient term or, as the
+// lecture's last step does, the whole result (AoApply). Linear HDR out.
 #include <vector>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "core/image.hpp"
+#include "shaders_cpp/ao_apply.hpp"
 #include "shaders_cpp/lib/invocation.hpp"
 #include "shaders_cpp/lib/vec.hpp"
 
@@ -32,6 +34,7 @@ struct LightingUniforms {
     glm::vec3 ambient{0.3f};  // k_a: ambient radiance scale (the lecture's constant term)
     float shininess = 32.0f;  // Blinn-Phong exponent
     float specular = 0.04f;   // specular reflectance
+    AoApply ao_apply = AoApply::Ambient;  // what the AO darkens
     // An orthographic camera looks along -Z from everywhere: its view vector is +Z, not the
     // direction to the view-space origin.
     bool orthographic = false;
@@ -55,6 +58,7 @@ struct LightTerms {
 };
 struct LightingTrace {
     glm::vec3 v{0.0f}, ambient{0.0f};
+    glm::vec3 unoccluded{0.0f};  // AoApply::All: the sum before the AO multiplies it
     std::vector<LightTerms> lights;
 };
 

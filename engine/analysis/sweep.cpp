@@ -116,13 +116,21 @@ std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
     return out;
 }
 
+std::vector<DeferredVariant> deferred_variants() {
+    std::vector<DeferredVariant> v(3);
+    v[0].name = "deferred, AO on ambient", v[0].file = "deferred_final";
+    v[1].name = "deferred, AO on all (lecture)", v[1].file = "deferred_final_ao_all", v[1].ao_apply = shaders::AoApply::All;
+    v[2].name = "deferred, no SSAO", v[2].file = "deferred_final_no_ssao", v[2].ssao = false;
+    return v;
+}
+
 SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepProgress& progress) {
     SweepResult res;
     res.scene = std::filesystem::path(scene.source).filename().string();
     res.width = s.base.width;
     res.height = s.base.height;
     const int total = 1 + static_cast<int>(s.configs.size()) +
-                      (s.whole_image ? 3 + static_cast<int>(s.path_spp.size()) : 0);
+                      (s.whole_image ? 1 + static_cast<int>(deferred_variants().size() + s.path_spp.size()) : 0);
     int done = 0;
     auto step = [&](const std::string& what) {
         if (progress) progress(what, ++done, total);
@@ -190,21 +198,21 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
     // a sky whose radiance is the ambient term (what ambient x AO stands for).
     res.has_whole_image = true;
     WholeImage& w = res.whole;
-    for (bool ssao : {true, false}) {
+    w.deferred = deferred_variants();
+    for (DeferredVariant& v : w.deferred) {
         RenderSettings d = s.base;
-        d.ssao.enabled = ssao && s.base.ssao.enabled;
+        d.ssao.enabled = v.ssao && s.base.ssao.enabled;
+        d.ao_apply = v.ao_apply;
         d.outputs = {"final"};
         std::vector<double> times;
         for (int run = 0; run < std::max(1, s.runs); ++run) {
             const FrameResult f = render_frame(scene, d);
             times.push_back(frame_ms(f.report));
-            if (run == 0 && ssao) w.deferred_display = display(*f.buffers.final);
-            if (run == 0 && !ssao) w.path_display = display(*f.buffers.final);  // reused below
+            if (run == 0) v.display = display(*f.buffers.final);
         }
-        (ssao ? w.deferred : w.deferred_no_ssao) = time_stats(times);
-        step(ssao ? "deferred frame" : "deferred frame without SSAO");
+        v.time = time_stats(times);
+        step(v.name);
     }
-    const ImageRGB32F no_ssao_display = w.path_display;
     reference::PathTraceSettings pt;
     pt.lights = reference::PathLights::Punctual;
     pt.environment = s.base.ambient;
@@ -222,8 +230,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
         w.path_radiance.data()[i] = 0.5f * (half_a.texels()[i] + half_b.texels()[i]);
     w.path_display = display(w.path_radiance, s.base.exposure);
     w.path_reference_noise = 0.5 * compare(display(half_a, s.base.exposure), display(half_b, s.base.exposure), covered).rmse;
-    w.deferred_vs_path = compare(w.deferred_display, w.path_display, covered);
-    w.no_ssao_vs_path = compare(no_ssao_display, w.path_display, covered);
+    for (DeferredVariant& v : w.deferred) v.vs_path = compare(v.display, w.path_display, covered);
     step("path-traced reference");
     for (int spp : s.path_spp) {
         pt.spp = spp;

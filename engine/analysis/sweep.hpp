@@ -64,13 +64,27 @@ struct PathPoint {
     double rmse = 0.0;  // display values, against the high-spp render
 };
 
+// One way of rendering the whole deferred frame, against the path tracer.
+struct DeferredVariant {
+    std::string name;  // as in the report's table and the chart's legend
+    std::string file;  // the stem of its images: FILE.png, and its error map
+    bool ssao = true;
+    shaders::AoApply ao_apply = shaders::AoApply::Ambient;
+    TimeStats time;     // the whole deferred frame
+    ErrorMetrics vs_path;
+    ImageRGB32F display;  // tone-mapped, sRGB-encoded, [0, 1]
+};
+
+// The deferred variants the sweep compares: AO on the ambient term (the default), AO on the
+// whole result (the lecture's last step), and no SSAO.
+std::vector<DeferredVariant> deferred_variants();
+
 struct WholeImage {
-    TimeStats deferred, deferred_no_ssao;  // the whole deferred frame
-    ErrorMetrics deferred_vs_path, no_ssao_vs_path;
+    std::vector<DeferredVariant> deferred;
     std::vector<PathPoint> path;
     double path_reference_ms = 0.0;
     double path_reference_noise = 0.0;  // RMSE of the reference's own noise (display values)
-    ImageRGB32F deferred_display, path_display;  // tone-mapped, sRGB-encoded, [0, 1]
+    ImageRGB32F path_display;           // tone-mapped, sRGB-encoded, [0, 1]
     ImageRGB32F path_radiance;
 };
 

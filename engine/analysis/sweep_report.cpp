@@ -80,14 +80,19 @@ Chart realism_chart(const SweepResult& r) {
     ChartSeries path{"path tracer (spp)", {}, true, false};
     for (const PathPoint& p : w.path) path.points.push_back({p.ms, p.rmse, std::to_string(p.spp)});
     c.series.push_back(path);
-    c.series.push_back({"deferred + SSAO", {{w.deferred.median_ms, w.deferred_vs_path.rmse, ""}}, false, false});
-    c.series.push_back({"deferred, no SSAO", {{w.deferred_no_ssao.median_ms, w.no_ssao_vs_path.rmse, ""}}, false, false});
+    for (const DeferredVariant& v : w.deferred) c.series.push_back({v.name, {{v.time.median_ms, v.vs_path.rmse, ""}}, false, false});
     // The reference's own noise: the floor of everything measured against it.
-    double lo = w.deferred_no_ssao.median_ms, hi = lo;
+    double lo = w.deferred.front().time.median_ms, hi = lo;
     for (const ChartSeries& series : c.series)
         for (const ChartPoint& p : series.points) lo = std::min(lo, p.x), hi = std::max(hi, p.x);
     c.series.push_back({"reference's own noise", {{lo, w.path_reference_noise, ""}, {hi, w.path_reference_noise, ""}}, false, true});
     return c;
+}
+
+// deferred_final.png's error map is final_error.png (its name before the variants).
+std::string error_file(const DeferredVariant& v) {
+    const std::string stem = "deferred_final";
+    return "final_error" + v.file.substr(std::min(v.file.size(), stem.size())) + ".png";
 }
 
 // |display error| as a heat map: black 0, red 0.125, yellow 0.25, white >= 0.375.
@@ -154,17 +159,24 @@ std::string report(const SweepResult& r, const SweepSettings& s) {
          "independent halves, is RMSE " + fmt("%.4f", w.path_reference_noise) + ": errors near it are not resolved.\n\n";
     m += "![whole-image error against run time](realism_vs_time.png)\n\n";
     m += "| renderer | ms | RMSE | bias | SSIM | >0.1 |\n|---|---|---|---|---|---|\n";
-    m += "| deferred + SSAO (median) | " + fmt("%.2f", w.deferred.median_ms) + " | " + fmt("%.4f", w.deferred_vs_path.rmse) + " | " +
-         fmt("%+.4f", w.deferred_vs_path.bias) + " | " + fmt("%.3f", w.deferred_vs_path.ssim) + " | " +
-         fmt("%.1f %%", 100.0 * w.deferred_vs_path.over_threshold) + " |\n";
-    m += "| deferred, no SSAO (median) | " + fmt("%.2f", w.deferred_no_ssao.median_ms) + " | " + fmt("%.4f", w.no_ssao_vs_path.rmse) +
-         " | " + fmt("%+.4f", w.no_ssao_vs_path.bias) + " | " + fmt("%.3f", w.no_ssao_vs_path.ssim) + " | " +
-         fmt("%.1f %%", 100.0 * w.no_ssao_vs_path.over_threshold) + " |\n";
+    for (const DeferredVariant& v : w.deferred)
+        m += "| " + v.name + " (median) | " + fmt("%.2f", v.time.median_ms) + " | " + fmt("%.4f", v.vs_path.rmse) + " | " +
+             fmt("%+.4f", v.vs_path.bias) + " | " + fmt("%.3f", v.vs_path.ssim) + " | " + fmt("%.1f %%", 100.0 * v.vs_path.over_threshold) +
+             " |\n";
     for (const PathPoint& p : w.path)
         m += "| path tracer, " + std::to_string(p.spp) + " spp (one run) | " + fmt("%.1f", p.ms) + " | " + fmt("%.4f", p.rmse) +
              " | | | |\n";
-    m += "\nWhere the deferred image is wrong (|error| x 8: red 1/8, yellow 1/4, white 3/8 or more): "
-         "![error map](final_error.png)\n";
+    // Side by side: the reference, then each variant with the map of where it is wrong.
+    m += "\nEach deferred variant beside the path tracer, and where it is wrong (|error| x 8: red 1/8, yellow 1/4, white 3/8 "
+         "or more):\n\n| path tracer |";
+    for (const DeferredVariant& v : w.deferred) m += " " + v.name + " |";
+    m += "\n|---|";
+    for (std::size_t i = 0; i < w.deferred.size(); ++i) m += "---|";
+    m += "\n| ![path tracer](pathtrace.png) |";
+    for (const DeferredVariant& v : w.deferred) m += " ![" + v.name + "](" + v.file + ".png) |";
+    m += "\n| |";
+    for (const DeferredVariant& v : w.deferred) m += " ![error map](" + error_file(v) + ") |";
+    m += "\n";
     return m;
 }
 
@@ -190,11 +202,13 @@ std::vector<std::filesystem::path> write_sweep(const std::filesystem::path& dir,
         write_chart(realism_chart(r), dir / "realism_vs_time.svg", dir / "realism_vs_time.png");
         io::write_exr(dir / "pathtrace.exr", r.whole.path_radiance);
         io::write_png(dir / "pathtrace.png", to_rgba8(r.whole.path_display));
-        io::write_png(dir / "deferred_final.png", to_rgba8(r.whole.deferred_display));
-        io::write_png(dir / "final_error.png", error_map(r.whole.deferred_display, r.whole.path_display));
-        for (const char* f : {"realism_vs_time.svg", "realism_vs_time.png", "pathtrace.exr", "pathtrace.png",
-                              "deferred_final.png", "final_error.png"})
-            out.push_back(dir / f);
+        for (const char* f : {"realism_vs_time.svg", "realism_vs_time.png", "pathtrace.exr", "pathtrace.png"}) out.push_back(dir / f);
+        for (const DeferredVariant& v : r.whole.deferred) {
+            io::write_png(dir / (v.file + ".png"), to_rgba8(v.display));
+            io::write_png(dir / error_file(v), error_map(v.display, r.whole.path_display));
+            out.push_back(dir / (v.file + ".png"));
+            out.push_back(dir / error_file(v));
+        }
     }
     io::write_text_atomically(dir / "report.md", report(r, s));
     out.push_back(dir / "report.md");

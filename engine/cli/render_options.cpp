@@ -49,6 +49,10 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
     cmd->add_option("--seed", o->settings.ssao.seed, "seed of the SSAO kernel and noise")->capture_default_str();
     cmd->add_option("--exposure", o->settings.exposure, "exposure multiplier before tone mapping")->capture_default_str();
     cmd->add_option("--ambient", o->settings.ambient, "ambient term k_a")->capture_default_str();
+    cmd->add_option("--ao-apply", o->ao_apply,
+                    "what the AO darkens: the ambient term, or all of the lighting (the lecture's last step)")
+        ->check(CLI::IsMember({"ambient", "all"}))
+        ->capture_default_str();
     cmd->add_flag("--no-cull", [o](std::int64_t) { o->settings.cull_back_faces = false; }, "draw back faces too");
     cmd->add_option_function<std::uint64_t>(
         "--memory-budget", [o](std::uint64_t mib) { o->settings.memory_budget = mib << 20; },
@@ -67,6 +71,7 @@ RenderSettings resolve_render_settings(RenderOptions& o) {
     s.ssao.half_resolution = o.resolution == "half";
     s.blur = o.blur == "none" ? BlurMode::None : (o.blur == "bilateral" ? BlurMode::Bilateral : BlurMode::Box4);
     s.depth = o.depth == "reversed" ? DepthMode::Reversed : DepthMode::Standard;
+    s.ao_apply = o.ao_apply == "all" ? shaders::AoApply::All : shaders::AoApply::Ambient;
     validate(s);
     return s;
 }

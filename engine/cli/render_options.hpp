@@ -21,6 +21,7 @@ struct RenderOptions {
     std::string resolution = "full";
     std::string blur = "box4";
     std::string depth = "standard";
+    std::string ao_apply = "ambient";
     bool no_ssao = false;
 };
 

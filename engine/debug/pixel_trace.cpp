@@ -76,6 +76,9 @@ void trace_lighting(const FrameResult& f, const Scene& scene, const FrameCamera&
     shaders::LightingTrace trace;
     t.lit_traced = shaders::lighting_fragment<float>(in, u, &trace);
     t.ambient = trace.ambient;
+    t.ao_on_all = u.ao_apply == shaders::AoApply::All;
+    t.ao_applied = in.ambient_occlusion;
+    t.unoccluded = trace.unoccluded;
     for (std::size_t i = 0; i < trace.lights.size(); ++i) {
         const shaders::LightTerms& k = trace.lights[i];
         LightRecord r;

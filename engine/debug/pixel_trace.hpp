@@ -66,6 +66,10 @@ struct PixelTrace {
     // Lighting and composite
     glm::vec3 ambient{0.0f};
     std::vector<LightRecord> lights;
+    // --ao-apply all: the sum before the AO (the lighting's input) multiplies it.
+    bool ao_on_all = false;
+    float ao_applied = 1.0f;
+    glm::vec3 unoccluded{0.0f};
     glm::vec3 lit_traced{0.0f}, lit_shader{0.0f};
     glm::u8vec4 final{0, 0, 0, 255};
     std::vector<std::string> mismatches;  // stages whose shader output differs from the trace

@@ -65,12 +65,19 @@ std::string trace_text(const PixelTrace& t) {
             line(o, "   blurred AO = %.6f", t.ao_blurred);
         }
     }
-    line(o, "\n4. Lighting: ambient x albedo x AO = %s", v3(t.ambient).c_str());
+    if (t.ao_on_all)
+        line(o, "\n4. Lighting (--ao-apply all: the AO darkens the whole result): ambient x albedo = %s", v3(t.ambient).c_str());
+    else
+        line(o, "\n4. Lighting: ambient x albedo x AO = %s", v3(t.ambient).c_str());
     for (const LightRecord& l : t.lights)
         line(o, "   %s: N %s, L %s, V %s, H %s, N.L %.4f, 1/d^2 %.4g, irradiance %s -> diffuse %s + specular %s", l.name.c_str(),
              v3(l.n).c_str(), v3(l.l).c_str(), v3(l.v).c_str(), v3(l.h).c_str(), l.n_dot_l, l.attenuation, v3(l.irradiance).c_str(),
              v3(l.diffuse).c_str(), v3(l.specular).c_str());
-    line(o, "   + emission %s = %s (linear radiance)", v3(t.emissive).c_str(), v3(t.lit_shader).c_str());
+    if (t.ao_on_all)
+        line(o, "   + emission %s = %s, x AO %.6f = %s (linear radiance)", v3(t.emissive).c_str(), v3(t.unoccluded).c_str(), t.ao_applied,
+             v3(t.lit_shader).c_str());
+    else
+        line(o, "   + emission %s = %s (linear radiance)", v3(t.emissive).c_str(), v3(t.lit_shader).c_str());
     line(o, "\n5. Composite: exposure, ACES tone map, sRGB -> final (%d, %d, %d)", t.final.r, t.final.g, t.final.b);
     for (const std::string& m : t.mismatches)
         line(o, "\nWARNING: the %s shader wrote a value the lecture's steps above do not give -- a bug in it?", m.c_str());
@@ -119,6 +126,8 @@ std::string trace_json(const PixelTrace& t) {
                                            {"n_dot_l", l.n_dot_l}, {"attenuation", l.attenuation}, {"irradiance", j3(l.irradiance)},
                                            {"diffuse", j3(l.diffuse)}, {"specular", j3(l.specular)}});
     j["lighting"]["emissive"] = j3(t.emissive);
+    j["lighting"]["ao_apply"] = t.ao_on_all ? "all" : "ambient";
+    if (t.ao_on_all) j["lighting"]["unoccluded"] = j3(t.unoccluded), j["lighting"]["ao"] = t.ao_applied;
     j["lighting"]["result"] = j3(t.lit_shader);
     j["final"] = {t.final.r, t.final.g, t.final.b};
     j["mismatches"] = t.mismatches;

@@ -77,6 +77,7 @@ std::string settings_as_options(const RenderSettings& s) {
     if (!s.cull_back_faces) o << " --no-cull";
     if (s.exposure != d.exposure) o << " --exposure " << s.exposure;
     if (s.ambient != d.ambient) o << " --ambient " << s.ambient;
+    if (s.ao_apply == shaders::AoApply::All) o << " --ao-apply all";
     return o.str();
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "shaders_cpp/ao_apply.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
 
 namespace tessera {
@@ -51,6 +52,9 @@ struct RenderSettings {
     BlurMode blur = BlurMode::Box4;
     float exposure = 1.0f;
     float ambient = 0.5f;
+    // What the blurred AO darkens: the ambient term (physically right), or the whole lighting
+    // result (the lecture's last step). shaders_cpp/ao_apply.hpp says why both exist.
+    shaders::AoApply ao_apply = shaders::AoApply::Ambient;
     // Refuse (with InputError) a frame whose memory, estimated before anything is allocated,
     // exceeds this. 0 = the default: 3/4 of physical memory, at most 8 GiB.
     std::uint64_t memory_budget = 0;

@@ -33,6 +33,7 @@ shaders::LightingUniforms lighting_uniforms(const Scene& scene, const FrameCamer
     for (const Light& l : scene.lights) u.lights.push_back(to_view_light(l, camera.view));
     if (u.lights.empty()) u.lights.push_back(headlight());
     u.ambient = glm::vec3(settings.ambient);
+    u.ao_apply = settings.ao_apply;
     // An orthographic projection has w = 1 everywhere (no -z in its last row).
     u.orthographic = camera.projection[2][3] == 0.0f && camera.projection[3][3] == 1.0f;
     return u;

@@ -1,4 +1,5 @@
-// Lab 5 grader: deferred lighting (Lambert + Blinn-Phong per light, ambient x AO, emission).
+// Lab 5 grader: deferred lighting (Lambert + Blinn-Phong per light, ambient x AO, emission),
+// with the AO on the ambient term (the default) or on the whole result (--ao-apply all).
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -75,6 +76,20 @@ int main(int argc, char** argv) {
         const float direct = shaders::lighting_fragment(surface(1.0f), no_ambient(sun({0, 0, -1}, 2.0f))).x;
         if (std::fabs(open - (direct + 0.4f * 0.5f)) > 1e-4f) return format("with ambient 0.4: %.4f, expected direct + ambient x albedo x AO = %.4f", open, direct + 0.2f);
         return std::fabs(open - half - 0.4f * 0.5f * 0.5f) < 1e-4f ? "" : "halving AO should remove half the ambient term and nothing else";
+    });
+    g.check(2, "--ao-apply all: AO multiplies the whole result, the lecture's last step", []() -> std::string {
+        shaders::LightingUniforms u = no_ambient(sun({0, 0, -1}, 2.0f));
+        u.ambient = glm::vec3(0.4f);
+        u.ao_apply = shaders::AoApply::All;
+        shaders::LightingInputs in = surface(1.0f);
+        in.emissive = glm::vec3(0.25f);
+        const float open = shaders::lighting_fragment(in, u).x;
+        in.ambient_occlusion = 0.5f;
+        const float half = shaders::lighting_fragment(in, u).x;
+        if (!(open > 0.4f * 0.5f + 0.25f)) return format("AO 1 gave %.4f: the direct light, ambient or emission is missing", open);
+        return std::fabs(half - 0.5f * open) < 1e-5f
+                   ? ""
+                   : format("AO 0.5 gave %.4f, AO 1 gave %.4f: the whole result (direct, ambient and emission) should halve", half, open);
     });
     g.check(1, "emission is added", []() -> std::string {
         shaders::LightingInputs in = surface();

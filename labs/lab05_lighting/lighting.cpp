@@ -31,8 +31,9 @@ Float range_window(Float d, float range) {
 template <class Float>
 vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUniforms& u, LightingTrace* trace) {
     using vec3 = shaders::vec3<Float>;
-    // TODO 1: the lecture's ambient term: u.ambient, reflected by the albedo, darkened by the
-    // (blurred) ambient occlusion.
+    // TODO 1: the ambient term, radiance k_a (u.ambient) from a uniform sky, reflected by the
+    // albedo. Under u.ao_apply == AoApply::Ambient the AO darkens it, and only it (README,
+    // "Where the AO goes"); under AoApply::All it stays whole here (TODO 5 darkens everything).
     vec3 colour = in.albedo;  // placeholder: the unlit albedo
     for (const ViewLight& light : u.lights) {
         // TODO 2: the unit direction towards the light and the irradiance it delivers at normal
@@ -47,6 +48,8 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
         (void)light, (void)range_window<Float>, (void)kPi, (void)kMinLightDistance;
     }
     // TODO 4: add the emission.
+    // TODO 5: under AoApply::All, the lecture's last step: the final AO multiplies the final
+    // lighting result, all of it. AoApply::Ambient leaves the sum as it is.
     // Given: no Inf reaches the tone map; negatives become 0 and a NaN stays visible.
     (void)trace;
     const auto cap = [](Float c) { return select(c < 0.0f, Float{} + 0.0f, min(c, Float{} + kMaxRadiance)); };

@@ -80,6 +80,9 @@ set_tests_properties(cli.sweep_tiny_outputs PROPERTIES DEPENDS cli.sweep_tiny LA
 tessera_cli_test(trace_ok 0 "sample 15:" - trace cornell --width 64 --height 48 --pixel 20,40 --json ${cli_out}/trace.json)
 add_test(NAME cli.trace_json COMMAND sh -c "test $(grep -cF '\"kernel\": [' ${cli_out}/trace.json) -eq 16 && grep -q '\"outcome\": \"passed\"' ${cli_out}/trace.json")
 set_tests_properties(cli.trace_json PROPERTIES DEPENDS cli.trace_ok LABELS cli)
+# --ao-apply all: the trace shows the AO multiplying the whole sum, and the shader agrees with it.
+tessera_cli_test(trace_ao_apply_all 0 "x AO 0." - trace cornell --width 64 --height 48 --pixel 20,40 --ao-apply all)
+tessera_cli_test(render_ao_apply_bad 2 "--ao-apply: direct not in {ambient,all}" - render cornell --ao-apply direct --out ${cli_out}/ao_apply_bad)
 tessera_cli_test(trace_outside 2 "--pixel 64,2: outside the 64x48 image" - trace cornell --width 64 --height 48 --pixel 64,2)
 
 # tessera bench: the JSON other tools read (docs/performance.md).

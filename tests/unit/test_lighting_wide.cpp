@@ -43,8 +43,10 @@ shaders::LightingUniforms lights_of_every_kind() {
     return u;
 }
 
-void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd::Isa isa) {
-    SCOPED_TRACE(simd::isa_name(isa) + " " + std::to_string(w) + "x" + std::to_string(h));
+void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd::Isa isa,
+                           shaders::AoApply ao_apply = shaders::AoApply::Ambient) {
+    SCOPED_TRACE(simd::isa_name(isa) + " " + std::to_string(w) + "x" + std::to_string(h) +
+                 (ao_apply == shaders::AoApply::All ? " --ao-apply all" : ""));
     Pcg32 rng(static_cast<std::uint64_t>(w * 7 + h));
     ImageRGBA32F position(w, h);
     ImageRGB32F normal(w, h), emissive(w, h), out(w, h, glm::vec3(-1.0f));
@@ -65,7 +67,8 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
         normal.at(2, 0) = glm::vec3(0.0f, 0.0f, 0.0f);           // a zero normal
         normal.at(3, 0) = glm::vec3(std::numeric_limits<float>::quiet_NaN());
     }
-    const shaders::LightingUniforms u = lights_of_every_kind();
+    shaders::LightingUniforms u = lights_of_every_kind();
+    u.ao_apply = ao_apply;
     const shaders::LightingImages g{position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr};
     simd::with_lane_type(isa, [&]<class Float>() {
         shaders::lighting_block<Float>({0, w, 0, h / 2, 1}, g, u, out);
@@ -98,6 +101,29 @@ TEST(LightingWide, EqualsTheScalarShaderBitForBit) {
         expect_same_as_scalar(16, 3, false, true, isa);
         expect_same_as_scalar(7, 5, true, false, isa);
         expect_same_as_scalar(1, 1, false, false, isa);
+        expect_same_as_scalar(53, 21, true, true, isa, shaders::AoApply::All);
+        expect_same_as_scalar(7, 5, false, true, isa, shaders::AoApply::All);
+    }
+}
+
+// --ao-apply: Ambient darkens the ambient term only; All (the lecture's last step) darkens the
+// whole result, emission included: (ambient x albedo + direct + emission) x AO.
+TEST(LightingShader, AoApplyAllScalesTheWholeResult) {
+    shaders::LightingUniforms u = lights_of_every_kind();
+    const shaders::LightingInputs open{{0.1f, -0.1f, -1.5f}, glm::normalize(glm::vec3(0.1f, 0.3f, 1.0f)), {0.6f, 0.5f, 0.4f}, {0.2f, 0.1f, 0.0f}, 1.0f};
+    shaders::LightingInputs occluded = open;
+    occluded.ambient_occlusion = 0.375f;
+    const glm::vec3 unoccluded = shaders::lighting_fragment(open, u);
+    const glm::vec3 ambient_only = shaders::lighting_fragment(occluded, u);
+    u.ao_apply = shaders::AoApply::All;
+    EXPECT_EQ(shaders::lighting_fragment(open, u), unoccluded) << "AO = 1 darkens nothing in either mode";
+    const glm::vec3 all = shaders::lighting_fragment(occluded, u);
+    EXPECT_EQ(all, unoccluded * 0.375f);
+    // Ambient mode removes 5/8 of the ambient term only: far less than 5/8 of everything.
+    const glm::vec3 ambient_term = u.ambient * open.albedo;
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_FLOAT_EQ(ambient_only[c], unoccluded[c] - 0.625f * ambient_term[c]) << c;
+        EXPECT_LT(all[c], ambient_only[c]) << c;
     }
 }
 

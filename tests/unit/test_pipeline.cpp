@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "core/color.hpp"
@@ -127,6 +128,41 @@ INSTANTIATE_TEST_SUITE_P(OwnedScenes, SceneTest, testing::Values("cornell", "blo
                              std::replace(n.begin(), n.end(), '.', '_');
                              return n;
                          });
+
+// --ao-apply all is the lecture's last step: the lighting without AO, times the blurred AO,
+// pixel for pixel and bit for bit, on the scalar and the lane instantiations.
+TEST(AoApply, AllIsTheLightingWithoutAoTimesTheBlurredAo) {
+    for (const char* scene : {"cornell", "textured_ortho.gltf"})
+        for (unsigned threads : {0u, 2u}) {
+            SCOPED_TRACE(std::string(scene) + ", threads " + std::to_string(threads));
+            const Scene sc = std::string(scene) == "cornell" ? make_cornell_box() : load_gltf(kScenes + "/" + scene);
+            RenderSettings s = small(threads);
+            s.ao_apply = shaders::AoApply::All;
+            const FrameResult all = render_frame(sc, s);
+            s.ssao.enabled = false;
+            const FrameResult none = render_frame(sc, s);
+            s.ssao.enabled = true;
+            s.ao_apply = shaders::AoApply::Ambient;
+            const FrameResult ambient = render_frame(sc, s);
+            ASSERT_TRUE(all.buffers.lighting && none.buffers.lighting && all.buffers.ssao_blur && ambient.buffers.lighting);
+            int wrong = 0, darker_than_ambient = 0, occluded = 0;
+            for (int y = 0; y < s.height; ++y)
+                for (int x = 0; x < s.width; ++x) {
+                    const float ao = all.buffers.ssao_blur->at(x, y);
+                    const glm::vec3 want = none.buffers.lighting->at(x, y) * ao;
+                    const glm::vec3 got = all.buffers.lighting->at(x, y);
+                    if (std::memcmp(&want, &got, sizeof got) != 0 && ++wrong <= 3)
+                        ADD_FAILURE() << "pixel (" << x << ", " << y << "): " << got.r << " " << got.g << " " << got.b << ", expected "
+                                      << want.r << " " << want.g << " " << want.b;
+                    if (all.buffers.position->at(x, y).w == 0.0f || !(ao < 0.99f)) continue;
+                    ++occluded;
+                    darker_than_ambient += got.r + got.g + got.b < glm::dot(ambient.buffers.lighting->at(x, y), glm::vec3(1.0f));
+                }
+            EXPECT_EQ(wrong, 0);
+            EXPECT_GT(occluded, 0) << "the test needs occluded pixels";
+            EXPECT_GT(darker_than_ambient, occluded / 2) << "darkening direct light too should darken most occluded pixels more";
+        }
+}
 
 TEST(FrameGraph, NoSsaoLeavesOutSsaoPassesAndBuffers) {
     RenderSettings s = small();
