@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the charts and tables of docs/error-vs-runtime.md: `tessera sweep` on the Cornell
 # box, the procedural crevice scene, and a Khronos sample (Suzanne, from ../shared/ when it is
-# there, or the path given as the first argument). Takes a few minutes on 2 cores.
+# there, or the path given as the first argument), at 320x240, and the Cornell box again at
+# 1280x720. Takes about half an hour on 2 cores.
 #   scripts/error-vs-runtime.sh [KHRONOS_SUZANNE_GLTF]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -12,9 +13,13 @@ cmake --build --preset release --target tessera -j2 >/dev/null
 tessera=build/release/engine/tessera
 suzanne=${1:-$root/../shared/assets/khronos/Suzanne/glTF/Suzanne.gltf}
 docs=docs/images/error-vs-runtime
-common=(--width 320 --height 240 --threads 2 --runs 5 --reference-rays 512 --path-spp 1,2,4,8,16,32,64 --path-reference-spp 1024)
+small=(--width 320 --height 240 --reference-rays 512 --path-spp 1,2,4,8,16,32,64 --path-reference-spp 1024)
+# At 1280x720, what a user renders by default: fewer rays (the ground truth's error is still
+# below 0.01 per pixel on average) so that it takes minutes, not an hour.
+large=(--width 1280 --height 720 --reference-rays 256 --path-spp 1,4,16 --path-reference-spp 256)
+common=(--threads 2 --runs 5)
 
-run() {  # NAME SCENE [extra options]
+run() {  # NAME SCENE [extra options, the size among them]
   local name=$1 scene=$2
   shift 2
   local out=out/sweep/$name
@@ -27,10 +32,11 @@ run() {  # NAME SCENE [extra options]
   done
 }
 
-run cornell cornell
-run crevices tests/scenes/crevices.gltf
+run cornell cornell "${small[@]}"
+run crevices tests/scenes/crevices.gltf "${small[@]}"
+run cornell_720p cornell "${large[@]}"
 if [[ -f "$suzanne" ]]; then
-  run suzanne "$suzanne" --ssao-radius 0.25
+  run suzanne "$suzanne" --ssao-radius 0.25 "${small[@]}"
 else
   echo "error-vs-runtime: $suzanne not found; skipping the Khronos sample" >&2
 fi
@@ -52,13 +58,13 @@ cat "$docs/pathtrace_convergence.csv"
 
 # Beside Mitsuba 3's Cornell box (../shared/assets/cornell_references), where it is there.
 mitsuba=$root/../shared/assets/cornell_references/mitsuba_cbox/reference_render/variants_cbox_rgb.jpg
-if [[ -f "$mitsuba" ]]; then
+if [[ -f "$mitsuba" ]] && command -v oiiotool >/dev/null; then
   "$tessera" pathtrace cornell --width 250 --height 250 --lights area --spp 256 --out "$pt/cbox.exr" >/dev/null
   oiiotool "$pt/cbox.png" "$mitsuba" --resize 250x250 --mosaic 2x1 -o "$docs/mitsuba_side_by_side.png"
 fi
 
 # The tables in docs/error-vs-runtime.md, between <!-- sweep:NAME --> and <!-- /sweep:NAME -->.
-for name in cornell crevices suzanne; do
+for name in cornell crevices cornell_720p suzanne; do
   [[ -f "$docs/$name/report.md" ]] || continue
   awk '/^\| configuration/{t=1} t&&/^$/{exit} t' "$docs/$name/report.md" >"$pt/table.md"
   awk -v name="$name" -v table="$pt/table.md" '
