@@ -21,12 +21,13 @@ GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUn
     GBufferVertexOutput out;
     // Given: object space -> clip space, so the rasterizer has something to draw.
     out.clip_position = u.projection * u.model_view * glm::vec4(in.position, 1.0f);
-    // TODO 1: the vertex's position in view space (the space the G-buffer stores).
+    // TODO 1: the vertex's position in view space (README, "Background": the space the
+    // G-buffer stores, the camera at the origin looking down -Z).
     out.varyings.view_position = glm::vec3(0.0f);
     // TODO 2: the view-space normal, by the matrix that keeps normals perpendicular to the
     // surface under non-uniform scale (the lecture's "normal matrix"; it is in the uniforms).
     out.varyings.view_normal = glm::vec3(0.0f, 0.0f, 1.0f);
-    // TODO 3: the texture coordinates, which the rasterizer interpolates unchanged.
+    // TODO 3: the texture coordinates, for the rasterizer to interpolate.
     out.varyings.uv = glm::vec2(0.0f);
     return out;
 }
@@ -35,15 +36,18 @@ GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUn
 template <class Float>
 GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, const GBufferUniforms& u) {
     GBufferFragmentOut<Float> out;
-    // TODO 4: the G-buffer stores the surface's view-space position.
+    // TODO 4: the G-buffer stores the surface's view-space position at this fragment.
     out.view_position = vec3<Float>(glm::vec3(0.0f));
-    // TODO 5: the stored normal has unit length, although interpolation shortens it. A zero,
-    // denormal-small or NaN normal (bad input data) must not spread NaN into SSAO and lighting:
-    // store (0, 0, 1), the direction towards the camera, instead.
-    // TODO 6: a double-sided material seen from behind shows its back face (glTF 2.0, 3.9.5).
+    // TODO 5: the stored normal has unit length and the interpolated normal's direction
+    // (interpolation shortens it). Where it has no usable direction (zero, so small that its
+    // length is not reliable, or NaN: bad input data), store (0, 0, 1), towards the camera, so
+    // that no NaN reaches SSAO and lighting. Decide per lane (select).
+    // TODO 6: a double-sided material seen from behind shows its back face (glTF 2.0, 3.9.5):
+    // its normal must face the camera's side of the surface.
     out.view_normal = vec3<Float>(glm::vec3(0.0f, 0.0f, 1.0f));
-    // TODO 7: glTF's base colour is the factor times the base colour texture where there is
-    // one (sample(*u.base_color_texture, in.uv)); the emission likewise.
+    // TODO 7: glTF's base colour, and its emission, where the material has a texture for them
+    // (glTF 2.0, 3.9.2 and 3.9.6: a factor and a texture combine; sample() in
+    // shaders_cpp/lib/texture.hpp reads a texture at the fragment's uv).
     out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
     out.emissive = vec3<Float>(u.emissive);
     (void)in;

@@ -28,12 +28,10 @@ vec3<Float> any_perpendicular(const vec3<Float>& n) {
 
 template <class Float>
 mat3<Float> ssao_tbn(const vec3<Float>& normal, const vec3<Float>& noise) {
-    // TODO 1: the tangent, by Gram-Schmidt (lecture: "TBN from the noise vector and the
-    // normal"): the unit vector in the plane of `noise` and `normal` that is perpendicular to
-    // `normal`. Where that vector is too short to normalise reliably (noise (nearly) parallel
-    // to the normal, or zero), use any_perpendicular(normal), so the basis is never NaN.
-    // TODO 2: the bitangent completes a right-handed basis. Return the columns
-    // (tangent, bitangent, normal).
+    // TODO 1: an orthonormal, right-handed basis whose third axis is `normal` and whose first
+    // is `noise` made perpendicular to it (the lecture's Gram-Schmidt; README, step 1), as the
+    // columns (tangent, bitangent, normal). Invariant: never NaN. Where `noise` has (almost)
+    // nothing left once made perpendicular, the tangent is any_perpendicular(normal).
     (void)noise, (void)any_perpendicular<Float>;
     return mat3<Float>(vec3<Float>(glm::vec3(1, 0, 0)), vec3<Float>(glm::vec3(0, 1, 0)), normal);
 }
@@ -63,18 +61,15 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
     const vec3 random_vec{simd::gather<Float>(noise, noise_index * 3), simd::gather<Float>(noise + 1, noise_index * 3),
                           simd::gather<Float>(noise + 2, noise_index * 3)};
     const mat3<Float> tbn = ssao_tbn(normal, random_vec);
-    // TODO 3: for every kernel sample k in *u.kernel (README, steps 2-5):
-    //   - place it in view space: in the hemisphere around frag_pos that the TBN orients
-    //     along the normal, scaled by u.radius;
-    //   - find the pixel it projects to with u.projection (transform_point gives clip space).
-    //     Samples behind the camera, or whose projection is not finite, do not count. Tessera's
-    //     images have row 0 at the top (NDC y = +1); pixel_of() clamps into the image;
-    //   - read the depth buffer there (texel_at<Float>(in.view_depth, x, y): view-space z,
-    //     -infinity for background) and decide whether the surface seen there occludes the
-    //     sample, allowing u.bias;
-    //   - weight an occluder by the range check, so that surfaces much farther than u.radius
-    //     from frag_pos do not darken it (the lecture's smoothstep; smoothstep01 is given).
-    // TODO 4: return the ambient accessibility: 1 unoccluded, 0 fully occluded; 1 on background.
+    // TODO 2: the lecture's SSAO estimate at frag_pos from the samples of *u.kernel, oriented
+    // by the TBN and scaled by u.radius (README, steps 2-6). What the engine gives you:
+    //   - u.projection takes view space to clip space (transform_point); Tessera's images have
+    //     row 0 at the top, and pixel_of() turns a coordinate into a pixel inside the image;
+    //   - texel_at<Float>(in.view_depth, x, y) is the view-space z seen at a pixel, -infinity
+    //     where nothing was drawn; u.bias is the depth tolerance, smoothstep01 is given.
+    // Invariants: a sample behind the camera, or whose projection is not finite, occludes
+    // nothing; no surface farther than about u.radius from frag_pos darkens it (range check).
+    // TODO 3: return the ambient accessibility: 1 unoccluded, 0 fully occluded, 1 on background.
     (void)tbn, (void)frag_pos, (void)trace, (void)pixel_of<Float>, (void)covered;
     return Float{} + 1.0f;
 }

@@ -15,8 +15,8 @@ namespace tessera::shaders {
 template <class Float>
 Float blur_box4_fragment(const Invocation<Float>& inv, const ImageR32F& ao, BlurTrace* trace) {
     // TODO 1: the box filter whose window cancels the 4x4 noise tile exactly (README,
-    // "Background"): the mean of the 16 AO texels at offsets -2..1 in x and in y. Read them with
-    // texel_clamped(ao, inv, dx, dy), which repeats the edge texel at the borders
+    // "Background" says which window that is, and why it cannot be centred). Read the AO
+    // with texel_clamped(ao, inv, dx, dy), which repeats the edge texel at the borders
     // (GL_CLAMP_TO_EDGE).
     (void)trace;
     return texel(ao, inv);
@@ -26,11 +26,11 @@ TESSERA_SCALAR_ONLY(template float blur_box4_fragment<float>(const Invocation<fl
 template <class Float>
 Float blur_bilateral4_fragment(const Invocation<Float>& inv, const ImageR32F& ao, const ImageRGBA32F& position, float sigma,
                                BlurTrace* trace) {
-    // TODO 2: a cross-bilateral filter over the same 16 taps (Tomasi & Manduchi 1998): each
-    // tap's weight is a Gaussian of width `sigma` in the difference between its view-space
-    // depth and this pixel's (position's z; exp() is given for lanes and for one pixel).
+    // TODO 2: a cross-bilateral filter over the same window (Tomasi & Manduchi 1998; README,
+    // "Background"): a tap counts less the farther its view-space depth is from this pixel's,
+    // by the README's Gaussian weight, `sigma` its width in scene units.
     // Background taps (position's w == 0) do not count at all; a background pixel keeps its own
-    // value. Return the normalised weighted mean.
+    // value; the weights are normalised. exp() is given for lanes and for one pixel.
     (void)position, (void)sigma, (void)trace;
     return texel(ao, inv);
 }

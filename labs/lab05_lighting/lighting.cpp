@@ -36,15 +36,15 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
     // "Where the AO goes"); under AoApply::All it stays whole here (TODO 5 darkens everything).
     vec3 colour = in.albedo;  // placeholder: the unlit albedo
     for (const ViewLight& light : u.lights) {
-        // TODO 2: the unit direction towards the light and the irradiance it delivers at normal
-        // incidence (README, "Lights"): a directional light's is its intensity; a point or spot
-        // light's falls off with the inverse square of the distance (never closer than
-        // kMinLightDistance), windowed by range_window when light.range > 0, and a spot light
-        // fades to nothing between its inner and outer cone (KHR_lights_punctual).
-        // TODO 3: light from behind the surface adds nothing. Otherwise add Lambert's diffuse
-        // and the energy-normalised Blinn-Phong specular (u.specular, u.shininess; README),
-        // times the irradiance and the cosine of incidence. The view vector points at the eye:
-        // the view-space origin, or +Z everywhere when u.orthographic. pow() is given.
+        // TODO 2: the unit direction towards the light, and the irradiance it delivers at
+        // normal incidence, for each of the three light types (README, "Background";
+        // KHR_lights_punctual). Invariants: finite even for a light at the surface (no closer
+        // than kMinLightDistance); nothing beyond a light's range (range_window, when
+        // light.range > 0); nothing outside a spot light's outer cone.
+        // TODO 3: the radiance this light reflects towards the eye: the README's diffuse and
+        // specular BRDFs (u.specular, u.shininess) under the cosine law; nothing from behind
+        // the surface, decided per lane. The eye is at the view-space origin, or along +Z from
+        // everywhere when u.orthographic. pow() is given.
         (void)light, (void)range_window<Float>, (void)kPi, (void)kMinLightDistance;
     }
     // TODO 4: add the emission.

@@ -11,26 +11,32 @@
 namespace tessera::reference {
 
 glm::vec3 cosine_hemisphere(float u1, float u2) {
-    // TODO 1: Malley's method. A uniform point on the unit disc, r = sqrt(u1), phi = 2 pi u2,
-    // lifted straight up onto the hemisphere: z = sqrt(1 - r^2). Its pdf is cos(theta) / pi.
+    // TODO 1: a unit direction on the hemisphere about +Z with pdf cos(theta) / pi, from two
+    // numbers uniform in [0, 1): Malley's method (README, "Importance sampling"; pbrt 4th ed.,
+    // 13.6.3). u1 sets the distance from the axis and u2 the angle around it, in that
+    // correspondence, so that your rays are the reference's rays.
     (void)u1, (void)u2;
     return {0.0f, 0.0f, 1.0f};
 }
 
 glm::vec3 uniform_hemisphere(float u1, float u2) {
-    // TODO 2: z = u1 (equal solid angle per dz), r = sqrt(1 - z^2), phi = 2 pi u2. pdf 1 / (2 pi).
+    // TODO 2: a unit direction on the hemisphere about +Z with pdf 1 / (2 pi): u1 sets the
+    // height above the surface (Archimedes: equal heights cut equal solid angles), u2 the angle
+    // around the axis.
     (void)u1, (void)u2;
     return {0.0f, 0.0f, 1.0f};
 }
 
 AoEstimate estimate_ao(const RayScene& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
                        const glm::vec3& geometric_normal, const ReferenceAoSettings& s, Pcg32& rng) {
-    // TODO 3: settings.rays times: draw u1 then u2 (rng.next_float()), a direction from
-    // cosine_hemisphere or uniform_hemisphere (settings.weighting) turned onto the normal with
-    // Frame(shading_normal).to_world(...). A direction with dot(dir, geometric_normal) <= 0 is
-    // blocked by the surface itself; otherwise it is open if
-    // !rays.occluded(origin, dir, 0, settings.radius).
-    // TODO 4: AO = open / rays; its standard error sqrt(AO (1 - AO) / (rays - 1)).
+    // TODO 3: the Monte Carlo estimate of the AO integral (README, "Background") with s.rays
+    // directions drawn by s.weighting about the shading normal (Frame, in sampling.hpp, turns
+    // a local direction onto it). Each ray takes u1, then u2, from rng.next_float(): the
+    // reference's order, so the grader can compare pixel by pixel. A ray is open when nothing
+    // within s.radius blocks it (rays.occluded); a direction below the geometric surface
+    // (possible where the shading normal tilts) is blocked by the surface itself.
+    // TODO 4: return the estimate and its standard error (README, "Standard error"); with one
+    // ray the error is unknown: report 1.
     (void)rays, (void)origin, (void)shading_normal, (void)geometric_normal, (void)s, (void)rng;
     return {1.0f, 0.0f};
 }

@@ -12,3 +12,7 @@ endforeach()
 add_test(NAME lab.kit COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_kit.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/lab_kit
                               $<TARGET_FILE:tessera_solution_check>)
 set_tests_properties(lab.kit PROPERTIES LABELS lab TIMEOUT 300)
+# The starters' TODOs state contracts (what to compute, which rule), never the solution's code.
+add_test(NAME lab.starters_state_contracts
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_starters.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tessera_solution_check>)
+set_tests_properties(lab.starters_state_contracts PROPERTIES LABELS lab)
