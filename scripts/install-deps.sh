@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Tessera builds with, if any are missing.
 # Used by scripts/demo.sh and scripts/test.sh; safe to run again (it installs nothing twice).
+#   scripts/install-deps.sh [EXTRA_PACKAGE...]
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,8 @@ packages=(
   gdb
   chromium
 )
+# Extra packages for one script only (scripts/fuzz.sh: clang and libFuzzer's runtime).
+packages+=("$@")
 
 missing=()
 for p in "${packages[@]}"; do
