@@ -17,6 +17,36 @@ target_link_libraries(tessera_solution_check PRIVATE tessera_warnings)
 add_library(tessera_lab_common OBJECT common/grader.cpp)
 target_link_libraries(tessera_lab_common PUBLIC tessera_engine_objects PRIVATE tessera_warnings)
 
+# A grader for `lab` that links `student_file` in place of the engine's file `real_file`
+# (the starter, or a mutant of the solution: tests/labs/lab_tests.cmake). Only that file is
+# compiled again, for every instruction set when it is a lane shader; the grader's own
+# objects (${lab}_grade) and everything else are the engine's.
+function(tessera_lab_grader target lab real_file student_file)
+  string(REGEX REPLACE "^(shaders_cpp|engine)/" "" relative ${real_file})
+  string(REPLACE "." "\\." pattern "/${relative}.o$")
+  # A shader with lane entry points is compiled for every instruction set, the student's
+  # file too; base objects first (shaders_cpp/CMakeLists.txt says why).
+  set(isa_objects)
+  foreach(isa IN LISTS tessera_shader_isas)
+    list(APPEND isa_objects $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects_${isa}>,EXCLUDE,${pattern}>)
+  endforeach()
+  if(${PROJECT_SOURCE_DIR}/${real_file} IN_LIST tessera_lane_shader_sources)
+    tessera_shader_isa_objects(${target}_file ${student_file})
+    foreach(isa IN LISTS tessera_shader_isas)
+      list(APPEND isa_objects $<TARGET_OBJECTS:${target}_file_${isa}>)
+    endforeach()
+  endif()
+  add_executable(${target} ${student_file}
+    $<TARGET_OBJECTS:${lab}_grade>
+    $<TARGET_OBJECTS:tessera_lab_common>
+    $<FILTER:$<TARGET_OBJECTS:tessera_engine_objects>,EXCLUDE,${pattern}>
+    $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects>,EXCLUDE,${pattern}>
+    $<TARGET_OBJECTS:tessera_core_objects>
+    ${isa_objects})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE ${tessera_engine_deps} tessera_warnings)
+endfunction()
+
 file(STRINGS labs.txt lab_lines REGEX "^lab")
 foreach(line IN LISTS lab_lines)
   string(REGEX REPLACE "[ \t]+" ";" fields "${line}")
@@ -29,35 +59,16 @@ foreach(line IN LISTS lab_lines)
     add_executable(${lab}_grader ${grade} $<TARGET_OBJECTS:tessera_lab_common>)
     target_link_libraries(${lab}_grader PRIVATE tessera_engine tessera_warnings)
   else()
-    # The object of the replaced file, as CMake names it (e.g. .../ssao.cpp.o).
-    string(REGEX REPLACE "^(shaders_cpp|engine)/" "" relative ${real_file})
-    string(REPLACE "." "\\." pattern "/${relative}.o$")
-    # A shader with lane entry points is compiled for every instruction set, the student's
-    # file too; base objects first (shaders_cpp/CMakeLists.txt says why).
-    set(isa_objects)
-    foreach(isa IN LISTS tessera_shader_isas)
-      list(APPEND isa_objects $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects_${isa}>,EXCLUDE,${pattern}>)
-    endforeach()
-    if(${PROJECT_SOURCE_DIR}/${real_file} IN_LIST tessera_lane_shader_sources)
-      tessera_shader_isa_objects(${lab}_student ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/${base})
-      foreach(isa IN LISTS tessera_shader_isas)
-        list(APPEND isa_objects $<TARGET_OBJECTS:${lab}_student_${isa}>)
-      endforeach()
-    endif()
-    add_executable(${lab}_grader ${grade} ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/${base}
-      $<TARGET_OBJECTS:tessera_lab_common>
-      $<FILTER:$<TARGET_OBJECTS:tessera_engine_objects>,EXCLUDE,${pattern}>
-      $<FILTER:$<TARGET_OBJECTS:tessera_shader_objects>,EXCLUDE,${pattern}>
-      $<TARGET_OBJECTS:tessera_core_objects>
-      ${isa_objects})
-    target_include_directories(${lab}_grader PRIVATE ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${lab}_grader PRIVATE ${tessera_engine_deps} tessera_warnings)
+    add_library(${lab}_grade OBJECT ${grade})
+    target_link_libraries(${lab}_grade PRIVATE tessera_engine_objects tessera_warnings)
+    tessera_lab_grader(${lab}_grader ${lab} ${real_file} ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/${base})
     # A starter's TODOs leave parameters unused on purpose.
     set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/${lab}/${base} PROPERTIES COMPILE_OPTIONS "-Wno-unused-parameter")
 
-    add_executable(${lab}_grader_solution ${grade} $<TARGET_OBJECTS:tessera_lab_common>)
+    add_executable(${lab}_grader_solution $<TARGET_OBJECTS:${lab}_grade> $<TARGET_OBJECTS:tessera_lab_common>)
     target_link_libraries(${lab}_grader_solution PRIVATE tessera_engine tessera_warnings)
   endif()
   list(APPEND tessera_labs ${lab})
+  set(tessera_lab_${lab}_file ${real_file} PARENT_SCOPE)
 endforeach()
 set(tessera_labs ${tessera_labs} PARENT_SCOPE)

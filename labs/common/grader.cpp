@@ -111,6 +111,23 @@ void Grader::check(int points, const std::string& what, const std::function<std:
     std::fflush(stdout);
 }
 
+std::string mistake(const std::string& id, const std::string& description, const std::string& evidence) {
+    return description + " [mistake: " + id + "]" + (evidence.empty() ? "" : ": " + evidence);
+}
+
+void Grader::diagnose(const std::string& id, const std::string& description, const std::function<std::string()>& detect) {
+    std::string evidence;
+    try {
+        evidence = detect();
+    } catch (const std::exception&) {
+        return;  // a submission that throws is reported by the checks
+    }
+    if (evidence.empty()) return;
+    ++diagnosed_;
+    std::printf("  likely mistake: %s\n              %s\n", mistake(id, description).c_str(), evidence.c_str());
+    std::fflush(stdout);
+}
+
 FloatImage Grader::input(const std::string& name, const std::function<FloatImage()>& make) {
     const auto path = expected_ / (name + ".exr");
     if (write_expected_) write_exr(path, make());

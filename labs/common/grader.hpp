@@ -49,6 +49,12 @@ public:
     // `make` computes it and it is written first.
     FloatImage input(const std::string& name, const std::function<FloatImage()>& make);
 
+    // A known mistake (labs/<lab>/mistakes.md) that `detect` looks for: it returns the evidence
+    // (a pixel, a value, an image written to out_dir()), or "" when the submission does not
+    // show the mistake. Found, it is printed as "likely mistake: <description> [mistake: <id>]"
+    // with the evidence. Diagnoses earn no points (the checks do); they say which rule broke.
+    void diagnose(const std::string& id, const std::string& description, const std::function<std::string()>& detect);
+
     bool writing_expected() const { return write_expected_; }
     const std::filesystem::path& out_dir() const { return out_; }
 
@@ -59,8 +65,11 @@ private:
     std::string lab_;
     std::filesystem::path out_, expected_;
     bool write_expected_ = false;
-    int points_ = 0, earned_ = 0, failed_ = 0;
+    int points_ = 0, earned_ = 0, failed_ = 0, diagnosed_ = 0;
 };
+
+// A check's failure message that names a known mistake: "<description> [mistake: <id>]: <evidence>".
+std::string mistake(const std::string& id, const std::string& description, const std::string& evidence = "");
 
 // printf-style formatting for messages.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));

@@ -14,5 +14,6 @@ if [[ $want -eq 1 ]]; then
 else
   ! grep -q '\[FAIL\]' <<<"$output" || { echo "FAIL: a check failed"; exit 1; }
   grep -q 'every check passed' <<<"$output" || { echo "FAIL: no full score"; exit 1; }
+  ! grep -qF '[mistake:' <<<"$output" || { echo "FAIL: a known mistake was diagnosed in a passing submission"; exit 1; }
 fi
 exit 0
