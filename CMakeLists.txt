@@ -21,6 +21,9 @@ endif()
 option(TESSERA_BUILD_TESTS "Build the test suite" ${tessera_tests_default})
 option(TESSERA_WERROR "Treat warnings as errors" OFF)
 option(TESSERA_FUZZ "Build the libFuzzer harness (clang only)" OFF)
+# The graders' mutation tests (tests/labs/lab_tests.cmake): a grader per known mistake. Off in
+# the sanitizer presets, where they would test the same grader code again at length.
+option(TESSERA_LAB_MUTANTS "Build and run the graders' mutation tests" ON)
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)

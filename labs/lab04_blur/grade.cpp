@@ -1,4 +1,5 @@
 // Lab 4 grader: the 4x4 box blur and the depth-aware (bilateral) blur.
+#include <algorithm>
 #include <cmath>
 
 #include "../common/lab_inputs.hpp"
@@ -29,13 +30,26 @@ int main(int argc, char** argv) {
         for (int y = 0; y < 12; ++y)
             for (int x = 0; x < 20; ++x) {
                 const float v = shaders::blur_box4(x, y, c);
-                if (std::fabs(v - 0.6f) > 1e-5f) return format("pixel (%d, %d): %.4f from a constant 0.6 (clamp at the borders)", x, y, v);
+                if (std::fabs(v - 0.6f) <= 1e-5f) continue;
+                const std::string evidence = format("pixel (%d, %d): %.4f from a constant 0.6", x, y, v);
+                if (std::fabs(v - 0.6f * 25.0f / 16.0f) < 1e-4f)
+                    return lab::mistake("window-5x5", "25 taps divided by 16: offsets -2..2 make a 5x5 window, not the 4x4 tile", evidence);
+                return evidence + " (clamp at the borders)";
             }
         return "";
     });
     g.check(2, "the box blur averages exactly the 16 taps at offsets -2..1", []() -> std::string {
         ImageR32F impulse(12, 12, 0.0f);
         impulse.at(6, 6) = 16.0f;
+        // Where the impulse spreads is the window, mirrored: pixel x reads x + d for d in -2..1.
+        int x0 = 12, x1 = -1, y0 = 12, y1 = -1;
+        for (int y = 0; y < 12; ++y)
+            for (int x = 0; x < 12; ++x)
+                if (shaders::blur_box4(x, y, impulse) != 0.0f) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        if (x1 - x0 == 3 && y1 - y0 == 3 && (x0 != 5 || y0 != 5))
+            return lab::mistake("window-shifted", "the 4x4 window is shifted by a pixel",
+                                format("an impulse at (6, 6) spreads to x %d..%d, y %d..%d: the window reads offsets %d..%d, not -2..1, "
+                                       "so the blurred AO moves by a pixel against the G-buffer", x0, x1, y0, y1, 6 - x1, 6 - x0));
         for (int y = 0; y < 12; ++y)
             for (int x = 0; x < 12; ++x) {
                 const bool in_window = x - 6 >= -1 && x - 6 <= 2 && y - 6 >= -1 && y - 6 <= 2;  // 6 = x + d, d in -2..1
@@ -67,14 +81,39 @@ int main(int argc, char** argv) {
             step_pos.at(x, y) = glm::vec4(0.0f, 0.0f, x < 8 ? -1.0f : -5.0f, 1.0f);
             step_ao.at(x, y) = x < 8 ? 0.0f : 1.0f;
         }
+    // Whether the weights are normalised: then a constant AO stays constant, whatever they are.
+    const ImageR32F constant(16, 8, 0.6f);
+    bool normalised = true;
+    for (int x = 0; x < 16; ++x) normalised = normalised && std::fabs(shaders::blur_bilateral4(x, 4, constant, step_pos, 0.05f) - 0.6f) < 1e-5f;
     g.check(2, "the depth-aware blur does not bleed across a depth step", [&]() -> std::string {
         for (int y = 0; y < 8; ++y)
             for (int x = 0; x < 16; ++x) {
                 const float v = shaders::blur_bilateral4(x, y, step_ao, step_pos, 0.05f);
-                if (std::fabs(v - step_ao.at(x, y)) > 0.01f)
-                    return format("pixel (%d, %d), next to a 4 m depth step: %.3f, expected %.0f (weight taps by depth)", x, y, v, step_ao.at(x, y));
+                if (std::fabs(v - step_ao.at(x, y)) <= 0.01f) continue;
+                const std::string evidence = format("pixel (%d, %d), next to a 4 m depth step: %.3f, expected %.0f", x, y, v, step_ao.at(x, y));
+                // On the far side every same-depth tap reads 1: a mean below 1 there, by exactly
+                // the share of taps across the step, is a sum divided by 16 instead of by the weights.
+                int same = 0;
+                for (int dx = -2; dx < 2; ++dx) same += (std::clamp(x + dx, 0, 15) >= 8) == (x >= 8);
+                if (x >= 8 && std::fabs(v - static_cast<float>(same * 4) / 16.0f) < 0.01f)
+                    return lab::mistake("bilateral-not-normalised", "the weighted sum is not divided by the sum of the weights",
+                                        evidence + format(" = %d of 16 taps: divide by the weights' sum, not by 16", same * 4));
+                return evidence + " (weight taps by depth)";
             }
         return "";
+    });
+    g.check(2, "a step of two sigmas (10 cm) is blurred across only by the Gaussian's small weight", [&]() -> std::string {
+        ImageRGBA32F pos(16, 8);
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 16; ++x) pos.at(x, y) = glm::vec4(0.0f, 0.0f, x < 8 ? -2.0f : -2.1f, 1.0f);
+        const float v = shaders::blur_bilateral4(8, 4, step_ao, pos, 0.05f), box = shaders::blur_box4(8, 4, step_ao);
+        // Taps two sigmas away weigh exp(-2) ~ 0.14 of the pixel's own depth: far less bleeding than the box blur's.
+        if (v > 0.8f && v < 0.95f) return "";
+        const std::string evidence = format("pixel (8, 4), just past a 10 cm step with sigma 5 cm: %.3f (the box blur gives %.3f)", v, box);
+        if (normalised && std::fabs(v - box) < 0.01f)
+            return lab::mistake("sigma-ignored", "depth differences are not measured in units of sigma",
+                                evidence + ": the weight must fall with (dz / sigma)^2, so 10 cm is far here and 4 m is far anywhere");
+        return evidence;
     });
     g.check(1, "on one flat surface the depth-aware blur is the box blur", [&]() -> std::string {
         ImageRGBA32F flat(12, 12, glm::vec4(0, 0, -2, 1));
@@ -91,7 +130,12 @@ int main(int argc, char** argv) {
         ImageRGBA32F pos(8, 8, glm::vec4(0, 0, -2, 1));
         ImageR32F ao(8, 8, 0.5f);
         for (int y = 0; y < 8; ++y) pos.at(0, y).w = 0.0f, ao.at(0, y) = 0.0f, pos.at(1, y).w = 0.0f, ao.at(1, y) = 0.0f;
-        if (std::fabs(shaders::blur_bilateral4(2, 4, ao, pos, 0.05f) - 0.5f) > 1e-5f) return "background taps changed a covered pixel";
+        if (std::fabs(shaders::blur_bilateral4(2, 4, ao, pos, 0.05f) - 0.5f) > 1e-5f && !normalised)
+            return format("background taps changed a covered pixel (%.3f, expected 0.5)", shaders::blur_bilateral4(2, 4, ao, pos, 0.05f));
+        if (std::fabs(shaders::blur_bilateral4(2, 4, ao, pos, 0.05f) - 0.5f) > 1e-5f)
+            return lab::mistake("background-counts", "background taps are weighed like surface taps",
+                                format("pixel (2, 4) next to background (AO 0 there) went from 0.5 to %.3f: a tap where position.w == 0 "
+                                       "has nothing to blur and must weigh 0", shaders::blur_bilateral4(2, 4, ao, pos, 0.05f)));
         if (shaders::blur_bilateral4(0, 4, ao, pos, 0.05f) != 0.0f) return "a background pixel did not keep its own value";
         return "";
     });

@@ -24,6 +24,9 @@ set_tests_properties(lab.starters_state_contracts PROPERTIES LABELS lab)
 # and score above the starter and below full marks. A mistake listed without a mutant, or a
 # mutant that no longer applies to the solution, stops the configure step.
 foreach(lab IN LISTS tessera_labs)
+  if(NOT TESSERA_LAB_MUTANTS)
+    break()
+  endif()
   set(mistakes_md ${PROJECT_SOURCE_DIR}/labs/${lab}/mistakes.md)
   set(mutant_dir ${CMAKE_CURRENT_SOURCE_DIR}/labs/mutants/${lab})
   if(NOT EXISTS ${mistakes_md})
