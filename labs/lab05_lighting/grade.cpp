@@ -57,17 +57,38 @@ int main(int argc, char** argv) {
     g.check(2, "the cosine law: at 60 degrees, half the light", []() -> std::string {
         const float straight = shaders::lighting_fragment(surface(), no_ambient(sun({0, 0, -1}, 2.0f))).x;
         const float tilted = shaders::lighting_fragment(surface(), no_ambient(sun({std::sqrt(3.0f), 0, -1}, 2.0f))).x;
-        return std::fabs(tilted - 0.5f * straight) < 1e-4f ? "" : format("at 60 degrees %.4f, straight on %.4f: should be half", tilted, straight);
+        if (std::fabs(tilted - 0.5f * straight) < 1e-4f) return "";
+        const std::string evidence = format("at 60 degrees %.4f, straight on %.4f: should be half", tilted, straight);
+        if (straight > 0.0f && std::fabs(tilted - straight) < 1e-4f)
+            return lab::mistake("no-cosine", "the cosine law is missing: irradiance is not multiplied by n . l", evidence);
+        return evidence;
     });
     g.check(1, "no light from behind the surface", []() -> std::string {
         const glm::vec3 c = shaders::lighting_fragment(surface(), no_ambient(sun({0, 0, 1}, 5.0f)));
-        return c == glm::vec3(0.0f) ? "" : format("a light behind the surface gave (%.3f, %.3f, %.3f)", c.x, c.y, c.z);
+        // Straight behind, l = -v: the half vector is 0 / 0, NaN unless the term is left out.
+        if (std::isnan(c.x) || std::isnan(c.y) || std::isnan(c.z))
+            return lab::mistake("light-from-behind", "a light from behind the surface is not left out",
+                                "a light straight behind the surface gave NaN: there l = -v, so h = normalize(l + v) is 0 / 0; "
+                                "where n . l <= 0 the light must add nothing");
+        if (c != glm::vec3(0.0f)) return format("a light behind the surface gave (%.3f, %.3f, %.3f)", c.x, c.y, c.z);
+        // Beside the ambient term, a light from behind must leave it alone: not subtract.
+        shaders::LightingUniforms u = no_ambient(sun({0, 0, 1}, 5.0f));
+        u.ambient = glm::vec3(0.4f);
+        const float got = shaders::lighting_fragment(surface(), u).x;
+        if (std::fabs(got - 0.2f) < 1e-5f) return "";
+        return got < 0.2f ? lab::mistake("light-from-behind", "light from behind the surface subtracts: n . l < 0 must add nothing",
+                                         format("ambient 0.4 x albedo 0.5 = 0.2, but with a light behind the surface %.4f", got))
+                          : format("ambient 0.4 x albedo 0.5 = 0.2, but with a light behind the surface %.4f", got);
     });
     g.check(2, "point lights fall off with the inverse square of the distance", []() -> std::string {
         const float near = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, -1}, 1.0f))).x;
         const float far = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, 0}, 1.0f))).x;
         if (!(near > 0.0f)) return "a point light 1 m in front of the surface lights nothing";
-        return std::fabs(far / near - 0.25f) < 1e-3f ? "" : format("twice as far gives %.3f of the light; expected 1/4", far / near);
+        if (std::fabs(far / near - 0.25f) < 1e-3f) return "";
+        const std::string evidence = format("twice as far gives %.3f of the light; expected 1/4", far / near);
+        if (std::fabs(far / near - 0.5f) < 1e-3f)
+            return lab::mistake("no-inverse-square", "a point light falls off with 1/d, not 1/d^2", evidence);
+        return evidence;
     });
     g.check(2, "AO darkens the ambient term, and only the ambient term", []() -> std::string {
         shaders::LightingUniforms u = no_ambient(sun({0, 0, -1}, 2.0f));
@@ -75,7 +96,12 @@ int main(int argc, char** argv) {
         const float open = shaders::lighting_fragment(surface(1.0f), u).x, half = shaders::lighting_fragment(surface(0.5f), u).x;
         const float direct = shaders::lighting_fragment(surface(1.0f), no_ambient(sun({0, 0, -1}, 2.0f))).x;
         if (std::fabs(open - (direct + 0.4f * 0.5f)) > 1e-4f) return format("with ambient 0.4: %.4f, expected direct + ambient x albedo x AO = %.4f", open, direct + 0.2f);
-        return std::fabs(open - half - 0.4f * 0.5f * 0.5f) < 1e-4f ? "" : "halving AO should remove half the ambient term and nothing else";
+        if (std::fabs(open - half - 0.4f * 0.5f * 0.5f) < 1e-4f) return "";
+        if (std::fabs(half - 0.5f * open) < 1e-4f)
+            return lab::mistake("ao-on-direct", "under AoApply::Ambient the AO darkens the direct light too",
+                                format("AO 0.5 halves everything (%.4f -> %.4f): AO is occluded ambient light, so only ambient x albedo "
+                                       "darkens; the whole result only under AoApply::All", open, half));
+        return "halving AO should remove half the ambient term and nothing else";
     });
     g.check(2, "--ao-apply all: AO multiplies the whole result, the lecture's last step", []() -> std::string {
         shaders::LightingUniforms u = no_ambient(sun({0, 0, -1}, 2.0f));
@@ -94,8 +120,13 @@ int main(int argc, char** argv) {
     g.check(1, "emission is added", []() -> std::string {
         shaders::LightingInputs in = surface();
         in.emissive = glm::vec3(3.0f, 2.0f, 1.0f);
-        const glm::vec3 c = shaders::lighting_fragment(in, no_ambient(sun({0, 0, 1}, 1.0f)));
-        return c == in.emissive ? "" : "an emissive surface with no light on it should show its emission";
+        shaders::LightingUniforms dark = no_ambient(sun({0, 0, 1}, 1.0f));
+        dark.lights.clear();
+        const glm::vec3 c = shaders::lighting_fragment(in, dark);
+        if (c == in.emissive) return "";
+        if (c == glm::vec3(0.0f))
+            return lab::mistake("emission-missing", "the emission is not added", "an emissive surface (3, 2, 1) with no light on it is black");
+        return "an emissive surface with no light on it should show its emission";
     });
     g.check(1, "a spot light lights inside its cone and not outside", []() -> std::string {
         ViewLight l = point({0, 0, 0}, 1.0f);
@@ -122,7 +153,12 @@ int main(int argc, char** argv) {
         in.albedo = glm::vec3(0.0f);
         const float want = 0.04f * (32.0f + 8.0f) / (8.0f * kPi);
         const float got = shaders::lighting_fragment(in, u).x;
-        return std::fabs(got - want) < 1e-4f ? "" : format("specular peak %.5f, expected s (n+8)/(8 pi) = %.5f", got, want);
+        if (std::fabs(got - want) < 1e-4f) return "";
+        const std::string evidence = format("specular peak %.5f, expected s (n+8)/(8 pi) = %.5f", got, want);
+        if (std::fabs(got - 0.04f) < 1e-5f)
+            return lab::mistake("specular-not-normalised", "the Blinn-Phong lobe is not energy-normalised",
+                                evidence + ": without (n+8)/(8 pi) a sharper highlight reflects less light in all, not the same");
+        return evidence;
     });
     g.check(1, "an absurdly bright light gives a finite colour", []() -> std::string {
         const glm::vec3 c = shaders::lighting_fragment(surface(), no_ambient(point({0, 0, -1.9999f}, 3e38f)));
