@@ -34,8 +34,16 @@ int main(int argc, char** argv) {
     g.check(2, "every sample is in the +Z hemisphere", []() -> std::string {
         for (auto shape : {KernelShape::Biased, KernelShape::Unbiased}) {
             const auto k = shaders::make_ssao_kernel(64, shape, 1);
-            for (std::size_t i = 0; i < k.size(); ++i)
-                if (k[i].z < 0.0f) return format("kernel sample %zu has z = %.3f < 0: it is outside the hemisphere", i, k[i].z);
+            int below = 0;
+            for (const auto& v : k) below += v.z < 0.0f;
+            for (std::size_t i = 0; i < k.size(); ++i) {
+                if (k[i].z >= 0.0f) continue;
+                const std::string evidence = format("kernel sample %zu has z = %.3f < 0: it is outside the hemisphere", i, k[i].z);
+                if (below > 16)
+                    return lab::mistake("z-full-range", "z is drawn in [-1, 1], as for the full sphere",
+                                        evidence + format("; %d of 64 are below the surface: the hemisphere's z is in [0, 1]", below));
+                return evidence;
+            }
         }
         return "";
     });
@@ -44,7 +52,10 @@ int main(int argc, char** argv) {
         float longest = 0.0f;
         for (std::size_t i = 0; i < k.size(); ++i) {
             const float len = glm::length(k[i]);
-            if (len > 1.0f + 1e-5f) return format("kernel sample %zu has length %.3f > 1: normalise before scaling", i, len);
+            if (len > 1.0f + 1e-5f)
+                return lab::mistake("not-normalised", "the random vector is not normalised before its random length",
+                                    format("kernel sample %zu has length %.3f > 1: a point of the box [-1, 1]^2 x [0, 1] is up to "
+                                           "sqrt(3) long; normalising puts it on the hemisphere first", i, len));
             if (!std::isfinite(len)) return format("kernel sample %zu is not finite", i);
             longest = std::fmax(longest, len);
         }
@@ -56,11 +67,21 @@ int main(int argc, char** argv) {
         for (const auto& v : k) mean += glm::length(v);
         mean /= static_cast<double>(k.size());
         // Unit vectors times U(0, 1): mean length 1/2.
-        return std::fabs(mean - 0.5) < 0.06 ? "" : format("mean sample length %.3f; unit vectors scaled by random(0, 1) average 0.5", mean);
+        if (std::fabs(mean - 0.5) < 0.06) return "";
+        const std::string evidence = format("mean sample length %.3f; unit vectors scaled by random(0, 1) average 0.5", mean);
+        if (std::fabs(mean - 1.0) < 1e-4)
+            return lab::mistake("no-random-length", "every sample is on the hemisphere's surface: the random length is missing",
+                                evidence + "; without it no sample lies close to P, where occluders matter most");
+        return evidence;
     });
     g.check(2, "the centre bias scales sample i by lerp(0.1, 1, (i/N)^2)", []() -> std::string {
         const int n = 32;
         const auto b = shaders::make_ssao_kernel(n, KernelShape::Biased, 5), u = shaders::make_ssao_kernel(n, KernelShape::Unbiased, 5);
+        // The scale of the first and the last sample: near 0.1 and 1, or the other way round.
+        const float first = glm::length(b[0]) / glm::length(u[0]), last = glm::length(b[n - 1]) / glm::length(u[n - 1]);
+        if (first > 0.9f && last < 0.2f)
+            return lab::mistake("bias-reversed", "the centre bias runs the wrong way: the first samples are long, the last short",
+                                format("sample 0 is scaled by %.3f and sample %d by %.3f: lerp(0.1, 1, (i/N)^2) starts at 0.1", first, n - 1, last));
         for (int i = 0; i < n; ++i) {
             const float t = static_cast<float>(i) / n, scale = 0.1f + 0.9f * t * t;
             if (glm::length(b[static_cast<std::size_t>(i)] - u[static_cast<std::size_t>(i)] * scale) > 1e-5f)
@@ -80,7 +101,10 @@ int main(int argc, char** argv) {
         std::set<std::pair<float, float>> distinct;
         for (std::size_t i = 0; i < noise.size(); ++i) {
             const glm::vec3 v = noise[i];
-            if (v.z != 0.0f) return format("noise texel %zu has z = %g: rotations about tangent-space Z have z = 0", i, v.z);
+            if (v.z != 0.0f)
+                return lab::mistake("noise-with-z", "the noise vectors are not in the tangent plane",
+                                    format("noise texel %zu has z = %g: rotations about tangent-space Z have z = 0, or the TBN's "
+                                           "tangent tilts with the noise", i, v.z));
             if (std::fabs(v.x) > 1.0f || std::fabs(v.y) > 1.0f) return format("noise texel %zu is outside [-1, 1]^2", i);
             distinct.insert({v.x, v.y});
         }
@@ -92,7 +116,20 @@ int main(int argc, char** argv) {
         if (a != b) return "two kernels from seed 7 differ";
         return a != c ? "" : "seeds 7 and 8 gave the same kernel";
     });
-    // The exact numbers: the random draws must come in the handout's order.
+    // The exact numbers: the random draws must come in the handout's order. The same numbers
+    // with x and y exchanged are the same draws in another order.
+    g.diagnose("draw-order", "the random numbers are drawn in another order than the handout's (x, y, z, then the length)", [&]() -> std::string {
+        const auto want = g.input("kernel64", [] { return as_image(shaders::make_ssao_kernel(64, KernelShape::Biased, 1), 8); });
+        const auto got = shaders::make_ssao_kernel(64, KernelShape::Biased, 1);
+        bool same = true, swapped = true;
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            const int x = static_cast<int>(i % 8), y = static_cast<int>(i / 8);
+            const glm::vec3 w(want.at(x, y, 0), want.at(x, y, 1), want.at(x, y, 2));
+            same = same && glm::length(got[i] - w) < 1e-6f;
+            swapped = swapped && glm::length(got[i] - glm::vec3(w.y, w.x, w.z)) < 1e-6f;
+        }
+        return !same && swapped ? "your kernel is the reference's with x and y exchanged: the first number is x, the second y" : "";
+    });
     g.compare(3, "the kernel (64 samples, seed 1) equals the reference", as_image(shaders::make_ssao_kernel(64, KernelShape::Biased, 1), 8),
               "kernel64", 1e-6f);
     const auto noise = shaders::make_ssao_noise(64, 1);
