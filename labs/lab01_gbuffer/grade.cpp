@@ -41,6 +41,12 @@ int main(int argc, char** argv) {
             const glm::vec3 p(rng.next_float(), rng.next_float(), rng.next_float());
             const auto out = shaders::gbuffer_vertex({p, glm::vec3(0, 0, 1), glm::vec2(0)}, uniforms(mv));
             const glm::vec3 want(mv * glm::vec4(p, 1.0f));
+            const glm::vec3 clip(uniforms(mv).projection * glm::vec4(want, 1.0f));
+            if (glm::length(out.varyings.view_position - want) > 1e-4f * (1.0f + glm::length(want)) &&
+                glm::length(out.varyings.view_position - clip) < 1e-4f * (1.0f + glm::length(clip)))
+                return lab::mistake("clip-as-view-position", "the G-buffer gets the clip-space position, not the view-space one",
+                                    "view_position is projection * model_view * p: SSAO and lighting work in view space, before "
+                                    "the projection");
             if (glm::length(out.varyings.view_position - want) > 1e-4f * (1.0f + glm::length(want)))
                 return format("vertex (%.2f, %.2f, %.2f): view_position is (%.3f, %.3f, %.3f), expected model_view * p = (%.3f, %.3f, %.3f)",
                               p.x, p.y, p.z, out.varyings.view_position.x, out.varyings.view_position.y,
@@ -67,6 +73,11 @@ int main(int argc, char** argv) {
             const float len = glm::length(out.varyings.view_normal);
             if (!(len > 1e-6f)) return "the view-space normal is zero";
             const float c = std::fabs(glm::dot(out.varyings.view_normal / len, glm::normalize(tv)));
+            const float c_mv = std::fabs(glm::dot(glm::normalize(out.varyings.view_normal), glm::normalize(glm::mat3(mv) * n)));
+            if (c > 1e-3f && c_mv > 0.9999f)
+                return lab::mistake("normal-by-model-view", "normals are transformed by the model-view matrix, not its inverse transpose",
+                                    format("under a non-uniform scale the normal then makes cos = %.3f with a tangent of its own surface; "
+                                           "u.normal_matrix keeps it perpendicular", c));
             if (c > 1e-3f)
                 return format("after model_view the normal makes cos = %.3f with a tangent of its own surface; it should be 0 "
                               "(transform normals by the inverse transpose, u.normal_matrix)", c);
@@ -87,6 +98,10 @@ int main(int argc, char** argv) {
             const glm::vec3 n(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() + 0.1f);
             shaders::GBufferFragmentInput in{{glm::vec3(0, 0, -1), n * 0.37f, glm::vec2(0)}, true};
             const auto out = shaders::gbuffer_fragment(in, uniforms(glm::mat4(1.0f)));
+            if (std::fabs(glm::length(out.view_normal) - 1.0f) > 1e-4f && glm::length(out.view_normal - n * 0.37f) < 1e-6f)
+                return lab::mistake("not-renormalised", "the interpolated normal is stored as it comes, not renormalised",
+                                    format("a normal of length %.3f is stored with that length: interpolation shortens unit normals, "
+                                           "and lighting's n . l shrinks with them", glm::length(n * 0.37f)));
             if (std::fabs(glm::length(out.view_normal) - 1.0f) > 1e-4f)
                 return format("an interpolated normal of length %.3f came out with length %.3f, not 1", glm::length(n * 0.37f),
                               glm::length(out.view_normal));
@@ -98,6 +113,11 @@ int main(int argc, char** argv) {
         for (const glm::vec3 bad : {glm::vec3(0.0f), glm::vec3(NAN, 0.0f, 1.0f)}) {
             shaders::GBufferFragmentInput in{{glm::vec3(0, 0, -1), bad, glm::vec2(0)}, true};
             const auto out = shaders::gbuffer_fragment(in, uniforms(glm::mat4(1.0f)));
+            const bool nan_out = std::isnan(out.view_normal.x) || std::isnan(out.view_normal.y) || std::isnan(out.view_normal.z);
+            if (nan_out)
+                return lab::mistake("no-normal-fallback", "a zero or NaN normal is normalised into NaN",
+                                    format("normal (%g, %g, %g) gave NaN, which spreads to SSAO and lighting: store (0, 0, 1) instead",
+                                           bad.x, bad.y, bad.z));
             if (!(out.view_normal == glm::vec3(0, 0, 1)))
                 return format("normal (%g, %g, %g) gave (%g, %g, %g)", bad.x, bad.y, bad.z, out.view_normal.x, out.view_normal.y,
                               out.view_normal.z);
@@ -110,7 +130,10 @@ int main(int argc, char** argv) {
         u.double_sided = true;
         if (shaders::gbuffer_fragment(back, u).view_normal != glm::vec3(0, 0, -1)) return "double-sided back face: the normal should be flipped";
         u.double_sided = false;
-        if (shaders::gbuffer_fragment(back, u).view_normal != glm::vec3(0, 0, 1)) return "single-sided: the normal must not be flipped";
+        if (shaders::gbuffer_fragment(back, u).view_normal != glm::vec3(0, 0, 1))
+            return lab::mistake("flip-single-sided", "single-sided back faces are flipped too",
+                                "a single-sided material's back face keeps its normal (glTF 2.0, 3.9.5: only doubleSided flips it); "
+                                "culling normally removes such faces, but with --no-cull they would light as front faces");
         return "";
     });
     g.check(1, "albedo and emission are multiplied by their textures", [&]() -> std::string {
@@ -123,6 +146,9 @@ int main(int argc, char** argv) {
         u.emissive = glm::vec3(2.0f);
         u.emissive_texture = &tex;
         const auto out = shaders::gbuffer_fragment({{glm::vec3(0, 0, -1), glm::vec3(0, 0, 1), glm::vec2(0.5f)}, true}, u);
+        if (glm::length(out.albedo - u.base_color) < 1e-5f)
+            return lab::mistake("texture-ignored", "the base colour texture is not used",
+                                "albedo is the base colour factor alone: glTF's base colour is the factor times the texture's sample");
         if (glm::length(out.albedo - glm::vec4(0.4f, 0.2f, 0.4f, 1.0f)) > 1e-5f)
             return format("albedo (%.3f, %.3f, %.3f), expected base colour x texture = (0.4, 0.2, 0.4)", out.albedo.x, out.albedo.y, out.albedo.z);
         if (glm::length(out.emissive - glm::vec3(1.0f, 0.5f, 2.0f)) > 1e-5f) return "emission is not emissive x emissive texture";
