@@ -27,8 +27,17 @@ int main(int argc, char** argv) {
             mean_z += d.z, mean_x += d.x, mean_z2 += d.z * d.z;
         }
         mean_z /= n, mean_x /= n, mean_z2 /= n;
-        if (std::fabs(mean_z - 2.0 / 3.0) > 0.005)
-            return format("mean cos(theta) is %.3f; with pdf cos/pi it is 2/3%s", mean_z, std::fabs(mean_z - 0.5) < 0.01 ? " (0.5 is uniform sampling)" : "");
+        if (std::fabs(mean_z - 2.0 / 3.0) > 0.005) {
+            const std::string evidence = format("mean cos(theta) is %.3f; with pdf cos/pi it is 2/3", mean_z);
+            if (std::fabs(mean_z - 0.5) < 0.01)
+                return lab::mistake("uniform-for-cosine", "the cosine-weighted directions are uniform ones",
+                                    evidence + ", and 1/2 is the uniform hemisphere's: lift a uniform point of the disc, do not draw z");
+            if (std::fabs(mean_z - 0.7854) < 0.01)
+                return lab::mistake("malley-no-sqrt", "the point on the disc is not uniform: its radius is u1, not sqrt(u1)",
+                                    evidence + ", pi/4 is what r = u1 gives: the disc's area grows as r^2, so r = sqrt(u1) spreads "
+                                               "points evenly");
+            return evidence;
+        }
         if (std::fabs(mean_x) > 0.01) return format("mean x is %.3f, not 0: the azimuth is not uniform", mean_x);
         return std::fabs(mean_z2 - 0.5) < 0.005 ? "" : format("mean cos^2 is %.3f, expected 1/2", mean_z2);
     });
@@ -45,7 +54,21 @@ int main(int argc, char** argv) {
     g.check(1, "an open point is unoccluded, with zero standard error", [&]() -> std::string {
         Pcg32 rng(3);
         const auto e = reference::estimate_ao(rays, {5.0f, 1e-4f, 0.0f}, {0, 1, 0}, {0, 1, 0}, {256, 0.5f, reference::AoWeighting::Cosine, 1}, rng);
-        return e.ao == 1.0f && e.stderr_ == 0.0f ? "" : format("AO %.3f, standard error %.3f, 5 m from the wall with radius 0.5", e.ao, e.stderr_);
+        if (e.ao == 1.0f && e.stderr_ == 0.0f) return "";
+        const std::string evidence = format("AO %.3f, standard error %.3f, 5 m from the wall with radius 0.5", e.ao, e.stderr_);
+        // With many rays the open point's AO tells which rule broke.
+        const float ao = reference::estimate_ao(rays, {5.0f, 1e-4f, 0.0f}, {0, 1, 0}, {0, 1, 0}, {4096, 0.5f, reference::AoWeighting::Cosine, 1}, rng).ao;
+        if (ao == 0.0f)
+            return lab::mistake("ao-inverted", "the share of blocked rays is returned, not of open ones", evidence + ": AO = open / N, 1 where nothing is near");
+        if (std::fabs(ao - 2.0f / 3.0f) < 0.03f)
+            return lab::mistake("pdf-weight-twice", "each ray is weighed by its cosine although the directions are already cosine-distributed",
+                                evidence + format(" (%.3f with 4096 rays: the mean cosine, 2/3): with pdf cos/pi the cosine cancels, "
+                                                  "and AO is the share of open rays", ao));
+        if (std::fabs(ao - 0.5f) < 0.03f)
+            return lab::mistake("hemisphere-not-oriented", "the directions are not turned onto the normal",
+                                evidence + format(" (%.3f with 4096 rays): half the hemisphere about +Z goes into the floor, whose "
+                                                  "normal is +Y; Frame(shading_normal).to_world() turns them", ao));
+        return evidence;
     });
     g.check(4, "a floor meeting a wall matches the closed form within 3 standard errors", [&]() -> std::string {
         Pcg32 rng(4);
@@ -64,7 +87,13 @@ int main(int argc, char** argv) {
             }
             z_sum += (e.ao - want) / sigma;
             within += std::fabs(e.ao - want) <= 3.0 * sigma + 1e-6;
-            if (std::fabs(e.stderr_ - std::sqrt(e.ao * (1.0 - e.ao) / 255.0)) > 1e-4)
+            // Relative to the error itself: N and N - 1 differ by 0.2 % at N = 256.
+            const double want_se = std::sqrt(e.ao * (1.0 - e.ao) / 255.0), tolerance = 5e-4 * want_se + 1e-7;
+            if (std::fabs(e.stderr_ - want_se) > tolerance && std::fabs(e.stderr_ - std::sqrt(e.ao * (1.0 - e.ao) / 256.0)) < tolerance)
+                return lab::mistake("stderr-n", "the standard error divides by N, not N - 1",
+                                    format("at %.3f m: %.5f = sqrt(AO (1 - AO) / N); the sample variance of N Bernoulli trials divides "
+                                           "by N - 1 (Bessel), %.5f", d, e.stderr_, std::sqrt(e.ao * (1.0 - e.ao) / 255.0)));
+            if (std::fabs(e.stderr_ - want_se) > tolerance)
                 return format("at %.3f m: standard error %.4f, expected sqrt(AO (1 - AO) / (N - 1)) = %.4f", d, e.stderr_,
                               std::sqrt(e.ao * (1.0 - e.ao) / 255.0));
         }
