@@ -15,10 +15,11 @@ namespace {
 
 // Tests one clip-space triangle (already inside the clip volume) against the pixel centre with
 // the engine's own setup (snapping, winding) and the coverage rules of coverage_rules.hpp.
-bool test_triangle(const glm::vec4 clip[3], const raster::Viewport& vp, int x, int y, FragmentRecord& rec, bool& front) {
+bool test_triangle(const glm::vec4 clip[3], const raster::Viewport& vp, raster::FrontFace facing, int x, int y, FragmentRecord& rec,
+                   bool& front) {
     raster::SetupTriangle t;
     int order[3];
-    const raster::SetupResult r = raster::setup_triangle(clip[0], clip[1], clip[2], vp, raster::CullMode::None, t, order);
+    const raster::SetupResult r = raster::setup_triangle(clip[0], clip[1], clip[2], vp, raster::CullMode::None, facing, t, order);
     if (r != raster::SetupResult::Ok) return false;
     const raster::Fixed2 sample{raster::kSubpixelScale * x + raster::kHalfPixel, raster::kSubpixelScale * y + raster::kHalfPixel};
     const raster::Fixed2 v0{t.x[0], t.y[0]}, v1{t.x[1], t.y[1]}, v2{t.x[2], t.y[2]};
@@ -79,7 +80,7 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
             for (const auto& piece : pieces) {
                 FragmentRecord rec;
                 bool front = true;
-                if (!test_triangle(piece.data(), vp, x, y, rec, front)) continue;
+                if (!test_triangle(piece.data(), vp, raster::front_face_of(inst.mirrored()), x, y, rec, front)) continue;
                 rec.mesh = mesh.name.empty() ? "mesh " + std::to_string(inst.mesh) : mesh.name;
                 rec.instance = static_cast<std::uint32_t>(ii);
                 rec.triangle = static_cast<std::uint32_t>(t / 3);
@@ -90,7 +91,8 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
                 }
                 if (rec.outcome.empty() && s.cull_back_faces && !front && !double_sided) {
                     rec.outcome = "culled";
-                    rec.detail = "a back face (clockwise on screen), and back faces are culled (--no-cull draws them)";
+                    rec.detail = inst.mirrored() ? "a back face (counter-clockwise on screen: the instance is mirrored), and back faces are culled (--no-cull draws them)"
+                                                 : "a back face (clockwise on screen), and back faces are culled (--no-cull draws them)";
                 }
                 out.push_back(rec);
                 break;

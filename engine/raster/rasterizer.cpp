@@ -50,7 +50,7 @@ void Rasterizer::set_up_chunk(const DrawCall& call, std::size_t c, ChunkOutput& 
     auto emit = [&](const glm::vec4* pos[3], const float* vary[3], std::uint32_t prim) {
         SetupTriangle t;
         int order[3];
-        const SetupResult r = setup_triangle(*pos[0], *pos[1], *pos[2], viewport_, in.cull, t, order);
+        const SetupResult r = setup_triangle(*pos[0], *pos[1], *pos[2], viewport_, in.cull, in.front, t, order);
         if (r == SetupResult::ZeroArea || r == SetupResult::BackFacing) {
             ++o.stats.culled;
             return;

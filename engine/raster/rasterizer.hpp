@@ -42,6 +42,7 @@ struct DrawInput {
     const std::vector<std::uint32_t>& indices;
     CullMode cull = CullMode::Back;
     std::vector<PeriodicVarying> periodic = {};
+    FrontFace front = FrontFace::CounterClockwise;
 };
 
 // One draw call for draw_all: its id (Fragment::draw) and its input.

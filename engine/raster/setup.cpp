@@ -25,7 +25,7 @@ std::int64_t last_pixel(std::int64_t v) {
 }  // namespace
 
 SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const Viewport& vp,
-                           CullMode cull, SetupTriangle& t, int order[3]) {
+                           CullMode cull, FrontFace front, SetupTriangle& t, int order[3]) {
     const glm::vec4* v[3] = {&a, &b, &c};
     for (int i = 0; i < 3; ++i) {
         const double inv_w = 1.0 / static_cast<double>(v[i]->w);
@@ -47,7 +47,7 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
     // cover a pixel centre, and dropping it would open holes in finely tessellated meshes.
     if (area == 0) return SetupResult::ZeroArea;
     // With y pointing down, counter-clockwise in NDC has a negative area here.
-    t.front_facing = area < 0;
+    t.front_facing = front == FrontFace::CounterClockwise ? area < 0 : area > 0;
     if (cull == CullMode::Back && !t.front_facing) return SetupResult::BackFacing;
     if (area < 0) {
         std::swap(t.x[1], t.x[2]);

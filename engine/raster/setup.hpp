@@ -31,12 +31,18 @@ struct SetupTriangle {
 
 enum class CullMode { None, Back };
 
+// Which winding in normalized device coordinates is a front face. glTF 2.0 (3.7.4): counter-
+// clockwise, unless the node's global transform has a negative determinant (a mirrored
+// instance), which makes its triangles clockwise.
+enum class FrontFace { CounterClockwise, Clockwise };
+inline FrontFace front_face_of(bool mirrored) { return mirrored ? FrontFace::Clockwise : FrontFace::CounterClockwise; }
+
 enum class SetupResult { Ok, ZeroArea, BackFacing, OutsideViewport };
 
-// Sets up the triangle (a, b, c), given in clip space with w > 0. Front faces are
-// counter-clockwise in normalized device coordinates, as in glTF and OpenGL.
+// Sets up the triangle (a, b, c), given in clip space with w > 0; `front` says which winding
+// faces the camera.
 SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const Viewport& vp,
-                           CullMode cull, SetupTriangle& out, int order[3]);
+                           CullMode cull, FrontFace front, SetupTriangle& out, int order[3]);
 
 // The edge function of edge i at a sample point given in 16.8 fixed point: positive inside.
 inline std::int64_t edge_value(const SetupTriangle& t, int i, std::int64_t px, std::int64_t py) {

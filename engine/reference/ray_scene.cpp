@@ -42,7 +42,7 @@ WorldMesh to_world(const Mesh& mesh, const MeshInstance& inst, std::size_t mater
         const float len = glm::length(t);
         w.normals.push_back(len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f));
     }
-    if (glm::determinant(linear) < 0.0f)
+    if (inst.mirrored())
         for (std::size_t i = 0; i + 2 < w.indices.size(); i += 3) std::swap(w.indices[i + 1], w.indices[i + 2]);
     return w;
 }

@@ -60,6 +60,8 @@ Bounds Scene::world_bounds() const {
     return b;
 }
 
+bool MeshInstance::mirrored() const { return glm::determinant(glm::mat3(world)) < 0.0f; }
+
 bool Scene::uses_textures() const {
     for (const auto& inst : instances) {
         const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];

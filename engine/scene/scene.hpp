@@ -53,6 +53,9 @@ struct MeshInstance {
     int mesh = 0;
     glm::mat4 world{1.0f};
     std::string node_name;
+    // A negative determinant (an odd number of mirror axes) turns the winding of every
+    // triangle around: glTF 2.0, 3.7.4 makes clockwise the front then.
+    bool mirrored() const;
 };
 
 struct Camera {

@@ -50,7 +50,7 @@ void BM_TriangleSetup(benchmark::State& state) {
     raster::SetupTriangle t;
     int order[3];
     for (auto _ : state) {
-        benchmark::DoNotOptimize(raster::setup_triangle(a, b, c, {1280, 720}, raster::CullMode::Back, t, order));
+        benchmark::DoNotOptimize(raster::setup_triangle(a, b, c, {1280, 720}, raster::CullMode::Back, raster::FrontFace::CounterClockwise, t, order));
         benchmark::ClobberMemory();
     }
 }
@@ -65,7 +65,7 @@ std::vector<raster::SetupTriangle> random_triangles(int count, float size) {
         auto v = [&] { return glm::vec4(c.x + (rng.next_float() - 0.5f) * size, c.y + (rng.next_float() - 0.5f) * size, 0.5f, 1.0f); };
         raster::SetupTriangle t;
         int order[3];
-        if (raster::setup_triangle(v(), v(), v(), {1280, 720}, raster::CullMode::None, t, order) == raster::SetupResult::Ok) {
+        if (raster::setup_triangle(v(), v(), v(), {1280, 720}, raster::CullMode::None, raster::FrontFace::CounterClockwise, t, order) == raster::SetupResult::Ok) {
             t.varyings = 0;
             t.draw = 0;
             t.primitive = static_cast<std::uint32_t>(tris.size());

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "core/color.hpp"
@@ -162,6 +163,36 @@ TEST(AoApply, AllIsTheLightingWithoutAoTimesTheBlurredAo) {
             EXPECT_GT(occluded, 0) << "the test needs occluded pixels";
             EXPECT_GT(darker_than_ambient, occluded / 2) << "darkening direct light too should darken most occluded pixels more";
         }
+}
+
+// glTF 2.0, 3.7.4: a node whose global transform has a negative determinant has clockwise
+// front faces. The Cornell box mirrored in x (instances and lights), seen from the mirrored
+// camera, is the original image mirrored: no face culled that was drawn, no normal flipped.
+TEST(MirroredInstances, KeepTheirFrontFaces) {
+    const Scene original = make_cornell_box();
+    Scene mirrored = original;
+    const glm::mat4 flip = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+    for (MeshInstance& inst : mirrored.instances) inst.world = flip * inst.world;
+    for (Light& l : mirrored.lights) l.position.x = -l.position.x, l.direction.x = -l.direction.x;
+    for (Camera& c : mirrored.cameras) c.world = flip * c.world * flip;  // a mirrored view, itself a rotation
+    ASSERT_TRUE(mirrored.instances.front().mirrored());
+    ASSERT_FALSE(original.instances.front().mirrored());
+    RenderSettings s = small();
+    const FrameResult a = render_frame(original, s), b = render_frame(mirrored, s);
+    EXPECT_EQ(b.report.triangles.culled, a.report.triangles.culled);
+    int close = 0, covered = 0;
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const glm::vec4 pa = a.buffers.position->at(x, y), pb = b.buffers.position->at(s.width - 1 - x, y);
+            if (pa.w == 0.0f) continue;
+            ++covered;
+            const glm::ivec4 fa(a.buffers.final->at(x, y)), fb(b.buffers.final->at(s.width - 1 - x, y));
+            // The normal, in view space, mirrored: x negated, y and z the same.
+            const glm::vec3 na = a.buffers.normal->at(x, y), nb = b.buffers.normal->at(s.width - 1 - x, y);
+            close += pb.w != 0.0f && glm::length(glm::vec3(-nb.x, nb.y, nb.z) - na) < 1e-3f && glm::all(glm::lessThanEqual(glm::abs(fa - fb), glm::ivec4(3)));
+        }
+    // Only pixels on edges may differ: the fill rule and the snapping are not mirror-symmetric.
+    EXPECT_GT(close, covered * 97 / 100) << close << " of " << covered << " covered pixels match the mirrored image";
 }
 
 TEST(FrameGraph, NoSsaoLeavesOutSsaoPassesAndBuffers) {

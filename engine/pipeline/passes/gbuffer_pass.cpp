@@ -118,11 +118,12 @@ public:
         shade_vertices(frame, uniforms, layout, clip, varyings);
         std::vector<raster::DrawCall> calls;
         for (std::size_t d = 0; d < draws; ++d) {
-            const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+            const MeshInstance& inst = frame.scene.instances[d];
+            const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(inst.mesh)];
             const bool cull = frame.settings.cull_back_faces && !uniforms[d].double_sided;
             calls.push_back({static_cast<std::uint32_t>(d),
                              {clip[d], varyings[d], mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None,
-                              periodic_uv(layout, uniforms[d])}});
+                              periodic_uv(layout, uniforms[d]), raster::front_face_of(inst.mirrored())}});
         }
         rasterizer.draw_all(calls);
 
