@@ -118,9 +118,11 @@ std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
 
 std::vector<DeferredVariant> deferred_variants() {
     std::vector<DeferredVariant> v(3);
-    v[0].name = "deferred, AO on ambient", v[0].file = "deferred_final";
-    v[1].name = "deferred, AO on all (lecture)", v[1].file = "deferred_final_ao_all", v[1].ao_apply = shaders::AoApply::All;
-    v[2].name = "deferred, no SSAO", v[2].file = "deferred_final_no_ssao", v[2].ssao = false;
+    v[0].name = "deferred, AO on ambient", v[0].image = "deferred_final.png", v[0].error_map = "final_error.png";
+    v[1].name = "deferred, AO on all (lecture)", v[1].image = "deferred_final_ao_all.png", v[1].error_map = "final_error_ao_all.png";
+    v[1].ao_apply = shaders::AoApply::All;
+    v[2].name = "deferred, no SSAO", v[2].image = "deferred_final_no_ssao.png", v[2].error_map = "final_error_no_ssao.png";
+    v[2].ssao = false;
     return v;
 }
 

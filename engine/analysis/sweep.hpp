@@ -67,7 +67,7 @@ struct PathPoint {
 // One way of rendering the whole deferred frame, against the path tracer.
 struct DeferredVariant {
     std::string name;  // as in the report's table and the chart's legend
-    std::string file;  // the stem of its images: FILE.png, and its error map
+    std::string image, error_map;  // its file names: the frame, and where it is wrong
     bool ssao = true;
     shaders::AoApply ao_apply = shaders::AoApply::Ambient;
     TimeStats time;     // the whole deferred frame

@@ -89,12 +89,6 @@ Chart realism_chart(const SweepResult& r) {
     return c;
 }
 
-// deferred_final.png's error map is final_error.png (its name before the variants).
-std::string error_file(const DeferredVariant& v) {
-    const std::string stem = "deferred_final";
-    return "final_error" + v.file.substr(std::min(v.file.size(), stem.size())) + ".png";
-}
-
 // |display error| as a heat map: black 0, red 0.125, yellow 0.25, white >= 0.375.
 ImageRGBA8 error_map(const ImageRGB32F& a, const ImageRGB32F& b) {
     ImageRGBA8 out(a.width(), a.height(), glm::u8vec4(0, 0, 0, 255));
@@ -173,9 +167,9 @@ std::string report(const SweepResult& r, const SweepSettings& s) {
     m += "\n|---|";
     for (std::size_t i = 0; i < w.deferred.size(); ++i) m += "---|";
     m += "\n| ![path tracer](pathtrace.png) |";
-    for (const DeferredVariant& v : w.deferred) m += " ![" + v.name + "](" + v.file + ".png) |";
+    for (const DeferredVariant& v : w.deferred) m += " ![" + v.name + "](" + v.image + ") |";
     m += "\n| |";
-    for (const DeferredVariant& v : w.deferred) m += " ![error map](" + error_file(v) + ") |";
+    for (const DeferredVariant& v : w.deferred) m += " ![error map](" + v.error_map + ") |";
     m += "\n";
     return m;
 }
@@ -204,10 +198,10 @@ std::vector<std::filesystem::path> write_sweep(const std::filesystem::path& dir,
         io::write_png(dir / "pathtrace.png", to_rgba8(r.whole.path_display));
         for (const char* f : {"realism_vs_time.svg", "realism_vs_time.png", "pathtrace.exr", "pathtrace.png"}) out.push_back(dir / f);
         for (const DeferredVariant& v : r.whole.deferred) {
-            io::write_png(dir / (v.file + ".png"), to_rgba8(v.display));
-            io::write_png(dir / error_file(v), error_map(v.display, r.whole.path_display));
-            out.push_back(dir / (v.file + ".png"));
-            out.push_back(dir / error_file(v));
+            io::write_png(dir / v.image, to_rgba8(v.display));
+            io::write_png(dir / v.error_map, error_map(v.display, r.whole.path_display));
+            out.push_back(dir / v.image);
+            out.push_back(dir / v.error_map);
         }
     }
     io::write_text_atomically(dir / "report.md", report(r, s));

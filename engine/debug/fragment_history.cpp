@@ -56,6 +56,7 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
         // the bit and the owner named here is the owner the frame drew.
         const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst);
         const bool double_sided = scene.material_of(mesh).double_sided;
+        const raster::FrontFace facing = raster::front_face_of(inst.mirrored());
         for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
             glm::vec4 clip[3];
             for (int k = 0; k < 3; ++k) {
@@ -80,7 +81,7 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
             for (const auto& piece : pieces) {
                 FragmentRecord rec;
                 bool front = true;
-                if (!test_triangle(piece.data(), vp, raster::front_face_of(inst.mirrored()), x, y, rec, front)) continue;
+                if (!test_triangle(piece.data(), vp, facing, x, y, rec, front)) continue;
                 rec.mesh = mesh.name.empty() ? "mesh " + std::to_string(inst.mesh) : mesh.name;
                 rec.instance = static_cast<std::uint32_t>(ii);
                 rec.triangle = static_cast<std::uint32_t>(t / 3);
@@ -91,8 +92,9 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
                 }
                 if (rec.outcome.empty() && s.cull_back_faces && !front && !double_sided) {
                     rec.outcome = "culled";
-                    rec.detail = inst.mirrored() ? "a back face (counter-clockwise on screen: the instance is mirrored), and back faces are culled (--no-cull draws them)"
-                                                 : "a back face (clockwise on screen), and back faces are culled (--no-cull draws them)";
+                    rec.detail = std::string("a back face (") +
+                                 (facing == raster::FrontFace::Clockwise ? "counter-clockwise on screen: the instance is mirrored" : "clockwise on screen") +
+                                 "), and back faces are culled (--no-cull draws them)";
                 }
                 out.push_back(rec);
                 break;

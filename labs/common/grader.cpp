@@ -123,7 +123,6 @@ void Grader::diagnose(const std::string& id, const std::string& description, con
         return;  // a submission that throws is reported by the checks
     }
     if (evidence.empty()) return;
-    ++diagnosed_;
     std::printf("  likely mistake: %s\n              %s\n", mistake(id, description).c_str(), evidence.c_str());
     std::fflush(stdout);
 }

@@ -65,7 +65,7 @@ private:
     std::string lab_;
     std::filesystem::path out_, expected_;
     bool write_expected_ = false;
-    int points_ = 0, earned_ = 0, failed_ = 0, diagnosed_ = 0;
+    int points_ = 0, earned_ = 0, failed_ = 0;
 };
 
 // A check's failure message that names a known mistake: "<description> [mistake: <id>]: <evidence>".

@@ -120,8 +120,8 @@ int main(int argc, char** argv) {
     g.check(1, "emission is added", []() -> std::string {
         shaders::LightingInputs in = surface();
         in.emissive = glm::vec3(3.0f, 2.0f, 1.0f);
-        shaders::LightingUniforms dark = no_ambient(sun({0, 0, 1}, 1.0f));
-        dark.lights.clear();
+        shaders::LightingUniforms dark;  // no lights, no ambient term
+        dark.ambient = glm::vec3(0.0f);
         const glm::vec3 c = shaders::lighting_fragment(in, dark);
         if (c == in.emissive) return "";
         if (c == glm::vec3(0.0f))

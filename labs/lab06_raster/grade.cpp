@@ -48,27 +48,22 @@ Mesh jittered_grid(int cells, int cell_px, Pcg32& rng) {
     return m;
 }
 
-ImageR32F coverage_count(const Mesh& m, int size) {
-    ImageR32F count(size, size, 0.0f);
+// The mesh drawn with the student's rules: how many triangles cover each pixel centre, and
+// which one: its index, -1 for none, -2 for more than one.
+struct MeshCoverage {
+    ImageR32F count, owner;
+};
+MeshCoverage coverage_of(const Mesh& m, int size) {
+    MeshCoverage c{ImageR32F(size, size, 0.0f), ImageR32F(size, size, -1.0f)};
     for (std::size_t t = 0; t < m.tris.size(); t += 3)
         for (int y = 0; y < size; ++y)
             for (int x = 0; x < size; ++x)
                 if (covered(m.v[static_cast<std::size_t>(m.tris[t])], m.v[static_cast<std::size_t>(m.tris[t + 1])],
-                            m.v[static_cast<std::size_t>(m.tris[t + 2])], x, y))
-                    count.at(x, y) += 1.0f;
-    return count;
-}
-
-// Which triangle covers each pixel centre: its index, -1 for none, -2 for more than one.
-ImageR32F owners(const Mesh& m, int size) {
-    ImageR32F owner(size, size, -1.0f);
-    for (std::size_t t = 0; t < m.tris.size(); t += 3)
-        for (int y = 0; y < size; ++y)
-            for (int x = 0; x < size; ++x)
-                if (covered(m.v[static_cast<std::size_t>(m.tris[t])], m.v[static_cast<std::size_t>(m.tris[t + 1])],
-                            m.v[static_cast<std::size_t>(m.tris[t + 2])], x, y))
-                    owner.at(x, y) = owner.at(x, y) == -1.0f ? static_cast<float>(t / 3) : -2.0f;
-    return owner;
+                            m.v[static_cast<std::size_t>(m.tris[t + 2])], x, y)) {
+                    c.count.at(x, y) += 1.0f;
+                    c.owner.at(x, y) = c.owner.at(x, y) == -1.0f ? static_cast<float>(t / 3) : -2.0f;
+                }
+    return c;
 }
 
 // The edge of triangle `t` whose line passes exactly through pixel (x, y)'s centre, as
@@ -165,7 +160,8 @@ int main(int argc, char** argv) {
 
     Pcg32 rng(6);
     const Mesh mesh = jittered_grid(8, 8, rng);
-    const ImageR32F count = coverage_count(mesh, 64);
+    const MeshCoverage drawn = coverage_of(mesh, 64);
+    const ImageR32F& count = drawn.count;
     g.check(4, "a closed mesh covers every pixel inside it exactly once: no cracks, no double hits", [&]() -> std::string {
         // Draw it: grey = once, red = crack, blue = twice or more.
         ImageRGBA8 picture(64, 64);
@@ -188,7 +184,7 @@ int main(int argc, char** argv) {
     g.compare(3, "the mesh's coverage equals the reference rasterizer's", lab::to_float_image(count), "coverage", 0.0f);
     // Scotty3D's fragment check: every pixel of the mesh against the triangle the reference gives
     // it to, each wrong one classified and traced to the edge responsible.
-    const ImageR32F owner = owners(mesh, 64);
+    const ImageR32F& owner = drawn.owner;
     const ImageR32F want = lab::to_r32f(g.input("owner", [&] { return lab::to_float_image(owner); }));
     g.check(3, "each pixel belongs to the triangle the reference gives it to (missing, overlapping, extra, wrong triangle)", [&]() -> std::string {
         enum { Right, Missing, Overlapping, Extra, WrongTriangle };
