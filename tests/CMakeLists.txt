@@ -49,6 +49,7 @@ gtest_discover_tests(tessera_edit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS u
 add_executable(tessera_numerics_tests
   numerics/test_numerics.cpp
   numerics/test_numerics_depth.cpp
+  numerics/test_numerics_far_gltf.cpp
   numerics/test_numerics_shading.cpp)
 target_link_libraries(tessera_numerics_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
 gtest_discover_tests(tessera_numerics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS numerics)

@@ -83,10 +83,10 @@ struct FrameReport {
 // The camera a frame is seen through, resolved once.
 struct FrameCamera {
     std::string name;
-    glm::mat4 view{1.0f};
+    glm::dmat4 view_d{1.0};  // world-to-camera in double: what camera-relative transforms compose with
+    glm::mat4 view{1.0f};    // view_d rounded to float: the --no-camera-relative path composes in float
     glm::mat4 projection{1.0f};
     float znear = 0.1f, zfar = 100.0f;
-    glm::dmat4 view_d{1.0};  // the view matrix in double, for camera-relative transforms
     bool reversed_depth = false;
 };
 

@@ -13,7 +13,7 @@ shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderS
     shaders::GBufferUniforms u;
     // Composed in double: for geometry 10^5 m from the origin seen from 1 m away, the two
     // large translations cancel exactly instead of leaving float rounding (~8 mm) behind.
-    u.model_view = settings.camera_relative ? glm::mat4(camera.view_d * glm::dmat4(inst.world)) : camera.view * inst.world;
+    u.model_view = settings.camera_relative ? glm::mat4(camera.view_d * inst.world) : camera.view * glm::mat4(inst.world);
     u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
     u.projection = camera.projection;
     u.base_color = mat.base_color;

@@ -24,8 +24,8 @@ FrameCamera resolve_camera(const Scene& scene, const RenderSettings& s) {
     }
     FrameCamera fc;
     fc.name = cam.name;
-    fc.view = cam.view();
-    fc.view_d = glm::inverse(glm::dmat4(cam.world));
+    fc.view_d = cam.view();
+    fc.view = glm::mat4(fc.view_d);
     fc.reversed_depth = s.depth == DepthMode::Reversed;
     fc.projection = cam.projection(static_cast<float>(s.width) / static_cast<float>(s.height), fc.reversed_depth);
     fc.znear = cam.znear;

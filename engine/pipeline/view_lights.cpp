@@ -6,13 +6,14 @@
 
 namespace tessera {
 
-shaders::ViewLight to_view_light(const Light& l, const glm::mat4& view) {
+// In double, like the model-view: a light 1e5 m from the origin lands where its geometry does.
+shaders::ViewLight to_view_light(const Light& l, const glm::dmat4& view) {
     shaders::ViewLight v;
     v.type = l.type == Light::Type::Directional ? shaders::ViewLight::Type::Directional
              : l.type == Light::Type::Spot      ? shaders::ViewLight::Type::Spot
                                                 : shaders::ViewLight::Type::Point;
-    v.position = glm::vec3(view * glm::vec4(l.position, 1.0f));
-    v.direction = glm::normalize(glm::vec3(view * glm::vec4(l.direction, 0.0f)));
+    v.position = glm::vec3(view * glm::dvec4(l.position, 1.0));
+    v.direction = glm::vec3(glm::normalize(glm::dmat3(view) * glm::dvec3(l.direction)));
     v.intensity = l.color * l.intensity * shaders::kWattsPerLumen;
     v.range = l.range;
     v.cos_inner = std::cos(l.inner_cone);
@@ -30,7 +31,7 @@ shaders::ViewLight headlight() {
 
 shaders::LightingUniforms lighting_uniforms(const Scene& scene, const FrameCamera& camera, const RenderSettings& settings) {
     shaders::LightingUniforms u;
-    for (const Light& l : scene.lights) u.lights.push_back(to_view_light(l, camera.view));
+    for (const Light& l : scene.lights) u.lights.push_back(to_view_light(l, camera.view_d));
     if (u.lights.empty()) u.lights.push_back(headlight());
     u.ambient = glm::vec3(settings.ambient);
     u.ao_apply = settings.ao_apply;

@@ -12,7 +12,7 @@ namespace tessera {
 
 // A KHR_lights_punctual light in the space `view` maps world space to (the identity keeps it
 // in world space), its intensity converted to W/sr (or W/m^2) with kWattsPerLumen.
-shaders::ViewLight to_view_light(const Light& light, const glm::mat4& view);
+shaders::ViewLight to_view_light(const Light& light, const glm::dmat4& view);
 
 // A scene without lights still needs to be seen: a directional "headlight" from above and
 // behind the camera's right shoulder, 3 W/m^2, fixed in view space (docs/pipeline.md,

@@ -84,7 +84,7 @@ Surface surface_at(const Scene& scene, const RayHit& hit) {
 // The deferred pass's lights (pipeline/view_lights.hpp), in world space.
 std::vector<shaders::ViewLight> punctual_lights(const Scene& scene, const FrameCamera& camera) {
     std::vector<shaders::ViewLight> out;
-    for (const Light& l : scene.lights) out.push_back(to_view_light(l, glm::mat4(1.0f)));
+    for (const Light& l : scene.lights) out.push_back(to_view_light(l, glm::dmat4(1.0)));
     if (out.empty()) {  // the headlight is fixed in view space: turn it into world space
         shaders::ViewLight head = headlight();
         const glm::dmat3 to_world(glm::inverse(camera.view_d));

@@ -32,10 +32,10 @@ WorldMesh to_world(const Mesh& mesh, const MeshInstance& inst, std::size_t mater
     w.uv0 = mesh.uv0;
     // Normals transform by the inverse transpose; a mirroring transform flips the winding,
     // which is undone below so the front face stays counter-clockwise (glTF 3.7.4).
-    const glm::mat3 linear(inst.world);
+    const glm::mat3 linear(glm::dmat3(inst.world));
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
     w.positions.reserve(mesh.positions.size());
-    for (const glm::vec3& p : mesh.positions) w.positions.push_back(glm::vec3(inst.world * glm::vec4(p, 1.0f)));
+    for (const glm::vec3& p : mesh.positions) w.positions.push_back(glm::vec3(inst.world * glm::dvec4(glm::dvec3(p), 1.0)));
     w.normals.reserve(mesh.normals.size());
     for (const glm::vec3& n : mesh.normals) {
         const glm::vec3 t = normal_matrix * n;

@@ -19,7 +19,7 @@ inline void add_quad(Scene& scene, glm::vec3 o, glm::vec3 u, glm::vec3 v, int ma
     m.indices = {0, 1, 2, 0, 2, 3};
     m.material = material;
     scene.meshes.push_back(m);
-    scene.instances.push_back({static_cast<int>(scene.meshes.size()) - 1, glm::mat4(1.0f), m.name});
+    scene.instances.push_back({static_cast<int>(scene.meshes.size()) - 1, glm::dmat4(1.0), m.name});
 }
 
 inline Camera look_at(glm::vec3 eye, glm::vec3 target, float yfov_degrees = 60.0f) {
@@ -29,7 +29,7 @@ inline Camera look_at(glm::vec3 eye, glm::vec3 target, float yfov_degrees = 60.0
     c.znear = 0.01f;
     c.zfar = 1000.0f;
     const glm::vec3 up = std::fabs(glm::normalize(target - eye).y) > 0.99f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
-    c.world = glm::inverse(glm::lookAt(eye, target, up));
+    c.world = glm::inverse(glm::lookAt(glm::dvec3(eye), glm::dvec3(target), glm::dvec3(up)));
     return c;
 }
 

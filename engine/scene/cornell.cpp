@@ -100,7 +100,7 @@ Scene make_cornell_box() {
     for (const auto& q : kTallBlock) add_quad(tall_block, q, centroid(kTallBlock), false);
 
     for (int i = 0; i < static_cast<int>(scene.meshes.size()); ++i)
-        scene.instances.push_back({i, glm::mat4(1.0f), scene.meshes[static_cast<std::size_t>(i)].name});
+        scene.instances.push_back({i, glm::dmat4(1.0), scene.meshes[static_cast<std::size_t>(i)].name});
 
     // Camera from the data page: at (278, 273, -800) mm looking along +z, focal length
     // 35 mm on a 25 mm film: vertical field of view 2 atan(12.5 / 35) = 39.3077 degrees.
@@ -109,8 +109,8 @@ Scene make_cornell_box() {
     cam.yfov = 2.0f * std::atan(0.0125f / 0.035f);
     cam.znear = 0.1f;
     cam.zfar = 10.0f;
-    const glm::vec3 eye(0.278f, 0.273f, -0.8f);
-    cam.world = glm::inverse(glm::lookAt(eye, eye + glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(0.0f, 1.0f, 0.0f)));
+    const glm::dvec3 eye(0.278, 0.273, -0.8);
+    cam.world = glm::inverse(glm::lookAt(eye, eye + glm::dvec3(0.0, 0.0, 1.0), glm::dvec3(0.0, 1.0, 0.0)));
     scene.cameras.push_back(cam);
 
     // A point light just below the light quad's centre. 683 cd = 1 W/sr (see kWattsPerLumen).

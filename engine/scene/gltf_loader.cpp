@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -37,7 +38,7 @@ struct Loader {
     void load_materials();
     void load_meshes();
     void add_primitive(int mesh_index, int prim_index);
-    void visit(int node_index, const glm::mat4& parent, std::vector<char>& on_path, int depth);
+    void visit(int node_index, const glm::dmat4& parent, std::vector<char>& on_path, int depth);
 };
 
 Wrap to_wrap(int mode) {
@@ -235,33 +236,33 @@ void Loader::load_meshes() {
     }
 }
 
-glm::mat4 local_transform(const tinygltf::Node& n) {
+// A node's local transform, in double from the JSON's doubles (see MeshInstance::world).
+glm::dmat4 local_transform(const tinygltf::Node& n) {
     if (n.matrix.size() == 16) {
-        glm::mat4 m;
-        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[static_cast<std::size_t>(i)]);
+        glm::dmat4 m;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = n.matrix[static_cast<std::size_t>(i)];
         return m;  // glTF matrices are column-major, as GLM's
     }
-    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    glm::dmat4 t(1.0), r(1.0), s(1.0);
     if (n.translation.size() == 3)
-        t = glm::translate(glm::mat4(1.0f), glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
-    if (n.rotation.size() == 4)  // glTF stores (x, y, z, w); glm::quat takes (w, x, y, z)
-        r = glm::mat4_cast(glm::normalize(glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
-                                                    static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]))));
-    if (n.scale.size() == 3) s = glm::scale(glm::mat4(1.0f), glm::vec3(n.scale[0], n.scale[1], n.scale[2]));
+        t = glm::translate(glm::dmat4(1.0), glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4)  // glTF stores (x, y, z, w); glm::dquat takes (w, x, y, z)
+        r = glm::mat4_cast(glm::normalize(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2])));
+    if (n.scale.size() == 3) s = glm::scale(glm::dmat4(1.0), glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
     return t * r * s;
 }
 
 // A camera's world matrix without scale: the view must be a rigid transform.
-glm::mat4 rigid(const glm::mat4& m) {
-    glm::mat4 out = m;
+glm::dmat4 rigid(const glm::dmat4& m) {
+    glm::dmat4 out = m;
     for (int c = 0; c < 3; ++c) {
-        const float len = glm::length(glm::vec3(m[c]));
-        if (len > 0.0f) out[c] = m[c] / len;
+        const double len = glm::length(glm::dvec3(m[c]));
+        if (len > 0.0) out[c] = m[c] / len;
     }
     return out;
 }
 
-void Loader::visit(int node_index, const glm::mat4& parent, std::vector<char>& on_path, int depth) {
+void Loader::visit(int node_index, const glm::dmat4& parent, std::vector<char>& on_path, int depth) {
     const std::string path = "nodes[" + std::to_string(node_index) + "]";
     if (node_index < 0 || node_index >= static_cast<int>(model.nodes.size()))
         fail(path, "node index is out of range (the file has " + std::to_string(model.nodes.size()) + " nodes)");
@@ -269,9 +270,11 @@ void Loader::visit(int node_index, const glm::mat4& parent, std::vector<char>& o
     if (depth > 1024) fail(path, "node hierarchy deeper than 1024 levels");
     on_path[static_cast<std::size_t>(node_index)] = 1;
     const auto& n = model.nodes[static_cast<std::size_t>(node_index)];
-    const glm::mat4 world = parent * local_transform(n);
+    const glm::dmat4 world = parent * local_transform(n);
+    // Composed in double, drawn in float: a value past float's range is as unusable as a NaN.
     for (int i = 0; i < 16; ++i)
-        if (!std::isfinite(glm::value_ptr(world)[i])) fail(path, "transform has a NaN or infinite value");
+        if (!(std::fabs(glm::value_ptr(world)[i]) <= std::numeric_limits<float>::max()))
+            fail(path, "transform has a NaN or infinite value (in float, which the vertices are drawn in)");
     if (n.mesh >= 0) {
         if (n.mesh >= static_cast<int>(model.meshes.size())) fail(path + ".mesh", "index is out of range");
         for (int k = 0; k < mesh_count[static_cast<std::size_t>(n.mesh)]; ++k)
@@ -318,9 +321,9 @@ void Loader::visit(int node_index, const glm::mat4& parent, std::vector<char>& o
         light.type = l.type == "directional" ? Light::Type::Directional
                      : l.type == "spot"      ? Light::Type::Spot
                                              : Light::Type::Point;
-        light.position = glm::vec3(world[3]);
+        light.position = glm::dvec3(world[3]);
         // KHR_lights_punctual: lights shine down their local -Z.
-        light.direction = glm::normalize(glm::vec3(world * glm::vec4(0.0f, 0.0f, -1.0f, 0.0f)));
+        light.direction = glm::vec3(glm::normalize(glm::dvec3(world * glm::dvec4(0.0, 0.0, -1.0, 0.0))));
         scene.lights.push_back(light);
     }
     for (int child : n.children) visit(child, world, on_path, depth + 1);
@@ -400,7 +403,7 @@ Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::s
         for (std::size_t i = 0; i < model.nodes.size(); ++i)
             if (!is_child[i]) roots.push_back(static_cast<int>(i));
     }
-    for (int r : roots) loader.visit(r, glm::mat4(1.0f), on_path, 0);
+    for (int r : roots) loader.visit(r, glm::dmat4(1.0), on_path, 0);
     return std::move(loader.scene);
 }
 

@@ -8,7 +8,7 @@
 
 namespace tessera {
 
-glm::mat4 Camera::view() const { return glm::inverse(world); }
+glm::dmat4 Camera::view() const { return glm::inverse(world); }
 
 glm::mat4 Camera::projection(float render_aspect, bool reversed_depth) const {
     // glTF 2.0 spec, "Projection Matrices" (column-major, OpenGL clip conventions).
@@ -51,7 +51,7 @@ Bounds Scene::world_bounds() const {
     Bounds b;
     for (const auto& inst : instances) {
         for (const auto& p : meshes[static_cast<std::size_t>(inst.mesh)].positions) {
-            const glm::vec3 w = glm::vec3(inst.world * glm::vec4(p, 1.0f));
+            const glm::vec3 w = glm::vec3(inst.world * glm::dvec4(glm::dvec3(p), 1.0));
             if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
             b.min = glm::min(b.min, w);
             b.max = glm::max(b.max, w);
@@ -60,7 +60,7 @@ Bounds Scene::world_bounds() const {
     return b;
 }
 
-bool MeshInstance::mirrored() const { return glm::determinant(glm::mat3(world)) < 0.0f; }
+bool MeshInstance::mirrored() const { return glm::determinant(glm::dmat3(world)) < 0.0; }
 
 bool Scene::uses_textures() const {
     for (const auto& inst : instances) {
@@ -97,7 +97,7 @@ Camera default_camera(const Bounds& bounds) {
     cam.yfov = glm::radians(45.0f);
     // Distance at which the bounding sphere fits the vertical field of view (with 10 % margin).
     const float distance = 1.1f * radius / std::sin(0.5f * cam.yfov);
-    cam.world = glm::translate(glm::mat4(1.0f), centre + glm::vec3(0.0f, 0.0f, distance));
+    cam.world = glm::translate(glm::dmat4(1.0), glm::dvec3(centre) + glm::dvec3(0.0, 0.0, distance));
     cam.znear = std::max(distance - 1.5f * radius, distance * 1e-3f);
     cam.zfar = distance + 1.5f * radius;
     return cam;

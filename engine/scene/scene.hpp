@@ -8,6 +8,8 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/ext/matrix_double4x4.hpp>
+#include <glm/ext/vector_double3.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -49,9 +51,12 @@ struct Material {
 };
 
 // One draw: a mesh placed in the world. glTF nodes that share a mesh give several instances.
+// Placements are kept in double, as the file's JSON numbers are: a float matrix rounds a
+// translation of 1e5 m to 8 mm steps, and that error survives the camera-relative
+// model-view (docs/numerics.md, case 8). Vertices stay float, in the mesh's own frame.
 struct MeshInstance {
     int mesh = 0;
-    glm::mat4 world{1.0f};
+    glm::dmat4 world{1.0};
     std::string node_name;
     // A negative determinant (an odd number of mirror axes) turns the winding of every
     // triangle around: glTF 2.0, 3.7.4 makes clockwise the front then.
@@ -62,14 +67,14 @@ struct Camera {
     enum class Type { Perspective, Orthographic };
     Type type = Type::Perspective;
     std::string name;
-    glm::mat4 world{1.0f};  // camera-to-world; the camera looks down its local -Z
+    glm::dmat4 world{1.0};  // camera-to-world, in double like MeshInstance::world; looks down its local -Z
     float yfov = 0.785398f; // radians (perspective)
     float xmag = 1.0f, ymag = 1.0f;  // half extents (orthographic)
     float znear = 0.1f;
     float zfar = std::numeric_limits<float>::infinity();  // infinite far plane if not given
     std::optional<float> aspect;  // the file's aspectRatio; the render's W/H is used instead
 
-    glm::mat4 view() const;
+    glm::dmat4 view() const;  // world-to-camera, in double: see MeshInstance::world
     // Standard: OpenGL-style clip space (z in [-w, w]) as glTF's projection matrices define it.
     // Reversed: z in [0, w] with the near plane at z = w and the far plane (or infinity) at
     // z = 0, for a float depth buffer (Reed 2015, "Depth Precision Visualized").
@@ -87,7 +92,7 @@ struct Light {
     float range = 0.0f;  // 0 = infinite
     float inner_cone = 0.0f;
     float outer_cone = 0.785398f;
-    glm::vec3 position{0.0f};             // world
+    glm::dvec3 position{0.0};               // world, in double like MeshInstance::world
     glm::vec3 direction{0.0f, 0.0f, -1.0f}; // world, the direction the light shines
 };
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "grader.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/renderer.hpp"
 #include "raster/rasterizer.hpp"
 #include "scene/cornell.hpp"
@@ -49,9 +50,7 @@ inline FloatImage cornell_fragments() {
     for (std::size_t d = 0; d < scene.instances.size(); ++d) {
         const MeshInstance& inst = scene.instances[d];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-        shaders::GBufferUniforms u;
-        u.model_view = cam.view * inst.world;
-        u.projection = cam.projection;
+        const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst);
         for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
             clip[d].push_back(shaders::gbuffer_vertex({mesh.positions[i], mesh.normals[i], glm::vec2(0.0f)}, u).clip_position);
             ids[d].push_back(static_cast<float>(i));

@@ -2,7 +2,6 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "../common/lab_inputs.hpp"
@@ -167,14 +166,7 @@ int main(int argc, char** argv) {
             if (fragments.at(x, y, 0) == 0.0f) continue;  // nothing drawn there
             const MeshInstance& inst = cornell.instances[static_cast<std::size_t>(fragments.at(x, y, 0)) - 1];
             const Mesh& mesh = cornell.meshes[static_cast<std::size_t>(inst.mesh)];
-            const Material& m = cornell.material_of(mesh);
-            shaders::GBufferUniforms u;
-            u.model_view = cam.view * inst.world;
-            u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
-            u.projection = cam.projection;
-            u.base_color = m.base_color;
-            u.emissive = m.emissive;
-            u.double_sided = m.double_sided;
+            const shaders::GBufferUniforms u = gbuffer_draw_uniforms(cornell, lab::cornell_settings(), cam, inst);
             // The student's vertex shader at the three corners, interpolated as the rasterizer does.
             float corners[3 * 8];
             for (int k = 0; k < 3; ++k) {

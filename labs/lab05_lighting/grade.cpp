@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
     const FrameCamera cam = resolve_camera(cornell, lab::cornell_settings());
     shaders::LightingUniforms u;
     u.ambient = glm::vec3(0.5f);
-    for (const Light& l : cornell.lights) u.lights.push_back(to_view_light(l, cam.view));
+    for (const Light& l : cornell.lights) u.lights.push_back(to_view_light(l, cam.view_d));
     ImageRGB32F lit(position.width(), position.height(), glm::vec3(0.0f));
     for (int y = 0; y < lit.height(); ++y)
         for (int x = 0; x < lit.width(); ++x) {

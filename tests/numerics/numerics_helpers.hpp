@@ -37,7 +37,7 @@ inline Scene view_space_scene() {
 
 // Adds a triangle list with one flat normal per triangle (from its winding).
 inline void add_mesh(Scene& s, const std::vector<glm::vec3>& positions, std::vector<std::uint32_t> indices = {},
-                     const std::vector<glm::vec2>& uv = {}, int material = -1, glm::mat4 world = glm::mat4(1.0f)) {
+                     const std::vector<glm::vec2>& uv = {}, int material = -1, glm::dmat4 world = glm::dmat4(1.0)) {
     Mesh m;
     m.name = "mesh" + std::to_string(s.meshes.size());
     if (indices.empty())

@@ -77,19 +77,26 @@ TEST(Extreme, C07_ZFightingAtRatio1e6) {
     figure("c07_zfight_pixels_of_4096", "standard " + std::to_string(standard) + ", reversed " + std::to_string(reversed));
 }
 
-// 8. A 60 cm triangle 10^5 m from the origin, seen from 1 m by a rotated camera: each
-// covered pixel's view-space position against the exact (double) intersection of its ray
-// with the triangle's plane, with camera-relative (double) model-view and without.
-double far_from_origin_error(bool camera_relative) {
+// 8. A 60 cm triangle 10^5 m from the origin, seen from 1 m by a rotated camera. The offsets
+// are ordinary decimal numbers (not float-exact: float spaces 10^5 by 7.8 mm), as a glTF
+// file's JSON doubles are. Each covered pixel's view-space position is compared with the
+// exact (double) intersection of its ray with the triangle's plane, with the camera-relative
+// (double) model-view and without; and the coverage with that of the same scene at the origin.
+struct FarRun {
+    double worst_error = 0;          // metres, view space
+    int covered = 0;
+    std::vector<char> coverage;      // per pixel
+};
+
+FarRun far_from_origin(const glm::dvec3& origin, bool camera_relative) {
     Scene s;
     s.source = "far";
-    const glm::vec3 origin(1e5f, 2e4f, -3e4f);
-    const glm::mat4 rot = glm::rotate(glm::rotate(glm::mat4(1.0f), 0.5f, glm::vec3(0, 1, 0)), 0.2f, glm::vec3(1, 0, 0));
-    const glm::mat4 object = glm::translate(glm::mat4(1.0f), origin) * rot;
+    const glm::dmat4 rot = glm::rotate(glm::rotate(glm::dmat4(1.0), 0.5, glm::dvec3(0, 1, 0)), 0.2, glm::dvec3(1, 0, 0));
+    const glm::dmat4 object = glm::translate(glm::dmat4(1.0), origin) * rot;
     Camera cam;
     cam.znear = 0.05f;
     cam.zfar = 10.0f;
-    cam.world = object * glm::translate(glm::mat4(1.0f), glm::vec3(0.01f, 0.02f, 1.0f));
+    cam.world = object * glm::translate(glm::dmat4(1.0), glm::dvec3(0.0123456789, 0.0234567891, 1.0345678912));
     s.cameras.push_back(cam);
     const std::vector<glm::vec3> tri{{-0.3f, -0.3f, 0}, {0.3f, -0.3f, 0}, {0, 0.3f, 0}};
     add_mesh(s, tri, {}, {}, -1, object);
@@ -97,30 +104,43 @@ double far_from_origin_error(bool camera_relative) {
     r.camera_relative = camera_relative;
     r.outputs = {"position"};
     const FrameResult f = render_frame(s, r);
-    // The exact view-space plane of the triangle, from the same float matrices, in double.
-    const glm::dmat4 mv = glm::inverse(glm::dmat4(cam.world)) * glm::dmat4(object);
+    // The exact view-space plane of the triangle, from the scene's double matrices.
+    const glm::dmat4 mv = glm::inverse(cam.world) * object;
     glm::dvec3 v[3];
     for (int i = 0; i < 3; ++i) v[i] = glm::dvec3(mv * glm::dvec4(glm::dvec3(tri[static_cast<std::size_t>(i)]), 1.0));
     const glm::dvec3 n = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
-    double worst = 0;
-    int count = 0;
+    FarRun run;
     for (const auto& p : f.buffers.position->texels()) {
+        run.coverage.push_back(p.w != 0.0f);
         if (p.w == 0.0f) continue;
         const glm::dvec3 q(p);
         const glm::dvec3 dir = glm::normalize(q);
         const glm::dvec3 exact = dir * (glm::dot(n, v[0]) / glm::dot(n, dir));
-        worst = std::max(worst, glm::length(exact - q));
-        ++count;
+        run.worst_error = std::max(run.worst_error, glm::length(exact - q));
+        ++run.covered;
     }
-    EXPECT_GT(count, 100);
-    return worst;
+    return run;
+}
+
+int coverage_changes(const FarRun& a, const FarRun& b) {
+    int changed = 0;
+    for (std::size_t i = 0; i < a.coverage.size(); ++i) changed += a.coverage[i] != b.coverage[i];
+    return changed;
 }
 
 TEST(Extreme, C08_GeometryFarFromTheOrigin) {
-    const double with = far_from_origin_error(true), without = far_from_origin_error(false);
-    EXPECT_LT(with, 1e-6);
-    EXPECT_GT(without, 1e-4);
-    figure("c08_far_from_origin_view_z_error_m", "camera-relative " + num(with) + ", float model-view " + num(without));
+    const glm::dvec3 far(100000.123456789, 20000.987654321, -30000.314159265);
+    const FarRun at_origin = far_from_origin(glm::dvec3(0.0), true);
+    const FarRun with = far_from_origin(far, true), without = far_from_origin(far, false);
+    ASSERT_GT(at_origin.covered, 100);
+    EXPECT_LT(with.worst_error, 1e-6);
+    EXPECT_EQ(coverage_changes(with, at_origin), 0) << "the same pixels are covered 1e5 m from the origin";
+    EXPECT_GT(without.worst_error, 1e-4);
+    figure("c08_far_from_origin_view_z_error_m", "camera-relative " + num(with.worst_error) + ", float model-view " +
+                                                     num(without.worst_error));
+    figure("c08_far_from_origin_coverage_changed_of_4096",
+           "camera-relative " + std::to_string(coverage_changes(with, at_origin)) + ", float model-view " +
+               std::to_string(coverage_changes(without, at_origin)));
 }
 
 // 16. A million tiny triangles inside one 64x64 tile: those that contain no pixel centre are

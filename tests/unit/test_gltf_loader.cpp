@@ -143,11 +143,11 @@ TEST(GltfLoader, NodeHierarchyTrsAndMatrixAndSharedMeshes) {
     const Scene s = load_gltf(b.write("hierarchy.gltf"));
     ASSERT_EQ(s.meshes.size(), 1u);
     ASSERT_EQ(s.instances.size(), 2u);
-    const glm::vec4 o = s.instances[0].world * glm::vec4(0, 0, 0, 1);
-    EXPECT_NEAR(o.x, 0.0f, 1e-6f);
-    EXPECT_NEAR(o.y, 2.0f, 1e-6f);  // (1,0,0) scaled by 2 then rotated onto +Y
-    const glm::vec4 q = s.instances[1].world * glm::vec4(0, 0, 0, 1);
-    EXPECT_FLOAT_EQ(q.z, 7.0f);
+    const glm::dvec4 o = s.instances[0].world * glm::dvec4(0, 0, 0, 1);
+    EXPECT_NEAR(o.x, 0.0, 1e-6);
+    EXPECT_NEAR(o.y, 2.0, 1e-6);  // (1,0,0) scaled by 2 then rotated onto +Y
+    const glm::dvec4 q = s.instances[1].world * glm::dvec4(0, 0, 0, 1);
+    EXPECT_DOUBLE_EQ(q.z, 7.0);
 }
 
 TEST(GltfLoader, CamerasInTraversalOrderPerspectiveAndOrthographic) {
@@ -165,9 +165,9 @@ TEST(GltfLoader, CamerasInTraversalOrderPerspectiveAndOrthographic) {
     EXPECT_EQ(s.cameras[1].type, Camera::Type::Orthographic);
     EXPECT_FLOAT_EQ(s.cameras[1].xmag, 2.0f);
     // The camera's scale is removed: the view stays rigid.
-    const glm::mat4 v = s.cameras[1].view();
-    EXPECT_NEAR(glm::length(glm::vec3(v[0])), 1.0f, 1e-6f);
-    EXPECT_NEAR((v * glm::vec4(0, 1, 0, 1)).y, 0.0f, 1e-6f);
+    const glm::dmat4 v = s.cameras[1].view();
+    EXPECT_NEAR(glm::length(glm::dvec3(v[0])), 1.0, 1e-12);
+    EXPECT_NEAR((v * glm::dvec4(0, 1, 0, 1)).y, 0.0, 1e-12);
 }
 
 TEST(GltfLoader, PunctualLightsPositionedAndAimedByTheirNodes) {
@@ -185,7 +185,7 @@ TEST(GltfLoader, PunctualLightsPositionedAndAimedByTheirNodes) {
     const Scene s = load_gltf(b.write("lights.gltf"));
     ASSERT_EQ(s.lights.size(), 3u);
     EXPECT_EQ(s.lights[0].type, Light::Type::Point);
-    EXPECT_EQ(s.lights[0].position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.lights[0].position, glm::dvec3(1, 2, 3));
     EXPECT_FLOAT_EQ(s.lights[0].intensity, 50.0f);
     EXPECT_FLOAT_EQ(s.lights[0].range, 4.0f);
     EXPECT_EQ(s.lights[0].color, glm::vec3(1, 0.5f, 0.25f));
@@ -262,7 +262,7 @@ TEST(GltfLoader, BinaryGlb) {
     const Scene s = load_gltf(test::write_bytes("scene.glb", glb));
     ASSERT_EQ(s.meshes.size(), 1u);
     EXPECT_EQ(s.meshes[0].positions[1], glm::vec3(1, 0, 0));
-    EXPECT_EQ(glm::vec3(s.instances[0].world[3]), glm::vec3(0, 0, -3));
+    EXPECT_EQ(glm::dvec3(s.instances[0].world[3]), glm::dvec3(0, 0, -3));
 }
 
 TEST(GltfLoaderErrors, MissingFileNamesThePath) { expect_error("/nonexistent/scene.gltf", {"/nonexistent/scene.gltf"}); }

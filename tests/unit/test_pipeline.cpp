@@ -171,7 +171,7 @@ TEST(AoApply, AllIsTheLightingWithoutAoTimesTheBlurredAo) {
 TEST(MirroredInstances, KeepTheirFrontFaces) {
     const Scene original = make_cornell_box();
     Scene mirrored = original;
-    const glm::mat4 flip = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+    const glm::dmat4 flip = glm::scale(glm::dmat4(1.0), glm::dvec3(-1.0, 1.0, 1.0));
     for (MeshInstance& inst : mirrored.instances) inst.world = flip * inst.world;
     for (Light& l : mirrored.lights) l.position.x = -l.position.x, l.direction.x = -l.direction.x;
     for (Camera& c : mirrored.cameras) c.world = flip * c.world * flip;  // a mirrored view, itself a rotation

@@ -64,7 +64,7 @@ TEST(Projection, DefaultCameraSeesTheWholeBounds) {
     b.min = glm::vec3(-3, 10, -1);
     b.max = glm::vec3(5, 12, 2);
     const Camera c = default_camera(b);
-    const glm::mat4 vp = c.projection(1.0f) * c.view();
+    const glm::mat4 vp = c.projection(1.0f) * glm::mat4(c.view());
     for (int i = 0; i < 8; ++i) {
         const glm::vec3 corner((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
         const glm::vec4 clip = vp * glm::vec4(corner, 1.0f);
