@@ -20,7 +20,8 @@ add_library(tessera_engine_objects OBJECT
   scene/cornell.cpp
   scene/gltf_accessor.cpp
   scene/gltf_loader.cpp
-  scene/gltf_prevalidate.cpp
+  scene/gltf_document.cpp
+  scene/gltf_images.cpp
   scene/scene_source.cpp
   raster/clipper.cpp
   raster/setup.cpp

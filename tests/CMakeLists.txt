@@ -88,6 +88,23 @@ add_test(NAME reliability.corpus
           ${CMAKE_CURRENT_SOURCE_DIR}/reliability/fuzz_regressions ${CMAKE_CURRENT_BINARY_DIR}/corpus_out)
 set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABELS reliability TIMEOUT 1500)
 
+# The valid-input corpus (glTF 2.0 conformance): one small valid asset per optional field or
+# rule, generated at test time, each loaded and rendered in process and checked against what
+# its manifest line says (tests/reliability/run_valid_corpus.cpp).
+add_executable(tessera_make_valid_corpus reliability/make_valid_corpus.cpp reliability/valid_cases_geometry.cpp
+  reliability/valid_cases_materials.cpp reliability/valid_cases_structure.cpp)
+target_link_libraries(tessera_make_valid_corpus PRIVATE nlohmann_json::nlohmann_json glm::glm PkgConfig::OIIO tessera_warnings)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(tessera_make_valid_corpus PRIVATE -Wno-restrict)
+endif()
+add_executable(tessera_valid_corpus_tests reliability/run_valid_corpus.cpp)
+target_link_libraries(tessera_valid_corpus_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
+add_test(NAME reliability.make_valid_corpus COMMAND tessera_make_valid_corpus ${CMAKE_CURRENT_BINARY_DIR}/valid_corpus)
+set_tests_properties(reliability.make_valid_corpus PROPERTIES FIXTURES_SETUP valid_corpus LABELS reliability)
+add_test(NAME reliability.valid_corpus COMMAND tessera_valid_corpus_tests)
+set_tests_properties(reliability.valid_corpus PROPERTIES FIXTURES_REQUIRED valid_corpus LABELS reliability
+  ENVIRONMENT TESSERA_VALID_CORPUS=${CMAKE_CURRENT_BINARY_DIR}/valid_corpus)
+
 # The debugger recipe (docs/debugging.md), in gdb batch mode: needs a build with debug info
 # and no optimisation, so it runs in the `debug` preset (`ctest --preset debug -L debugger`).
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")

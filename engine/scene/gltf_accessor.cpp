@@ -88,6 +88,10 @@ Strided checked_view(const AccessorContext& ctx, const std::string& path, int vi
     if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size()))
         fail(ctx, vpath + ".buffer", "index " + std::to_string(view.buffer) + " is out of range");
     const auto& buffer = m.buffers[static_cast<std::size_t>(view.buffer)];
+    if (ctx.absent_buffers && static_cast<std::size_t>(view.buffer) < ctx.absent_buffers->size() &&
+        !(*ctx.absent_buffers)[static_cast<std::size_t>(view.buffer)].empty())
+        fail(ctx, vpath + ".buffer", "buffers[" + std::to_string(view.buffer) + "] has no data to read: " +
+                                         (*ctx.absent_buffers)[static_cast<std::size_t>(view.buffer)]);
     if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
         fail(ctx, vpath + ".byteLength", "byteOffset " + std::to_string(view.byteOffset) + " + byteLength " +
                                              std::to_string(view.byteLength) + " exceeds buffers[" +

@@ -15,6 +15,7 @@ namespace tessera::gltf {
 struct AccessorContext {
     const tinygltf::Model& model;
     std::string file;  // for messages: "<file>: accessors[3].count: ..."
+    const std::vector<std::string>* absent_buffers = nullptr;  // per buffer: why it has no data ("" if it has)
 };
 
 // Reads accessor `index` as `components` floats per element. Integer components are

@@ -15,24 +15,37 @@
 #include "core/color.hpp"
 #include "core/error.hpp"
 #include "scene/gltf_accessor.hpp"
-#include "scene/gltf_prevalidate.hpp"
+#include "scene/gltf_document.hpp"
+#include "scene/gltf_images.hpp"
 
 namespace tessera {
 namespace {
 
 using gltf::AccessorContext;
 
+// KHR_texture_transform: uv' = T * R * S * (u, v, 1), baked into a mesh's TEXCOORD_0 at load
+// (a primitive has one material, so the bake is exact). Identity when the extension is absent.
+struct UvTransform {
+    glm::mat3 m{1.0f};
+    bool identity = true;
+};
+
 struct Loader {
     const tinygltf::Model& model;
-    std::string file;
+    const gltf::Document& doc;
+    std::string file, base_dir;
     Scene scene;
+    std::vector<int> texture_index;       // per glTF texture: its Scene::textures index, -1 if left out
+    std::vector<UvTransform> material_uv; // per glTF material
     std::vector<int> mesh_base;     // first Scene::meshes index of each glTF mesh's primitives
     std::vector<int> mesh_count;    // number of Scene meshes made from each glTF mesh
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
         throw InputError(file + ": " + path + ": " + what);
     }
-    AccessorContext ctx() const { return {model, file}; }
+    AccessorContext ctx() const { return {model, file, &doc.absent_buffers}; }
+    int texture_of(const tinygltf::TextureInfo& t, const std::string& path);
+    UvTransform uv_transform(const tinygltf::TextureInfo& t, const std::string& path) const;
 
     void load_textures();
     void load_materials();
@@ -59,39 +72,39 @@ Filter to_filter(int mode, Filter fallback) {
     }
 }
 
+// Extensions that give a texture another image in place of (or as well as) `source`, tried
+// first when present; `source` is then the fallback (EXT_texture_webp, KHR_texture_basisu).
+constexpr const char* kImageExtensions[] = {"EXT_texture_webp", "KHR_texture_basisu", "MSFT_texture_dds"};
+
 void Loader::load_textures() {
+    const gltf::ImageSources images{doc.images, model, file, base_dir};
     for (std::size_t t = 0; t < model.textures.size(); ++t) {
         const auto& tex = model.textures[t];
         const std::string path = "textures[" + std::to_string(t) + "]";
+        std::vector<std::pair<int, std::string>> candidates;  // image index, where it came from
+        for (const char* ext : kImageExtensions)
+            if (auto it = tex.extensions.find(ext); it != tex.extensions.end() && it->second.Has("source"))
+                candidates.emplace_back(it->second.Get("source").GetNumberAsInt(), path + ".extensions." + ext + ".source");
+        if (tex.source >= 0) candidates.emplace_back(tex.source, path + ".source");
         Texture out;
         out.name = tex.name;
-        if (tex.source < 0 || tex.source >= static_cast<int>(model.images.size()))
-            fail(path + ".source", "image index " + std::to_string(tex.source) + " is out of range");
-        const auto& img = model.images[static_cast<std::size_t>(tex.source)];
-        const std::string ipath = "images[" + std::to_string(tex.source) + "]";
-        if (img.width <= 0 || img.height <= 0 || img.image.empty())
-            fail(ipath, "image '" + img.uri + "' could not be decoded");
-        if (img.bits != 8 && img.bits != 16) fail(ipath, "unsupported bit depth " + std::to_string(img.bits));
-        const auto comps = static_cast<std::size_t>(img.component);
-        const std::size_t bytes_per = static_cast<std::size_t>(img.bits / 8);
-        const std::size_t n = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
-        if (comps < 1 || comps > 4 || img.image.size() < n * comps * bytes_per)
-            fail(ipath, "decoded data is shorter than width x height x components");
-        out.width = img.width;
-        out.height = img.height;
-        out.texels.resize(n);
-        auto channel = [&](std::size_t i, std::size_t c) -> float {
-            if (bytes_per == 1) return static_cast<float>(img.image[i * comps + c]) / 255.0f;
-            const std::size_t o = (i * comps + c) * 2;
-            return static_cast<float>(img.image[o] | (img.image[o + 1] << 8)) / 65535.0f;
-        };
-        for (std::size_t i = 0; i < n; ++i) {
-            // Base colour textures are sRGB-encoded (glTF 2.0 spec 3.9.2); alpha is linear.
-            const float r = srgb_to_linear(channel(i, 0));
-            const float g = comps >= 3 ? srgb_to_linear(channel(i, 1)) : r;
-            const float b = comps >= 3 ? srgb_to_linear(channel(i, 2)) : r;
-            const float a = comps == 4 ? channel(i, 3) : (comps == 2 ? channel(i, 1) : 1.0f);
-            out.texels[i] = glm::vec4(r, g, b, a);
+        std::string why;
+        bool decoded = false;
+        for (const auto& [image, from] : candidates) {
+            std::string reason;
+            // Base colour and emissive, the textures drawn, are sRGB-encoded (glTF 2.0 spec 3.9.2).
+            if (gltf::decode_image(images, image, true, out, reason)) {
+                decoded = true;
+                break;
+            }
+            why += (why.empty() ? "" : "; ") + from + " = images[" + std::to_string(image) + "]: " + reason;
+        }
+        if (!decoded) {
+            if (candidates.empty()) why = "it has no source (valid glTF: an extension may supply the image)";
+            warn(file + ": " + path + ": no image Tessera can decode (" + why +
+                 "); the texture is left out and its materials use their factors alone");
+            texture_index.push_back(-1);
+            continue;
         }
         if (tex.sampler >= 0) {
             if (tex.sampler >= static_cast<int>(model.samplers.size()))
@@ -102,8 +115,43 @@ void Loader::load_textures() {
             out.mag_filter = to_filter(s.magFilter, Filter::Linear);
             out.min_filter = to_filter(s.minFilter, Filter::Linear);
         }
+        texture_index.push_back(static_cast<int>(scene.textures.size()));
         scene.textures.push_back(std::move(out));
     }
+}
+
+int Loader::texture_of(const tinygltf::TextureInfo& t, const std::string& path) {
+    if (t.index < 0) return -1;
+    if (t.index >= static_cast<int>(texture_index.size()))
+        fail(path + ".index", "texture " + std::to_string(t.index) + " is out of range");
+    const auto tc = t.extensions.find("KHR_texture_transform");
+    const int set = tc != t.extensions.end() && tc->second.Has("texCoord") ? tc->second.Get("texCoord").GetNumberAsInt() : t.texCoord;
+    if (set != 0)
+        warn(file + ": " + path + ".texCoord: only TEXCOORD_0 is supported; TEXCOORD_0 is used");
+    return texture_index[static_cast<std::size_t>(t.index)];
+}
+
+UvTransform Loader::uv_transform(const tinygltf::TextureInfo& t, const std::string& path) const {
+    UvTransform out;
+    const auto it = t.extensions.find("KHR_texture_transform");
+    if (t.index < 0 || it == t.extensions.end()) return out;
+    const tinygltf::Value& v = it->second;
+    auto vec2 = [&](const char* key, glm::vec2 fallback) {
+        if (!v.Has(key)) return fallback;
+        const tinygltf::Value& a = v.Get(key);
+        if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber())
+            fail(path + ".extensions.KHR_texture_transform." + key, "must be an array of 2 numbers");
+        return glm::vec2(static_cast<float>(a.Get(0).GetNumberAsDouble()), static_cast<float>(a.Get(1).GetNumberAsDouble()));
+    };
+    const glm::vec2 offset = vec2("offset", glm::vec2(0.0f)), scale = vec2("scale", glm::vec2(1.0f));
+    const float r = v.Has("rotation") ? static_cast<float>(v.Get("rotation").GetNumberAsDouble()) : 0.0f;
+    // The extension's matrices, column-major: translation * rotation * scale.
+    const glm::mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+    const glm::mat3 rotation(std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r), 0, 0, 0, 1);
+    const glm::mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+    out.m = translation * rotation * scaling;
+    out.identity = out.m == glm::mat3(1.0f);
+    return out;
 }
 
 void Loader::load_materials() {
@@ -114,24 +162,36 @@ void Loader::load_materials() {
         out.name = m.name;
         const auto& f = m.pbrMetallicRoughness.baseColorFactor;
         if (f.size() == 4) out.base_color = glm::vec4(f[0], f[1], f[2], f[3]);
-        const auto& t = m.pbrMetallicRoughness.baseColorTexture;
-        if (t.index >= 0) {
-            if (t.index >= static_cast<int>(scene.textures.size()))
-                fail(path + ".pbrMetallicRoughness.baseColorTexture.index", "texture " + std::to_string(t.index) +
-                                                                               " is out of range");
-            if (t.texCoord != 0)
-                warn(file + ": " + path + ".pbrMetallicRoughness.baseColorTexture.texCoord: only TEXCOORD_0 is "
-                     "supported; TEXCOORD_0 is used");
-            out.base_color_texture = t.index;
-        }
-        if (m.emissiveTexture.index >= 0) {
-            if (m.emissiveTexture.index >= static_cast<int>(scene.textures.size()))
-                fail(path + ".emissiveTexture.index", "texture " + std::to_string(m.emissiveTexture.index) + " is out of range");
-            out.emissive_texture = m.emissiveTexture.index;
-        }
+        const std::string base_path = path + ".pbrMetallicRoughness.baseColorTexture";
+        out.base_color_texture = texture_of(m.pbrMetallicRoughness.baseColorTexture, base_path);
+        out.emissive_texture = texture_of(m.emissiveTexture, path + ".emissiveTexture");
         if (m.emissiveFactor.size() == 3)
             out.emissive = glm::vec3(m.emissiveFactor[0], m.emissiveFactor[1], m.emissiveFactor[2]);
+        if (auto it = m.extensions.find("KHR_materials_emissive_strength"); it != m.extensions.end() && it->second.Has("emissiveStrength")) {
+            const double k = it->second.Get("emissiveStrength").GetNumberAsDouble();
+            if (!(k >= 0.0) || !std::isfinite(k))
+                fail(path + ".extensions.KHR_materials_emissive_strength.emissiveStrength", "must be a finite number >= 0");
+            out.emissive *= static_cast<float>(k);
+        }
         out.double_sided = m.doubleSided;
+        // One transform per mesh's uv0: the base colour's, else the emissive texture's.
+        const UvTransform base_uv = uv_transform(m.pbrMetallicRoughness.baseColorTexture, base_path);
+        const UvTransform emissive_uv = uv_transform(m.emissiveTexture, path + ".emissiveTexture");
+        UvTransform uv = base_uv.identity && m.pbrMetallicRoughness.baseColorTexture.index < 0 ? emissive_uv : base_uv;
+        if (out.base_color_texture >= 0 && out.emissive_texture >= 0 && base_uv.m != emissive_uv.m)
+            warn(file + ": " + path + ".emissiveTexture.extensions.KHR_texture_transform: differs from the base colour's; "
+                 "both textures use the base colour's transform");
+        // KHR_materials_unlit: the base colour is the result, unlit. Drawn as emission of the
+        // base colour with a black albedo, so lights, the ambient term and AO (with the default
+        // --ao-apply ambient) leave it unchanged.
+        if (m.extensions.count("KHR_materials_unlit")) {
+            out.emissive = glm::vec3(out.base_color);
+            out.emissive_texture = out.base_color_texture;
+            out.base_color = glm::vec4(0.0f, 0.0f, 0.0f, out.base_color.a);
+            out.base_color_texture = -1;
+            uv = base_uv;
+        }
+        material_uv.push_back(uv);
         scene.materials.push_back(out);
     }
 }
@@ -189,7 +249,10 @@ void Loader::add_primitive(int mesh_index, int prim_index) {
         return;
     }
     const auto pos_it = prim.attributes.find("POSITION");
-    if (pos_it == prim.attributes.end()) fail(path + ".attributes", "has no POSITION");
+    if (pos_it == prim.attributes.end()) {  // valid glTF (POSITION is optional); nothing to draw
+        warn(file + ": " + label + ": has no POSITION; the primitive is skipped");
+        return;
+    }
     Mesh mesh;
     mesh.name = gmesh.name.empty() ? "mesh" + std::to_string(mesh_index) : gmesh.name;
     if (gmesh.primitives.size() > 1) mesh.name += "/" + std::to_string(prim_index);
@@ -209,6 +272,10 @@ void Loader::add_primitive(int mesh_index, int prim_index) {
         const std::vector<float> uv = gltf::read_floats(ctx(), it->second, 2);
         if (uv.size() / 2 != nverts) fail(path + ".attributes.TEXCOORD_0", "count differs from POSITION's");
         for (std::size_t i = 0; i < nverts; ++i) mesh.uv0.emplace_back(uv[2 * i], uv[2 * i + 1]);
+        if (mesh.material >= 0 && !material_uv[static_cast<std::size_t>(mesh.material)].identity) {
+            const glm::mat3& t = material_uv[static_cast<std::size_t>(mesh.material)].m;
+            for (glm::vec2& p : mesh.uv0) p = glm::vec2(t * glm::vec3(p, 1.0f));
+        }
     }
     std::vector<std::uint32_t> idx;
     if (prim.indices >= 0) {
@@ -365,25 +432,44 @@ Scene load_gltf(const std::string& path) {
     return load_gltf_memory(bytes.data(), bytes.size(), path, base_dir.empty() ? "." : base_dir);
 }
 
+// The extensions Tessera implements; a file may require these and no others.
+constexpr const char* kSupportedExtensions[] = {
+    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+    "KHR_mesh_quantization", "KHR_texture_transform",      "EXT_texture_webp"};
+
+bool supported(const std::string& e) {
+    for (const char* s : kSupportedExtensions)
+        if (e == s) return true;
+    return false;
+}
+
 Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::string& path, const std::string& base_dir) {
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
     std::string err, warning;
-    // GLB by its magic number (glTF 2.0 spec 4.4.1), whatever the file is called.
-    const bool binary = size >= 4 && std::memcmp(data, "glTF", 4) == 0;
     if (size > kMaxGltfFileBytes) throw InputError(path + ": larger than the file size limit");
-    gltf::prevalidate(data, size, path, base_dir);
-    const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warning, data, static_cast<unsigned int>(size), base_dir)
-                           : gltf.LoadASCIIFromString(&model, &err, &warning, reinterpret_cast<const char*>(data),
-                                                      static_cast<unsigned int>(size), base_dir);
+    const gltf::Document doc = gltf::prepare(data, size, path, base_dir);
+    // GLB by its magic number (glTF 2.0 spec 4.4.1), whatever the file is called.
+    const bool binary = doc.bytes.size() >= 4 && std::memcmp(doc.bytes.data(), "glTF", 4) == 0;
+    const bool ok = binary ? gltf.LoadBinaryFromMemory(&model, &err, &warning, doc.bytes.data(),
+                                                       static_cast<unsigned int>(doc.bytes.size()), base_dir)
+                           : gltf.LoadASCIIFromString(&model, &err, &warning, reinterpret_cast<const char*>(doc.bytes.data()),
+                                                      static_cast<unsigned int>(doc.bytes.size()), base_dir);
     if (!warning.empty()) warn(path + ": " + readable_tinygltf_message(warning));
     if (!ok)
         throw InputError(path + ": cannot load glTF: " + (err.empty() ? std::string("unknown error") : readable_tinygltf_message(err)));
-    for (const auto& e : model.extensionsRequired)
-        if (e != "KHR_lights_punctual" && e != "KHR_materials_emissive_strength")
-            throw InputError(path + ": extensionsRequired: '" + e + "' is not supported");
+    for (std::size_t i = 0; i < model.extensionsRequired.size(); ++i)
+        if (!supported(model.extensionsRequired[i]))
+            throw InputError(path + ": extensionsRequired[" + std::to_string(i) + "]: '" + model.extensionsRequired[i] +
+                             "' is not supported, and the file cannot be drawn without it");
+    for (std::size_t i = 0; i < model.extensionsUsed.size(); ++i)
+        if (!supported(model.extensionsUsed[i]) &&
+            std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), model.extensionsUsed[i]) ==
+                model.extensionsRequired.end())
+            warn(path + ": extensionsUsed[" + std::to_string(i) + "]: '" + model.extensionsUsed[i] +
+                 "' is not supported; it is ignored and what the file gives without it is drawn");
 
-    Loader loader{model, path, {}, {}, {}};
+    Loader loader{model, doc, path, base_dir, {}, {}, {}, {}, {}};
     loader.scene.source = path;
     loader.load_textures();
     loader.load_materials();

@@ -332,5 +332,29 @@ TEST(GltfLoaderErrors, MissingTextureImageFile) {
     expect_error(b.write("missing_tex.gltf"), {"missing_tex.gltf", "does_not_exist.png"});
 }
 
+// A buffer Tessera cannot have (remote, or no uri in a .gltf) is valid while nothing reads it
+// (the valid corpus); a draw that reads it is refused, naming the buffer and why.
+TEST(GltfLoaderErrors, ReadingARemoteBufferNamesIt) {
+    GltfBuilder b;
+    b.add_triangle_node();
+    const std::string path = b.write("remote_read.gltf");
+    json d = json::parse(std::ifstream(path));
+    d["buffers"].push_back({{"byteLength", 64}, {"uri", "https://example.com/data.bin"}});
+    d["bufferViews"][0]["buffer"] = 1;
+    expect_error(test::write_text("remote_read2.gltf", d.dump()),
+                 {"remote_read2.gltf", "bufferViews[0].buffer", "buffers[1]", "remote URIs are not fetched"});
+}
+
+TEST(GltfLoaderErrors, ReadingABufferWithoutUriNamesIt) {
+    GltfBuilder b;
+    b.add_triangle_node();
+    const std::string path = b.write("nouri_read.gltf");
+    json d = json::parse(std::ifstream(path));
+    d["buffers"].push_back({{"byteLength", 64}});
+    d["bufferViews"][1]["buffer"] = 1;
+    expect_error(test::write_text("nouri_read2.gltf", d.dump()), {"bufferViews[1].buffer", "buffers[1]", "has no uri"});
+}
+
+
 }  // namespace
 }  // namespace tessera
