@@ -31,6 +31,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 # Embree 3 traces the rays of the ground-truth AO and the path tracer (engine/reference/).
 find_package(embree 3 REQUIRED)
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 as an include dir and fails

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 packages=(
-  cmake make g++ pkg-config git
+  cmake make g++ pkg-config git zlib1g-dev
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev libcli11-dev libembree-dev fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev

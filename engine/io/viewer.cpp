@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include <glm/gtc/packing.hpp>
+#include <zlib.h>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
@@ -32,8 +33,25 @@ std::string file_base64(const std::filesystem::path& path) {
     return base64(bytes.data(), bytes.size());
 }
 
+// The bytes of `n` elements of `size` bytes regrouped by byte position (every element's first
+// byte, then every second byte, ...), then deflated (zlib format, RFC 1950). Neighbouring
+// pixels share their high bytes, so the regrouped planes compress several times better than
+// the interleaved values (the "shuffle" filter of Blosc and HDF5). The page undoes both with
+// the browser's DecompressionStream('deflate').
+std::string packed_base64(const void* data, std::size_t n, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    std::vector<unsigned char> planes(n * size);
+    for (std::size_t b = 0; b < size; ++b)
+        for (std::size_t i = 0; i < n; ++i) planes[b * n + i] = p[i * size + b];
+    uLongf len = compressBound(static_cast<uLong>(planes.size()));
+    std::vector<unsigned char> z(len);
+    if (compress2(z.data(), &len, planes.data(), static_cast<uLong>(planes.size()), 6) != Z_OK)
+        throw InputError("viewer: zlib could not compress a buffer");
+    return base64(z.data(), len);
+}
+
 // A buffer's values as JSON for the page: float32 where precision matters (depth), half
-// floats elsewhere (a third of the size; 3 significant digits), bytes for 8-bit buffers.
+// floats elsewhere (3 significant digits), bytes for 8-bit buffers; packed as above.
 template <class T>
 std::string buffer_json(const char* name, const Image<T>& img, int channels, const char* type) {
     std::string data;
@@ -42,11 +60,11 @@ std::string buffer_json(const char* name, const Image<T>& img, int channels, con
     if (std::string(type) == "f16") {
         std::vector<std::uint16_t> half(n);
         for (std::size_t i = 0; i < n; ++i) half[i] = glm::packHalf1x16(f[i]);
-        data = base64(half.data(), n * 2);
+        data = packed_base64(half.data(), n, 2);
     } else if (std::string(type) == "u8") {
-        data = base64(img.data(), n);
+        data = packed_base64(img.data(), n, 1);
     } else {
-        data = base64(f, n * 4);
+        data = packed_base64(f, n, 4);
     }
     return std::string("\"") + name + "\":{\"channels\":" + std::to_string(channels) + ",\"type\":\"" + type + "\",\"data\":\"" + data + "\"}";
 }
@@ -75,9 +93,13 @@ const FRAME = %FRAME%;
 const IMAGES = %IMAGES%;
 const BUFFERS = {%BUFFERS%};
 const W = FRAME.width, H = FRAME.height;
-function decode(b) {
-  const bin = atob(b.data), bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+// base64 -> inflate -> the byte planes put back in place -> typed values (viewer.cpp, packed_base64).
+async function decode(b) {
+  const bin = atob(b.data), z = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; ++i) z[i] = bin.charCodeAt(i);
+  const planes = new Uint8Array(await new Response(new Blob([z]).stream().pipeThrough(new DecompressionStream('deflate'))).arrayBuffer());
+  const size = b.type === 'f32' ? 4 : b.type === 'f16' ? 2 : 1, n = planes.length / size, bytes = new Uint8Array(planes.length);
+  for (let k = 0; k < size; ++k) for (let i = 0; i < n; ++i) bytes[i * size + k] = planes[k * n + i];
   if (b.type === 'f32') return new Float32Array(bytes.buffer);
   if (b.type === 'u8') return bytes;
   const h = new Uint16Array(bytes.buffer), f = new Float32Array(h.length);
@@ -88,7 +110,9 @@ function decode(b) {
   return f;
 }
 const values = {};
-for (const name in BUFFERS) values[name] = {channels: BUFFERS[name].channels, type: BUFFERS[name].type, data: decode(BUFFERS[name])};
+const decoded = Promise.all(Object.keys(BUFFERS).map(async name => {
+  values[name] = {channels: BUFFERS[name].channels, type: BUFFERS[name].type, data: await decode(BUFFERS[name])};
+}));
 const canvas = document.getElementById('canvas'), ctx = canvas.getContext('2d');
 let zoom = Math.max(1, Math.floor(900 / W)), stage = Object.keys(IMAGES).includes('final.png') ? 'final.png' : Object.keys(IMAGES)[0];
 let pinned = null;
@@ -126,13 +150,16 @@ for (const name in IMAGES) {
   b.onclick = () => show(name); stages.appendChild(b);
 }
 document.getElementById('meta').textContent = FRAME.scene + ', ' + W + 'x' + H + ', camera ' + FRAME.camera;
-show(stage);
-// #click=X,Y: click that pixel once the image is drawn (for links and for tests).
-const m = /click=(\d+),(\d+)/.exec(location.hash);
-if (m) img.addEventListener('load', () => {
-  const x = +m[1], y = +m[2], r = canvas.getBoundingClientRect();
-  canvas.dispatchEvent(new MouseEvent('click', {clientX: r.left + (x + 0.5) * zoom, clientY: r.top + (y + 0.5) * zoom, bubbles: true}));
-}, {once: true});
+// The values are inflated before the first image is shown, so a hover always finds them.
+decoded.then(() => {
+  // #click=X,Y: click that pixel once the image is drawn (for links and for tests).
+  const m = /click=(\d+),(\d+)/.exec(location.hash);
+  if (m) img.addEventListener('load', () => {
+    const x = +m[1], y = +m[2], r = canvas.getBoundingClientRect();
+    canvas.dispatchEvent(new MouseEvent('click', {clientX: r.left + (x + 0.5) * zoom, clientY: r.top + (y + 0.5) * zoom, bubbles: true}));
+  }, {once: true});
+  show(stage);
+});
 </script></body></html>
 )HTML";
 
