@@ -13,8 +13,11 @@ endif()
 # The instructor's check that a kit holds no solution in any form (scripts/lab.sh kit).
 add_executable(tessera_solution_check tools/solution_check.cpp)
 target_link_libraries(tessera_solution_check PRIVATE tessera_warnings)
+# The instructor's gradebook for a batch of submissions (scripts/lab.sh grade-all).
+add_executable(tessera_gradebook tools/gradebook.cpp)
+target_link_libraries(tessera_gradebook PRIVATE nlohmann_json::nlohmann_json tessera_warnings)
 
-add_library(tessera_lab_common OBJECT common/grader.cpp)
+add_library(tessera_lab_common OBJECT common/grader.cpp common/grade_report.cpp)
 target_link_libraries(tessera_lab_common PUBLIC tessera_engine_objects PRIVATE tessera_warnings)
 
 # A grader for `lab` that links `student_file` in place of the engine's file `real_file`
@@ -69,6 +72,32 @@ foreach(line IN LISTS lab_lines)
     target_link_libraries(${lab}_grader_solution PRIVATE tessera_engine tessera_warnings)
   endif()
   list(APPEND tessera_labs ${lab})
+  set(tessera_lab_${lab}_file ${real_file})
   set(tessera_lab_${lab}_file ${real_file} PARENT_SCOPE)
 endforeach()
+
+# Batch grading (scripts/lab.sh grade-all): one grader per submission, built like a mutant's:
+# only the student's file is compiled, warnings not as errors. TESSERA_LAB_SUBMISSIONS names
+# a file of "target<TAB>lab<TAB>path" lines written by lab.sh.
+set(TESSERA_LAB_SUBMISSIONS "" CACHE FILEPATH "scripts/lab.sh grade-all: the submissions to build graders for")
+if(TESSERA_LAB_SUBMISSIONS AND EXISTS "${TESSERA_LAB_SUBMISSIONS}" AND NOT tessera_lab_kit)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TESSERA_LAB_SUBMISSIONS})
+  file(STRINGS ${TESSERA_LAB_SUBMISSIONS} submissions)
+  foreach(line IN LISTS submissions)
+    string(REPLACE "\t" ";" fields "${line}")
+    list(GET fields 0 target)
+    list(GET fields 1 lab)
+    list(GET fields 2 file)
+    tessera_lab_grader(${target} ${lab} ${tessera_lab_${lab}_file} ${file})
+    set_source_files_properties(${file} PROPERTIES COMPILE_OPTIONS "-Wno-error;-Wno-unused-parameter")
+    # Built only when asked for by name: one submission that does not compile must not break
+    # the build of everything else.
+    set_target_properties(${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+    foreach(isa IN LISTS tessera_shader_isas)
+      if(TARGET ${target}_file_${isa})
+        set_target_properties(${target}_file_${isa} PROPERTIES EXCLUDE_FROM_ALL ON)
+      endif()
+    endforeach()
+  endforeach()
+endif()
 set(tessera_labs ${tessera_labs} PARENT_SCOPE)

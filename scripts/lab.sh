@@ -1,33 +1,22 @@
 #!/usr/bin/env bash
 # The labs (labs/README.md).
 #   scripts/lab.sh list                      the labs, and the file each one has you write
-#   scripts/lab.sh grade LAB [--solution]    build and grade your file (or the reference solution)
+#   scripts/lab.sh grade LAB [--solution] [--format text|json|gradescope|github|prairielearn]
+#                  [--results FILE] [--check N.K]
+#                                            build and grade your file (or the reference solution)
+#   scripts/lab.sh build LAB                 build the lab's grader only (CI set-up steps)
 #   scripts/lab.sh expected [LAB...]         instructors: rewrite labs/*/expected from the solutions
 #   scripts/lab.sh kit DIR                   instructors: a student kit in DIR, without solutions
+#   scripts/lab.sh grade-all LAB DIR [--jobs J] [--timeout S] [--out OUT]
+#                                            instructors: grade every submission in DIR (gradebook.csv)
+#   scripts/lab.sh gradescope LAB OUT.zip    instructors: a Gradescope autograder bundle
+#   scripts/lab.sh classroom LAB DIR         instructors: a GitHub Classroom workflow in DIR
 # LAB is a number (3), a short name (lab03) or the folder name (lab03_ssao).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-labs() { grep -E '^lab' labs/labs.txt; }
-resolve() {  # LAB -> folder name
-  local want=$1
-  [[ $want =~ ^[0-9]+$ ]] && want=$(printf 'lab%02d' "$want")
-  local name
-  name=$(labs | awk -v w="$want" '$1 == w || index($1, w "_") == 1 { print $1 }' | head -1)
-  [[ -n $name ]] || { echo "lab.sh: no lab '$1' (scripts/lab.sh list)" >&2; exit 2; }
-  echo "$name"
-}
-student_file() {  # folder -> the file the student edits
-  local lab=$1 real
-  real=$(labs | awk -v l="$lab" '$1 == l { print $2 }')
-  if [[ -f labs/KIT ]]; then echo "$real"; else echo "labs/$lab/$(basename "$real")"; fi
-}
-build() {  # targets...
-  scripts/install-deps.sh
-  cmake --preset release >/dev/null
-  cmake --build --preset release -j2 --target "$@" >/dev/null
-}
+source scripts/lab-lib.sh
 
 cmd=${1:-}
 shift || true
@@ -35,18 +24,38 @@ case $cmd in
   list)
     labs | while read -r lab real; do printf '%-20s %s\n' "$lab" "$(student_file "$lab")"; done ;;
   grade)
-    [[ $# -ge 1 ]] || { echo "usage: scripts/lab.sh grade LAB [--solution]" >&2; exit 2; }
+    [[ $# -ge 1 ]] || { echo "usage: scripts/lab.sh grade LAB [--solution] [--format F] [--results FILE] [--check N.K]" >&2; exit 2; }
     lab=$(resolve "$1")
+    shift
     target=${lab}_grader
-    if [[ ${2:-} == --solution ]]; then
+    pass=()
+    while [[ $# -gt 0 ]]; do
+      case $1 in
+        --solution) target=${lab}_grader_solution ;;
+        --format|--results|--check) [[ $# -ge 2 ]] || { echo "lab.sh: $1 needs a value" >&2; exit 2; }; pass+=("$1" "$2"); shift ;;
+        *) echo "lab.sh grade: unknown option $1" >&2; exit 2 ;;
+      esac
+      shift
+    done
+    if [[ $target == *_solution ]]; then
       [[ -f labs/KIT ]] && { echo "lab.sh: a student kit has no solutions" >&2; exit 2; }
-      target=${lab}_grader_solution
       echo "grading the reference solution of $lab"
     else
       echo "grading $(student_file "$lab")"
     fi
     build "$target"
-    exec "build/release/labs/$target" --out "out/$lab" --expected "labs/$lab/expected" ;;
+    exec "build/release/labs/$target" --out "out/$lab" --expected "labs/$lab/expected" "${pass[@]}" ;;
+  build)
+    [[ $# -eq 1 ]] || { echo "usage: scripts/lab.sh build LAB" >&2; exit 2; }
+    lab=$(resolve "$1")
+    build "${lab}_grader"
+    echo "built build/release/labs/${lab}_grader" ;;
+  grade-all)
+    exec scripts/lab-grade-all.sh "$@" ;;
+  gradescope)
+    exec scripts/lab-gradescope.sh "$@" ;;
+  classroom)
+    exec scripts/lab-classroom.sh "$@" ;;
   expected)
     [[ -f labs/KIT ]] && { echo "lab.sh: a student kit has no solutions" >&2; exit 2; }
     names=()
@@ -83,6 +92,6 @@ case $cmd in
     "$check" labs/labs.txt . "$dest" >&2 || { echo "lab.sh: the kit in $dest holds solution code (above)" >&2; exit 1; }
     echo "wrote a student kit to $dest (labs: $(labs | wc -l)); build and grade there with scripts/lab.sh grade LAB" ;;
   *)
-    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
     [[ -z $cmd ]] && exit 0 || exit 2 ;;
 esac

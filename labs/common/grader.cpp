@@ -1,5 +1,7 @@
 #include "grader.hpp"
 
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -7,6 +9,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
 namespace tessera::lab {
@@ -37,6 +40,19 @@ FloatImage from(const Image<T>& img, const float* (*texel)(const T&)) {
     for (const T& t : img.texels())
         for (int c = 0; c < N; ++c) out.data.push_back(texel(t)[c]);
     return out;
+}
+
+double now_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// "lab03_ssao" -> "3".
+std::string lab_number(const std::string& lab) {
+    std::size_t i = 3;
+    while (i < lab.size() && lab[i] == '0') ++i;
+    std::size_t j = i;
+    while (j < lab.size() && std::isdigit(static_cast<unsigned char>(lab[j]))) ++j;
+    return lab.substr(i, j - i);
 }
 
 }  // namespace
@@ -85,18 +101,39 @@ Grader::Grader(std::string lab, std::string title, int argc, char** argv)
         if (a == "--out" && i + 1 < argc) out_ = argv[++i];
         else if (a == "--expected" && i + 1 < argc) expected_ = argv[++i];
         else if (a == "--write-expected") write_expected_ = true;
+        else if (a == "--format" && i + 1 < argc && is_report_format(argv[i + 1])) format_ = argv[++i];
+        else if (a == "--results" && i + 1 < argc) results_ = argv[++i];
+        else if (a == "--check" && i + 1 < argc) only_ = argv[++i];
         else {
-            std::fprintf(stderr, "usage: %s [--out DIR] [--expected DIR] [--write-expected]\n", argv[0]);
+            std::fprintf(stderr,
+                         "usage: %s [--out DIR] [--expected DIR] [--write-expected]\n"
+                         "       [--format text|json|gradescope|github|prairielearn] [--results FILE] [--check N.K]\n",
+                         argv[0]);
             std::exit(2);
         }
     }
+    if (results_.empty()) results_ = out_ / (format_ == "github" ? "classroom.json" : "results.json");
     std::filesystem::create_directories(out_);
+    if (format_ != "text") std::filesystem::create_directories(std::filesystem::absolute(results_).parent_path());
     if (write_expected_) std::filesystem::create_directories(expected_);
     io::configure_image_library();
+    report_.lab = lab_;
+    report_.title = title;
+    started_ = now_seconds();
     std::printf("%s: %s\n", lab_.c_str(), title.c_str());
+    write_results();
+}
+
+void Grader::write_results() const {
+    if (format_ == "text") return;
+    GradeReport r = report_;
+    r.seconds = now_seconds() - started_;
+    io::write_text_atomically(results_, render_report(r, format_));
 }
 
 void Grader::check(int points, const std::string& what, const std::function<std::string()>& fn) {
+    const std::string number = lab_number(lab_) + "." + std::to_string(++numbered_);
+    if (!only_.empty() && only_ != number) return;
     std::string failure;
     try {
         failure = fn();
@@ -109,6 +146,8 @@ void Grader::check(int points, const std::string& what, const std::function<std:
     std::printf("  [%s] %2d/%-2d %s%s%s\n", failure.empty() ? "PASS" : "FAIL", failure.empty() ? points : 0, points,
                 what.c_str(), failure.empty() ? "" : "\n              ", failure.c_str());
     std::fflush(stdout);
+    report_.checks.push_back({number, what, points, failure.empty() ? points : 0, failure});
+    write_results();
 }
 
 std::string mistake(const std::string& id, const std::string& description, const std::string& evidence) {
@@ -125,6 +164,8 @@ void Grader::diagnose(const std::string& id, const std::string& description, con
     if (evidence.empty()) return;
     std::printf("  likely mistake: %s\n              %s\n", mistake(id, description).c_str(), evidence.c_str());
     std::fflush(stdout);
+    report_.mistakes.push_back({id, description, evidence});
+    write_results();
 }
 
 FloatImage Grader::input(const std::string& name, const std::function<FloatImage()>& make) {
@@ -170,7 +211,15 @@ void Grader::compare(int points, const std::string& what, const FloatImage& got,
 }
 
 int Grader::finish() {
+    if (!only_.empty() && report_.checks.empty()) {
+        std::fprintf(stderr, "%s has no check %s (checks %s.1 to %s.%d)\n", lab_.c_str(), only_.c_str(),
+                     lab_number(lab_).c_str(), lab_number(lab_).c_str(), numbered_);
+        return 2;
+    }
     std::printf("score: %d/%d%s\n", earned_, points_, failed_ ? "" : " -- every check passed");
+    report_.finished = true;
+    write_results();
+    if (format_ != "text") std::printf("results (%s): %s\n", format_.c_str(), results_.string().c_str());
     return failed_ ? 1 : 0;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "grade_report.hpp"
 
 namespace tessera::lab {
 
@@ -30,8 +31,12 @@ ImageRGBA32F to_rgba32f(const FloatImage& img);
 
 class Grader {
 public:
-    // Reads --out DIR (default out/<lab>), --expected DIR (default labs/<lab>/expected) and
-    // --write-expected (the solution grader regenerates the expected files instead).
+    // Reads --out DIR (default out/<lab>), --expected DIR (default labs/<lab>/expected),
+    // --write-expected (the solution grader regenerates the expected files instead),
+    // --format text|json|gradescope|github|prairielearn and --results FILE (where a JSON
+    // format is written; rewritten after every check, so a crash leaves the checks that ran),
+    // and --check N.K (run only check K of lab N; the exit status says whether it passed:
+    // GitHub Classroom's one step per check).
     Grader(std::string lab, std::string title, int argc, char** argv);
 
     // A check worth `points`: `check` returns "" when it passes, else what is wrong. An
@@ -62,10 +67,15 @@ public:
     int finish();
 
 private:
+    void write_results() const;
+
     std::string lab_;
-    std::filesystem::path out_, expected_;
+    std::filesystem::path out_, expected_, results_;
     bool write_expected_ = false;
-    int points_ = 0, earned_ = 0, failed_ = 0;
+    std::string format_ = "text", only_;
+    int points_ = 0, earned_ = 0, failed_ = 0, numbered_ = 0;
+    GradeReport report_;
+    double started_ = 0.0;
 };
 
 // A check's failure message that names a known mistake: "<description> [mistake: <id>]: <evidence>".

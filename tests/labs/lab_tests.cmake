@@ -17,6 +17,37 @@ add_test(NAME lab.starters_state_contracts
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_starters.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tessera_solution_check>)
 set_tests_properties(lab.starters_state_contracts PROPERTIES LABELS lab)
 
+# The graders' results for Gradescope, GitHub Classroom, PrairieLearn and Tessera's JSON,
+# validated against each platform's documented fields (lab 2: its checks are quick).
+add_executable(check_autograder_json labs/check_autograder_json.cpp)
+target_link_libraries(check_autograder_json PRIVATE nlohmann_json::nlohmann_json tessera_warnings)
+add_test(NAME lab.autograding_formats
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_autograding.sh $<TARGET_FILE:lab02_ssao_kernel_grader_solution>
+          $<TARGET_FILE:lab02_ssao_kernel_grader> ${PROJECT_SOURCE_DIR}/labs/lab02_ssao_kernel/expected
+          $<TARGET_FILE:check_autograder_json> ${CMAKE_CURRENT_BINARY_DIR}/lab_autograding)
+set_tests_properties(lab.autograding_formats PROPERTIES LABELS lab)
+
+# The Gradescope bundle, tried in a local /autograder layout: builds a kit from scratch
+# (minutes), so only on request (labs/README.md has the figures of a run).
+option(TESSERA_BUNDLE_TEST "Test the Gradescope autograder bundle (builds a student kit)" OFF)
+if(TESSERA_BUNDLE_TEST)
+  add_test(NAME lab.gradescope_bundle COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_gradescope_bundle.sh ${PROJECT_SOURCE_DIR}
+                                              $<TARGET_FILE:check_autograder_json> ${CMAKE_CURRENT_BINARY_DIR}/lab_bundle)
+  set_tests_properties(lab.gradescope_bundle PROPERTIES LABELS lab RUN_SERIAL ON TIMEOUT 3000)
+endif()
+
+# Batch grading of a generated class (scripts/lab.sh grade-all). It configures and builds the
+# release tree it runs from, so it runs alone, and only in the release build (the one with
+# the mutants: the sanitizer builds have their own trees).
+if(TESSERA_LAB_MUTANTS)
+  add_test(NAME lab.grade_all COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_grade_all.sh ${PROJECT_SOURCE_DIR}
+                                      ${CMAKE_CURRENT_BINARY_DIR}/lab_grade_all)
+  set_tests_properties(lab.grade_all PROPERTIES LABELS lab RUN_SERIAL ON TIMEOUT 900)
+  add_test(NAME lab.classroom COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_classroom.sh ${PROJECT_SOURCE_DIR}
+                                      $<TARGET_FILE:lab02_ssao_kernel_grader_solution> ${CMAKE_CURRENT_BINARY_DIR}/lab_classroom)
+  set_tests_properties(lab.classroom PROPERTIES LABELS lab RUN_SERIAL ON TIMEOUT 600)
+endif()
+
 # Mutation tests of the graders (labs/<lab>/mistakes.md). Each mistake a lab lists is applied
 # to the lab's solution as tests/labs/mutants/<lab>/<id>.txt says (the solution's text, a line
 # "====", the text the student wrote instead; it must occur exactly once; several such edits
