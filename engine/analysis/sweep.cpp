@@ -142,10 +142,10 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
     RenderSettings g = s.base;
     g.ssao.enabled = false;
     g.outputs = {"position", "normal"};
-    FrameResult gbuffer = render_frame(scene, g);
+    ThreadPool pool(s.base.threads);  // one pool for every frame of the sweep
+    FrameResult gbuffer = render_frame(scene, g, pool);
     res.position = *gbuffer.buffers.position;
     const FrameCamera camera = resolve_camera(scene, s.base);
-    ThreadPool pool(s.base.threads);
     const reference::RayScene rays(scene);
     reference::ReferenceAoSettings ref{s.reference_rays, s.base.ssao.radius, s.weighting, s.base.ssao.seed};
     auto t0 = Clock::now();
@@ -170,7 +170,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
         std::vector<double> times;
         ImageR32F ao;
         for (int run = 0; run < std::max(1, s.runs); ++run) {
-            const FrameResult f = render_frame(scene, r);
+            const FrameResult f = render_frame(scene, r, pool);
             times.push_back(pass_ms(f.report, {"ssao_kernel", "ssao", "blur"}));
             if (run == 0) ao = ao_of(f);
         }
@@ -178,7 +178,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
         if (it == converged.end()) {
             RenderSettings rc = r;
             rc.ssao.samples = s.converged_samples;
-            it = converged.emplace(c.family(), ao_of(render_frame(scene, rc))).first;
+            it = converged.emplace(c.family(), ao_of(render_frame(scene, rc, pool))).first;
         }
         SweepRow row;
         row.config = c;
@@ -208,7 +208,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
         d.outputs = {"final"};
         std::vector<double> times;
         for (int run = 0; run < std::max(1, s.runs); ++run) {
-            const FrameResult f = render_frame(scene, d);
+            const FrameResult f = render_frame(scene, d, pool);
             times.push_back(frame_ms(f.report));
             if (run == 0) v.display = display(*f.buffers.final);
         }

@@ -58,8 +58,9 @@ int run_bench(BenchOptions& o) {
     std::vector<std::string> order;
     std::vector<double> frame_ms;
     std::uint64_t triangles = 0, peak_private = 0, buffer_bytes = 0;
+    ThreadPool pool(s.threads);  // one pool for every frame, as a live application keeps one
     for (int i = 0; i < o.warmup + o.frames; ++i) {
-        const FrameResult f = render_frame(scene, s);
+        const FrameResult f = render_frame(scene, s, pool);
         peak_private = std::max(peak_private, private_bytes_now());  // while the frame's buffers are alive
         buffer_bytes = 0;
         for (const BufferInfo& b : f.report.buffers) buffer_bytes += b.bytes;

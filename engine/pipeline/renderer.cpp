@@ -1,6 +1,7 @@
 #include "pipeline/renderer.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "pipeline/frame_checks.hpp"
@@ -87,6 +88,14 @@ std::uint64_t estimate_frame_bytes(const Scene& scene, const RenderSettings& s, 
 FrameResult render_frame(const Scene& scene, const RenderSettings& settings) {
     validate(settings);
     ThreadPool pool(settings.threads);
+    return render_frame(scene, settings, pool);
+}
+
+FrameResult render_frame(const Scene& scene, const RenderSettings& settings, ThreadPool& pool) {
+    validate(settings);
+    if (pool.thread_count() != settings.threads)
+        throw std::invalid_argument("render_frame: a pool of " + std::to_string(pool.thread_count()) +
+                                    " threads for settings.threads = " + std::to_string(settings.threads));
     FrameContext frame{scene, settings, resolve_camera(scene, settings), pool, {}, {}};
     frame.report.threads = settings.threads;
     frame.report.tile = settings.tile;

@@ -303,6 +303,23 @@ TEST(Settings, BadValuesNameTheOption) {
     expect_bad(s, "--camera 3");
 }
 
+// A pool kept across frames (bench, sweep) gives the frames a fresh pool gives, bit for bit,
+// frame after frame; a pool of the wrong size is refused rather than used.
+TEST(ThreadPoolReuse, FramesOnOnePoolEqualFramesOnFreshPools) {
+    const Scene scene = make_cornell_box();
+    const RenderSettings s = small(2);
+    const FrameResult fresh = render_frame(scene, s);
+    ThreadPool pool(2);
+    for (int frame = 0; frame < 3; ++frame) {
+        const FrameResult kept = render_frame(scene, s, pool);
+        EXPECT_EQ(kept.buffers.final->texels(), fresh.buffers.final->texels()) << "frame " << frame;
+        EXPECT_EQ(std::memcmp(kept.buffers.lighting->data(), fresh.buffers.lighting->data(), fresh.buffers.lighting->bytes()), 0)
+            << "frame " << frame;
+    }
+    ThreadPool other(1);
+    EXPECT_THROW(render_frame(scene, s, other), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace tessera
 
