@@ -60,7 +60,7 @@ cp "$file" "$src/@REAL@"
 cd "$src"
 if ! cmake --build --preset release --target @LAB@_grader >"$ag/results/compile.log" 2>&1; then
   give_zero "Your @BASE@ does not compile:
-$(grep -E -A3 'error' "$ag/results/compile.log" | sed "s|$src/||g" | head -40)"
+$(grep -E -A3 'error' "$ag/results/compile.log" | grep -v -E '^g?make' | sed "s|$src/||g" | head -40)"
 fi
 run=()
 if [[ -z ${TESSERA_NO_STUDENT_USER:-} && $(id -u) -eq 0 ]] && id student >/dev/null 2>&1; then
