@@ -93,20 +93,29 @@ const FRAME = %FRAME%;
 const IMAGES = %IMAGES%;
 const BUFFERS = {%BUFFERS%};
 const W = FRAME.width, H = FRAME.height;
-// base64 -> inflate -> the byte planes put back in place -> typed values (viewer.cpp, packed_base64).
-async function decode(b) {
-  const bin = atob(b.data), z = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; ++i) z[i] = bin.charCodeAt(i);
-  const planes = new Uint8Array(await new Response(new Blob([z]).stream().pipeThrough(new DecompressionStream('deflate'))).arrayBuffer());
-  const size = b.type === 'f32' ? 4 : b.type === 'f16' ? 2 : 1, n = planes.length / size, bytes = new Uint8Array(planes.length);
-  for (let k = 0; k < size; ++k) for (let i = 0; i < n; ++i) bytes[i * size + k] = planes[k * n + i];
-  if (b.type === 'f32') return new Float32Array(bytes.buffer);
-  if (b.type === 'u8') return bytes;
-  const h = new Uint16Array(bytes.buffer), f = new Float32Array(h.length);
-  for (let i = 0; i < h.length; ++i) {
-    const s = h[i] >> 15, e = (h[i] >> 10) & 31, m = h[i] & 1023;
-    f[i] = (s ? -1 : 1) * (e === 0 ? m / 1024 * Math.pow(2, -14) : e === 31 ? (m ? NaN : Infinity) : (1 + m / 1024) * Math.pow(2, e - 15));
+// base64 -> inflate -> the byte planes put back in place -> typed values (viewer.cpp,
+// packed_base64). The browser decodes the base64 (a data: URL) and inflates natively; half
+// floats go through a table of all 65536 values.
+let HALF = null;
+function halfTable() {
+  const t = new Float32Array(65536);
+  for (let h = 0; h < 65536; ++h) {
+    const s = h >> 15, e = (h >> 10) & 31, m = h & 1023;
+    t[h] = (s ? -1 : 1) * (e === 0 ? m / 1024 * Math.pow(2, -14) : e === 31 ? (m ? NaN : Infinity) : (1 + m / 1024) * Math.pow(2, e - 15));
   }
+  return t;
+}
+async function decode(b) {
+  const z = await fetch('data:application/octet-stream;base64,' + b.data);
+  const planes = new Uint8Array(await new Response(z.body.pipeThrough(new DecompressionStream('deflate'))).arrayBuffer());
+  const size = b.type === 'f32' ? 4 : b.type === 'f16' ? 2 : 1, n = planes.length / size;
+  if (size === 1) return planes;
+  const bytes = new Uint8Array(planes.length);
+  for (let k = 0; k < size; ++k) for (let i = 0, o = k; i < n; ++i, o += size) bytes[o] = planes[k * n + i];
+  if (b.type === 'f32') return new Float32Array(bytes.buffer);
+  HALF = HALF || halfTable();
+  const h = new Uint16Array(bytes.buffer), f = new Float32Array(h.length);
+  for (let i = 0; i < h.length; ++i) f[i] = HALF[h[i]];
   return f;
 }
 const values = {};
@@ -141,7 +150,13 @@ function pixelText(x, y) {
 }
 function at(ev) { return [Math.min(W - 1, Math.floor(ev.offsetX / zoom)), Math.min(H - 1, Math.floor(ev.offsetY / zoom))]; }
 canvas.addEventListener('mousemove', ev => { if (!pinned) { const p = at(ev); document.getElementById('values').textContent = pixelText(p[0], p[1]); } });
-canvas.addEventListener('click', ev => { pinned = at(ev); document.getElementById('values').textContent = pixelText(pinned[0], pinned[1]); draw(); });
+canvas.addEventListener('click', ev => {
+  pinned = at(ev);
+  const v = document.getElementById('values');
+  v.textContent = pixelText(pinned[0], pinned[1]);
+  v.dataset.shownAt = performance.now().toFixed(0);  // ms since the page began to load (scripts/viewer-load-time.sh)
+  draw();
+});
 document.getElementById('zin').onclick = () => { zoom = Math.min(64, zoom * 2); draw(); };
 document.getElementById('zout').onclick = () => { zoom = Math.max(1, zoom / 2); draw(); };
 const stages = document.getElementById('stages');
@@ -156,7 +171,9 @@ decoded.then(() => {
   const m = /click=(\d+),(\d+)/.exec(location.hash);
   if (m) img.addEventListener('load', () => {
     const x = +m[1], y = +m[2], r = canvas.getBoundingClientRect();
-    canvas.dispatchEvent(new MouseEvent('click', {clientX: r.left + (x + 0.5) * zoom, clientY: r.top + (y + 0.5) * zoom, bubbles: true}));
+    // A quarter into the pixel: Chromium rounds offsetX to a whole CSS pixel, and at zoom 1 a
+    // half would round into the next pixel.
+    canvas.dispatchEvent(new MouseEvent('click', {clientX: r.left + (x + 0.25) * zoom, clientY: r.top + (y + 0.25) * zoom, bubbles: true}));
   }, {once: true});
   show(stage);
 });
