@@ -2,18 +2,28 @@
 # Installs the Debian 12 packages Tessera builds with, if any are missing.
 # Used by scripts/demo.sh and scripts/test.sh; safe to run again (it installs nothing twice).
 #   scripts/install-deps.sh [EXTRA_PACKAGE...]
+#   scripts/install-deps.sh --build-only     what building the engine and the labs' graders
+#                                            needs, without the test tools (a student kit, a
+#                                            Gradescope or GitHub Classroom grader)
 set -euo pipefail
 
-packages=(
-  cmake make g++ pkg-config git zlib1g-dev
+build_packages=(
+  cmake make g++ pkg-config zlib1g-dev
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev libcli11-dev libembree-dev fonts-dejavu-core
-  libgtest-dev libgmock-dev libbenchmark-dev
-  gdb
-  chromium
 )
-# Extra packages for one script only (scripts/fuzz.sh: clang and libFuzzer's runtime).
-packages+=("$@")
+if [[ ${1:-} == --build-only ]]; then
+  packages=("${build_packages[@]}")
+else
+  packages=(
+    "${build_packages[@]}" git
+    libgtest-dev libgmock-dev libbenchmark-dev
+    gdb
+    chromium
+  )
+  # Extra packages for one script only (scripts/fuzz.sh: clang and libFuzzer's runtime).
+  packages+=("$@")
+fi
 
 missing=()
 for p in "${packages[@]}"; do

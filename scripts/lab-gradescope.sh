@@ -30,7 +30,7 @@ cat >"$stage/setup.sh" <<SETUP
 set -euo pipefail
 ag=\${AUTOGRADER_ROOT:-/autograder}
 cd "\$ag/source/tessera"
-scripts/install-deps.sh
+scripts/install-deps.sh --build-only
 cmake --preset release >/dev/null
 cmake --build --preset release -j"\$(nproc)" --target ${lab}_grader >/dev/null
 # The student's code runs as this user (Gradescope's best practices); TESSERA_NO_STUDENT_USER=1

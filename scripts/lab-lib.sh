@@ -16,7 +16,8 @@ student_file() {  # folder -> the file the student edits
   if [[ -f labs/KIT ]]; then echo "$real"; else echo "labs/$lab/$(basename "$real")"; fi
 }
 build() {  # targets...
-  scripts/install-deps.sh
+  # A student kit builds graders only: no test tools (and no browser) to install.
+  if [[ -f labs/KIT ]]; then scripts/install-deps.sh --build-only; else scripts/install-deps.sh; fi
   cmake --preset release >/dev/null
   cmake --build --preset release -j2 --target "$@" >/dev/null
 }
