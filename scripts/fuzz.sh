@@ -15,5 +15,7 @@ trap 'rm -rf "$corpus"' EXIT
 cp tests/scenes/*.gltf tests/cli/bad/* tests/reliability/fuzz_regressions/* "$corpus/"
 runs=()
 [[ $seconds -gt 0 ]] || runs=(-runs=0)
+# OpenImageIO's one known leak on truncated PNGs (tests/lsan.supp says why).
+export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp
 build/fuzz/tests/tessera_fuzz "${runs[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 "$corpus"
 echo "fuzz: $(ls "$corpus" | wc -l) inputs, no crash, leak or timeout"
