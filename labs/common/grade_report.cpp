@@ -7,12 +7,6 @@ namespace {
 
 using nlohmann::json;
 
-int total(const GradeReport& r, int CheckResult::*field) {
-    int sum = 0;
-    for (const CheckResult& c : r.checks) sum += c.*field;
-    return sum;
-}
-
 std::string mistakes_text(const GradeReport& r) {
     std::string out;
     for (const MistakeFound& m : r.mistakes)
@@ -32,7 +26,7 @@ json tessera_json(const GradeReport& r) {
         tests.push_back({{"number", c.number}, {"name", c.name}, {"score", c.earned}, {"max_score", c.points},
                          {"status", c.output.empty() ? "passed" : "failed"}, {"output", c.output}});
     for (const MistakeFound& m : r.mistakes) mistakes.push_back({{"id", m.id}, {"description", m.description}, {"evidence", m.evidence}});
-    return {{"lab", r.lab}, {"title", r.title}, {"score", total(r, &CheckResult::earned)}, {"max_score", total(r, &CheckResult::points)},
+    return {{"lab", r.lab}, {"title", r.title}, {"score", earned_points(r)}, {"max_score", possible_points(r)},
             {"finished", r.finished}, {"execution_time", r.seconds}, {"tests", tests}, {"mistakes", mistakes}};
 }
 
@@ -42,7 +36,7 @@ json gradescope(const GradeReport& r) {
     for (const CheckResult& c : r.checks)
         tests.push_back({{"name", c.name}, {"number", c.number}, {"score", c.earned}, {"max_score", c.points},
                          {"status", c.output.empty() ? "passed" : "failed"}, {"output", c.output}, {"visibility", "visible"}});
-    return {{"score", total(r, &CheckResult::earned)}, {"execution_time", r.seconds}, {"output", summary(r)},
+    return {{"score", earned_points(r)}, {"execution_time", r.seconds}, {"output", summary(r)},
             {"output_format", "text"}, {"visibility", "visible"}, {"stdout_visibility", "hidden"}, {"tests", tests}};
 }
 
@@ -57,7 +51,7 @@ json github(const GradeReport& r) {
                          {"message", c.output}, {"test_code", "scripts/lab.sh grade " + r.lab}, {"filename", ""}, {"line_no", 0},
                          {"duration", 0}});
     }
-    return {{"version", 1}, {"status", r.finished ? (all ? "pass" : "fail") : "error"}, {"max_score", total(r, &CheckResult::points)},
+    return {{"version", 1}, {"status", r.finished ? (all ? "pass" : "fail") : "error"}, {"max_score", possible_points(r)},
             {"tests", tests}};
 }
 
@@ -66,12 +60,24 @@ json prairielearn(const GradeReport& r) {
     json tests = json::array();
     for (const CheckResult& c : r.checks)
         tests.push_back({{"name", c.number + " " + c.name}, {"points", c.earned}, {"max_points", c.points}, {"message", c.output}});
-    const int max = total(r, &CheckResult::points);
-    return {{"gradable", true}, {"score", max > 0 ? static_cast<double>(total(r, &CheckResult::earned)) / max : 0.0},
+    const int max = possible_points(r);
+    return {{"gradable", true}, {"score", max > 0 ? static_cast<double>(earned_points(r)) / max : 0.0},
             {"message", summary(r)}, {"tests", tests}};
 }
 
 }  // namespace
+
+int earned_points(const GradeReport& r) {
+    int sum = 0;
+    for (const CheckResult& c : r.checks) sum += c.earned;
+    return sum;
+}
+
+int possible_points(const GradeReport& r) {
+    int sum = 0;
+    for (const CheckResult& c : r.checks) sum += c.points;
+    return sum;
+}
 
 bool is_report_format(const std::string& f) {
     return f == "text" || f == "json" || f == "gradescope" || f == "github" || f == "prairielearn";

@@ -34,6 +34,10 @@ struct GradeReport {
     bool finished = false;  // false while checks are still running (a crash leaves it so)
 };
 
+// The points earned and the points possible over the checks that ran.
+int earned_points(const GradeReport& report);
+int possible_points(const GradeReport& report);
+
 // "text", "json", "gradescope", "github" or "prairielearn"; false for anything else.
 bool is_report_format(const std::string& format);
 

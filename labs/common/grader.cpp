@@ -1,5 +1,6 @@
 #include "grader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -140,9 +141,6 @@ void Grader::check(int points, const std::string& what, const std::function<std:
     } catch (const std::exception& e) {
         failure = std::string("threw: ") + e.what();
     }
-    points_ += points;
-    if (failure.empty()) earned_ += points;
-    else ++failed_;
     std::printf("  [%s] %2d/%-2d %s%s%s\n", failure.empty() ? "PASS" : "FAIL", failure.empty() ? points : 0, points,
                 what.c_str(), failure.empty() ? "" : "\n              ", failure.c_str());
     std::fflush(stdout);
@@ -216,11 +214,13 @@ int Grader::finish() {
                      lab_number(lab_).c_str(), lab_number(lab_).c_str(), numbered_);
         return 2;
     }
-    std::printf("score: %d/%d%s\n", earned_, points_, failed_ ? "" : " -- every check passed");
+    const bool all_passed = std::all_of(report_.checks.begin(), report_.checks.end(),
+                                        [](const CheckResult& c) { return c.output.empty(); });
+    std::printf("score: %d/%d%s\n", earned_points(report_), possible_points(report_), all_passed ? " -- every check passed" : "");
     report_.finished = true;
     write_results();
     if (format_ != "text") std::printf("results (%s): %s\n", format_.c_str(), results_.string().c_str());
-    return failed_ ? 1 : 0;
+    return all_passed ? 0 : 1;
 }
 
 }  // namespace tessera::lab

@@ -73,7 +73,7 @@ private:
     std::filesystem::path out_, expected_, results_;
     bool write_expected_ = false;
     std::string format_ = "text", only_;
-    int points_ = 0, earned_ = 0, failed_ = 0, numbered_ = 0;
+    int numbered_ = 0;  // checks seen so far, for their numbers N.K
     GradeReport report_;
     double started_ = 0.0;
 };
