@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glb.hpp"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -76,24 +78,8 @@ void set_buffer(json& g, const std::vector<std::uint8_t>& b) { g["buffers"][0]["
 
 std::string make_glb(const json& g) {
     json d = g;
-    const auto bin = buffer_of(g);
     d["buffers"][0].erase("uri");
-    std::string text = d.dump();
-    while (text.size() % 4) text += ' ';
-    std::string out;
-    auto le32 = [&](std::uint32_t v) { for (int k = 0; k < 4; ++k) out += static_cast<char>((v >> (8 * k)) & 0xff); };
-    std::vector<std::uint8_t> padded = bin;
-    while (padded.size() % 4) padded.push_back(0);
-    out += "glTF";
-    le32(2);
-    le32(static_cast<std::uint32_t>(12 + 8 + text.size() + 8 + padded.size()));
-    le32(static_cast<std::uint32_t>(text.size()));
-    out += "JSON";
-    out += text;
-    le32(static_cast<std::uint32_t>(padded.size()));
-    out += std::string("BIN\0", 4);
-    out.append(reinterpret_cast<const char*>(padded.data()), padded.size());
-    return out;
+    return tessera::corpus::glb_container(d.dump(), buffer_of(g));
 }
 
 void mutate_json(Corpus& c, const std::string& seed, const json& g) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "glb.hpp"
 #include "valid_asset.hpp"
 
 namespace fs = std::filesystem;
@@ -30,23 +31,7 @@ struct Writer {
         const std::string file = name + (glb ? ".glb" : ".gltf");
         std::ofstream out(dir / file, std::ios::binary);
         if (glb) {
-            std::string text = d.dump();
-            while (text.size() % 4) text += ' ';
-            Bytes bin = a.blob;
-            while (bin.size() % 4) bin.push_back(0);
-            std::string glbs;
-            auto le32 = [&](std::size_t v) { for (int k = 0; k < 4; ++k) glbs += static_cast<char>((v >> (8 * k)) & 0xff); };
-            glbs += "glTF";
-            le32(2);
-            le32(12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size()));
-            le32(text.size());
-            glbs += "JSON" + text;
-            if (!bin.empty()) {
-                le32(bin.size());
-                glbs += std::string("BIN\0", 4);
-                glbs.append(bin.begin(), bin.end());
-            }
-            out << glbs;
+            out << glb_container(d.dump(), a.blob);
         } else {
             out << d.dump(1);
         }
