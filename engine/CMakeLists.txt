@@ -76,8 +76,8 @@ add_library(tessera_engine STATIC $<TARGET_OBJECTS:tessera_engine_objects>)
 target_include_directories(tessera_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(tessera_engine PUBLIC tessera_shaders ${tessera_engine_deps})
 
-add_executable(tessera
-  cli/main.cpp
+add_library(tessera_cli STATIC
+  cli/run.cpp
   cli/render_command.cpp
   cli/compare_command.cpp
   cli/render_options.cpp
@@ -85,4 +85,9 @@ add_executable(tessera
   cli/sweep_command.cpp
   cli/trace_command.cpp
   cli/bench_command.cpp)
-target_link_libraries(tessera PRIVATE tessera_engine CLI11::CLI11 tessera_warnings)
+target_link_libraries(tessera_cli PUBLIC tessera_engine PRIVATE CLI11::CLI11 tessera_warnings)
+# CLI11 2.1 is header-only and costs ~8 s of code generation per translation unit (its
+# validators are objects with inline constructors); one unity source compiles it once.
+set_target_properties(tessera_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+add_executable(tessera cli/main.cpp)
+target_link_libraries(tessera PRIVATE tessera_cli tessera_warnings)

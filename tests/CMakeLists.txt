@@ -70,7 +70,7 @@ if(TESSERA_FUZZ)
 endif()
 
 # The malformed-input corpus: generated from tests/scenes/ at test time, then every file is run
-# through `tessera render` (tests/reliability/run_corpus.cpp): a clear error (exit 2, naming the
+# through `tessera render`'s code in a process of its own (tests/reliability/run_corpus.cpp): a clear error (exit 2, naming the
 # file) or a render (exit 0), never a crash, a hang, runaway memory or a partial output.
 add_executable(tessera_make_corpus reliability/make_corpus.cpp)
 target_link_libraries(tessera_make_corpus PRIVATE nlohmann_json::nlohmann_json tessera_warnings)
@@ -79,12 +79,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(tessera_make_corpus PRIVATE -Wno-restrict)
 endif()
 add_executable(tessera_run_corpus reliability/run_corpus.cpp)
-target_link_libraries(tessera_run_corpus PRIVATE tessera_warnings)
+target_link_libraries(tessera_run_corpus PRIVATE tessera_cli tessera_warnings)
 add_test(NAME reliability.make_corpus
   COMMAND tessera_make_corpus ${CMAKE_CURRENT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 set_tests_properties(reliability.make_corpus PROPERTIES FIXTURES_SETUP corpus LABELS reliability)
 add_test(NAME reliability.corpus
-  COMMAND tessera_run_corpus $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/corpus
+  COMMAND tessera_run_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus
           ${CMAKE_CURRENT_SOURCE_DIR}/reliability/fuzz_regressions ${CMAKE_CURRENT_BINARY_DIR}/corpus_out)
 set_tests_properties(reliability.corpus PROPERTIES FIXTURES_REQUIRED corpus LABELS reliability TIMEOUT 1500)
 

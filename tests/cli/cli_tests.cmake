@@ -53,7 +53,7 @@ tessera_cli_test(tile_too_small 2 "--tile 4" ${cli_out}/tile render cornell --ti
 
 # SIGINT/SIGTERM during rendering and during writing leave no temporary or partial file.
 add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:tessera> ${cli_out}/interrupt)
-set_tests_properties(cli.interrupt PROPERTIES LABELS cli TIMEOUT 600 RUN_SERIAL TRUE)
+set_tests_properties(cli.interrupt PROPERTIES LABELS cli TIMEOUT 600)
 tessera_cli_test(max_triangles 2 "32 triangles exceed the limit of 20 (--max-triangles)" ${cli_out}/tris render cornell --max-triangles 20 --out ${cli_out}/tris)
 tessera_cli_test(break_pixel_outside 2 "--break-pixel 500,2: outside the 64x36 image" ${cli_out}/bp render cornell --width 64 --height 36 --break-pixel 500,2 --out ${cli_out}/bp)
 tessera_cli_test(break_pixel_stage 2 "unknown stage 'shadow'" ${cli_out}/bp2 render cornell --width 64 --height 36 --break-pixel 5,2:shadow --out ${cli_out}/bp2)

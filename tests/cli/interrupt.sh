@@ -20,10 +20,10 @@ for sig in INT TERM; do
     [[ $status -ne 0 ]] && interrupted=$((interrupted + 1))
     if [[ -d "$out" ]]; then
       if ls -A "$out" | grep -q '\.tmp$'; then echo "FAIL: SIG$sig after ${delay}s left: $(ls -A "$out" | grep tmp)"; fail=1; fi
-      for f in "$out"/*.png "$out"/*.exr; do
-        [[ -e "$f" ]] || continue
-        "$tessera" compare "$f" "$f" >/dev/null 2>&1 || { echo "FAIL: SIG$sig after ${delay}s: $f is unreadable"; fail=1; }
-      done
+      # Each check is a process start (~0.5 s, the dynamic loader): two at a time.
+      unreadable=$(find "$out" -maxdepth 1 \( -name '*.png' -o -name '*.exr' \) -print0 |
+        xargs -0 -r -P 2 -I{} sh -c '"$1" compare "$2" "$2" >/dev/null 2>&1 || echo "$2"' sh "$tessera" {})
+      [[ -z "$unreadable" ]] || { echo "FAIL: SIG$sig after ${delay}s: unreadable: $unreadable"; fail=1; }
     fi
     echo "SIG$sig after ${delay}s: exit $status, $(ls -A "$out" 2>/dev/null | wc -l) complete files"
   done

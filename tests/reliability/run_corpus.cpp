@@ -2,14 +2,19 @@
 // files) and checks the outcome: exit 0 with an image, or exit 2 with a message that names
 // the file and no output left behind. A crash, a hang (60 s), running out of the 4 GiB
 // address-space limit, or any other status fails. Prints outcomes by kind.
-//   tessera_run_corpus TESSERA CORPUS_DIR REGRESSION_DIR OUT_DIR
+//   tessera_run_corpus CORPUS_DIR REGRESSION_DIR OUT_DIR
+//
+// Each case is its own process, forked from this one, which runs the same command line as
+// the `tessera` binary (tessera::cli::run, linked in): a crash, a hang or an exit status is
+// that case's alone, as with an exec, but the ~0.5 s the dynamic loader takes to start a
+// process that links OpenImageIO is paid once, not 370 times. Two cases run at a time, from
+// a single-threaded parent, so nothing is forked while another thread holds a lock.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +24,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "cli/run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -49,36 +56,34 @@ std::string slurp(const fs::path& p) {
     return ss.str();
 }
 
-Outcome run_one(const std::string& tessera, const fs::path& input, const fs::path& out) {
+// Starts one case in a child process; its stdout and stderr go to OUT.log.
+pid_t start_case(const fs::path& input, const fs::path& out) {
     fs::remove_all(out);
     const fs::path log = out.string() + ".log";
+    std::fflush(nullptr);
     const pid_t pid = fork();
-    if (pid == 0) {
-        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(fd, 1);
-        dup2(fd, 2);
-        if (kLimitAddressSpace) {
-            const rlimit lim{rlim_t{4} << 30, rlim_t{4} << 30};
-            setrlimit(RLIMIT_AS, &lim);
-        }
-        execl(tessera.c_str(), tessera.c_str(), "render", input.c_str(), "--width", "32", "--height", "24", "--threads", "2",
-              "--out", out.c_str(), "--quiet", static_cast<char*>(nullptr));
-        _exit(127);
+    if (pid != 0) return pid;
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    if (kLimitAddressSpace) {
+        const rlimit lim{rlim_t{4} << 30, rlim_t{4} << 30};
+        setrlimit(RLIMIT_AS, &lim);
     }
-    int status = 0;
-    const auto start = std::chrono::steady_clock::now();
-    bool timed_out = false;
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() - start > std::chrono::seconds(kTimeoutSeconds)) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            timed_out = true;
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    std::string args[] = {"tessera", "render", input.string(), "--width", "32", "--height", "24", "--threads", "2",
+                          "--out", out.string(), "--quiet"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const int code = tessera::cli::run(static_cast<int>(argv.size()) - 1, argv.data());
+    std::fflush(nullptr);
+    _exit(code);  // not exit(): the parent's atexit handlers and buffers are not the child's
+}
+
+// Classifies a finished case from its wait status, its log and what it left in OUT.
+Outcome judge(const fs::path& input, const fs::path& out, int status, bool timed_out) {
     Outcome o;
-    o.message = slurp(log);
+    o.message = slurp(out.string() + ".log");
     if (timed_out) return {"HANG (killed after 60 s)", true, false, o.message};
     if (WIFSIGNALED(status)) return {"CRASH (signal " + std::to_string(WTERMSIG(status)) + ")", true, false, o.message};
     const int code = WEXITSTATUS(status);
@@ -100,15 +105,49 @@ Outcome run_one(const std::string& tessera, const fs::path& input, const fs::pat
     return o;
 }
 
+// Runs every case, kParallel at a time, killing any that outlives kTimeoutSeconds.
+std::vector<Outcome> run_all(const std::vector<Case>& cases, const fs::path& out) {
+    constexpr std::size_t kParallel = 2;
+    struct Running {
+        std::size_t index;
+        std::chrono::steady_clock::time_point started;
+        bool killed = false;
+    };
+    std::vector<Outcome> outcomes(cases.size());
+    std::map<pid_t, Running> running;
+    auto case_out = [&](std::size_t i) { return out / ("case" + std::to_string(i)); };
+    std::size_t next = 0;
+    while (next < cases.size() || !running.empty()) {
+        while (next < cases.size() && running.size() < kParallel) {
+            running[start_case(cases[next].file, case_out(next))] = {next, std::chrono::steady_clock::now()};
+            ++next;
+        }
+        int status = 0;
+        const pid_t done = waitpid(-1, &status, WNOHANG);
+        if (done > 0) {
+            const Running r = running.at(done);
+            running.erase(done);
+            outcomes[r.index] = judge(cases[r.index].file, case_out(r.index), status, r.killed);
+            continue;
+        }
+        for (auto& [pid, r] : running)
+            if (!r.killed && std::chrono::steady_clock::now() - r.started > std::chrono::seconds(kTimeoutSeconds)) {
+                kill(pid, SIGKILL);
+                r.killed = true;
+            }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return outcomes;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    if (argc != 5) {
-        std::fprintf(stderr, "usage: %s TESSERA CORPUS_DIR REGRESSION_DIR OUT_DIR\n", argv[0]);
+    if (argc != 4) {
+        std::fprintf(stderr, "usage: %s CORPUS_DIR REGRESSION_DIR OUT_DIR\n", argv[0]);
         return 2;
     }
-    const std::string tessera = argv[1];
-    const fs::path corpus = argv[2], regressions = argv[3], out = argv[4];
+    const fs::path corpus = argv[1], regressions = argv[2], out = argv[3];
     std::vector<Case> cases;
     std::ifstream manifest(corpus / "MANIFEST.tsv");
     for (std::string line; std::getline(manifest, line);) {
@@ -118,15 +157,7 @@ int main(int argc, char** argv) {
     if (fs::is_directory(regressions))
         for (const auto& e : fs::directory_iterator(regressions)) cases.push_back({"fuzz_regression", e.path().string(), "a fuzzer finding"});
     fs::create_directories(out);
-    std::vector<Outcome> outcomes(cases.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t i; (i = next.fetch_add(1)) < cases.size();)
-            outcomes[i] = run_one(tessera, cases[i].file, out / ("case" + std::to_string(i)));
-    };
-    std::thread t1(worker), t2(worker);
-    t1.join();
-    t2.join();
+    const std::vector<Outcome> outcomes = run_all(cases, out);
 
     struct Tally { int files = 0, rendered = 0, errors = 0, json_path = 0, failed = 0; };
     std::map<std::string, Tally> by_kind;
