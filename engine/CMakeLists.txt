@@ -47,6 +47,7 @@ add_library(tessera_engine_objects OBJECT
   io/image_io.cpp
   io/buffer_views.cpp
   io/frame_writer.cpp
+  io/frame_pictures.cpp
   io/compare.cpp
   io/viewer.cpp
   reference/ray_scene.cpp
@@ -76,16 +77,44 @@ add_library(tessera_engine STATIC $<TARGET_OBJECTS:tessera_engine_objects>)
 target_include_directories(tessera_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(tessera_engine PUBLIC tessera_shaders ${tessera_engine_deps})
 
+# The options every rendering command shares (and the live viewer's controls iterate).
+add_library(tessera_render_options STATIC cli/render_options.cpp)
+target_link_libraries(tessera_render_options PUBLIC tessera_engine PRIVATE CLI11::CLI11 tessera_warnings)
+
+# The live viewer's window-free parts: the render thread and the camera rig (unit-tested).
+add_library(tessera_live_core STATIC live/render_worker.cpp live/camera_rig.cpp)
+target_link_libraries(tessera_live_core PUBLIC tessera_engine PRIVATE tessera_warnings)
+
+# `tessera view`: its own part, built where SDL2, Dear ImGui and OpenGL are installed
+# (Debian: libsdl2-dev, libimgui-dev with its SDL2 and OpenGL 3 back-ends compiled in).
+pkg_check_modules(SDL2 IMPORTED_TARGET sdl2)
+pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL)
+if(SDL2_FOUND AND IMGUI_FOUND AND OpenGL_FOUND)
+  add_library(tessera_live STATIC live/window.cpp live/panels.cpp)
+  target_link_libraries(tessera_live PUBLIC tessera_live_core tessera_render_options
+                        PRIVATE PkgConfig::SDL2 PkgConfig::IMGUI OpenGL::GL tessera_warnings)
+  set(TESSERA_LIVE_VIEW ON PARENT_SCOPE)
+  set(TESSERA_LIVE_VIEW ON)
+else()
+  message(STATUS "SDL2, Dear ImGui or OpenGL not found: `tessera view` is not built (scripts/install-deps.sh installs them)")
+endif()
+
 add_library(tessera_cli STATIC
   cli/run.cpp
   cli/render_command.cpp
   cli/compare_command.cpp
-  cli/render_options.cpp
   cli/reference_commands.cpp
   cli/sweep_command.cpp
   cli/trace_command.cpp
-  cli/bench_command.cpp)
-target_link_libraries(tessera_cli PUBLIC tessera_engine PRIVATE CLI11::CLI11 tessera_warnings)
+  cli/bench_command.cpp
+  cli/view_command.cpp)
+target_link_libraries(tessera_cli PUBLIC tessera_engine tessera_render_options PRIVATE CLI11::CLI11 tessera_warnings)
+if(TESSERA_LIVE_VIEW)
+  target_link_libraries(tessera_cli PRIVATE tessera_live)
+  target_compile_definitions(tessera_cli PRIVATE TESSERA_LIVE_VIEW)
+endif()
 # CLI11 2.1 is header-only and costs ~8 s of code generation per translation unit (its
 # validators are objects with inline constructors); one unity source compiles it once.
 set_target_properties(tessera_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)

@@ -20,6 +20,8 @@ else
     libgtest-dev libgmock-dev libbenchmark-dev
     gdb
     chromium
+    # `tessera view` (built where these are installed) and its test under Xvfb
+    libsdl2-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
   )
   # Extra packages for one script only (scripts/fuzz.sh: clang and libFuzzer's runtime).
   packages+=("$@")

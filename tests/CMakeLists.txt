@@ -19,8 +19,9 @@ add_executable(tessera_unit_tests
   unit/test_reference.cpp
   unit/test_metrics.cpp
   unit/test_ao_methods.cpp
-  unit/test_trace.cpp)
-target_link_libraries(tessera_unit_tests PRIVATE tessera_engine GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
+  unit/test_trace.cpp
+  unit/test_live_core.cpp)
+target_link_libraries(tessera_unit_tests PRIVATE tessera_engine tessera_live_core GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -137,3 +138,16 @@ endif()
 # docs/lecture-to-code.md points at lines that still say what it quotes.
 add_test(NAME docs.lecture_map COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_lecture_map.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.lecture_map PROPERTIES LABELS docs)
+
+# `tessera view`, the live window, under Xvfb with xdotool's mouse and keys
+# (tests/live/check_live_view.sh). Registered where the viewer is built and the X tools are
+# installed (scripts/install-deps.sh installs xvfb, xauth and xdotool).
+find_program(TESSERA_XVFB_RUN xvfb-run)
+find_program(TESSERA_XDOTOOL xdotool)
+if(TESSERA_LIVE_VIEW AND TESSERA_XVFB_RUN AND TESSERA_XDOTOOL)
+  add_test(NAME live.window_equals_render
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live/check_live_view.sh $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/live_out)
+  set_tests_properties(live.window_equals_render PROPERTIES LABELS live TIMEOUT 300)
+elseif(TESSERA_LIVE_VIEW)
+  message(WARNING "xvfb-run or xdotool not found: the live window's test is not registered (scripts/install-deps.sh installs them)")
+endif()

@@ -2,7 +2,45 @@
 
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
 namespace tessera::cli {
+
+const std::vector<ChoiceOption>& choice_options() {
+    static const std::vector<ChoiceOption> options = {
+        {"--ssao-method", "SSAO method", &RenderOptions::method, {"kernel", "gtao"},
+         "kernel: the lecture's SSAO; gtao: horizon-based (Jimenez 2016)"},
+        {"--ssao-kernel", "Kernel", &RenderOptions::kernel, {"biased", "unbiased", "sphere"},
+         "kernel: centre-biased hemisphere, unbiased hemisphere (random lengths only; 'uniform', its old name, still works), full sphere",
+         {"uniform"}},
+        {"--ssao-noise", "Noise", &RenderOptions::noise, {"4x4", "none"}, "per-pixel kernel rotation: the 4x4 noise texture, or none"},
+        {"--ssao-resolution", "AO resolution", &RenderOptions::resolution, {"full", "half"},
+         "AO at every pixel (full) or every other pixel (half)"},
+        {"--blur", "Blur", &RenderOptions::blur, {"box4", "bilateral", "none"}, "AO blur: 4x4 box, depth-aware 4x4, or none"},
+        {"--depth", "Depth", &RenderOptions::depth, {"standard", "reversed"},
+         "depth buffer: standard (GL) or reversed (float reversed-Z)"},
+        {"--ao-apply", "AO applies to", &RenderOptions::ao_apply, {"ambient", "all"},
+         "what the AO darkens: the ambient term, or all of the lighting (the lecture's last step)"},
+    };
+    return options;
+}
+
+const std::vector<NumberOption>& number_options() {
+    static const std::vector<NumberOption> options = {
+        {"--ssao-samples", "Samples", nullptr, [](RenderSettings& s) -> int& { return s.ssao.samples; }, 1, 64, false,
+         "SSAO kernel size (GTAO: depth taps)"},
+        {"--ssao-radius", "Radius", [](RenderSettings& s) -> float& { return s.ssao.radius; }, nullptr, 0.005f, 2.0f, true,
+         "SSAO radius in scene units"},
+        {"--ssao-bias", "Bias", [](RenderSettings& s) -> float& { return s.ssao.bias; }, nullptr, 0.0f, 0.05f, false,
+         "SSAO depth bias in scene units"},
+        {"--ssao-center-offset", "Centre offset", [](RenderSettings& s) -> float& { return s.ssao.center_offset; }, nullptr, 0.0f,
+         0.05f, false, "move P toward the camera by this fraction before sampling (grazing-angle fix)"},
+        {"--exposure", "Exposure", [](RenderSettings& s) -> float& { return s.exposure; }, nullptr, 0.05f, 20.0f, true,
+         "exposure multiplier before tone mapping"},
+        {"--ambient", "Ambient", [](RenderSettings& s) -> float& { return s.ambient; }, nullptr, 0.0f, 2.0f, false, "ambient term k_a"},
+    };
+    return options;
+}
 
 void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) {
     o->settings.threads = std::max(1u, std::thread::hardware_concurrency());
@@ -18,41 +56,19 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
                     "the lane width worker threads run the shaders on: auto (the widest), avx512x16, avx2x8 or sse2x4")
         ->capture_default_str();
     cmd->add_option("--camera", o->settings.camera, "camera index in traversal order (default: the first)");
-    cmd->add_option("--ssao-method", o->method, "kernel: the lecture's SSAO; gtao: horizon-based (Jimenez 2016)")
-        ->check(CLI::IsMember({"kernel", "gtao"}))
-        ->capture_default_str();
-    cmd->add_option("--ssao-samples", o->settings.ssao.samples, "SSAO kernel size (GTAO: depth taps)")->capture_default_str();
-    cmd->add_option("--ssao-radius", o->settings.ssao.radius, "SSAO radius in scene units")->capture_default_str();
-    cmd->add_option("--ssao-bias", o->settings.ssao.bias, "SSAO depth bias in scene units")->capture_default_str();
-    cmd->add_option("--ssao-kernel", o->kernel,
-                    "kernel: centre-biased hemisphere, unbiased hemisphere (random lengths only; 'uniform', its old name, still works), full sphere")
-        ->check(CLI::IsMember({"biased", "unbiased", "uniform", "sphere"}))
-        ->capture_default_str();
-    cmd->add_option("--ssao-noise", o->noise, "per-pixel kernel rotation: the 4x4 noise texture, or none")
-        ->check(CLI::IsMember({"4x4", "none"}))
-        ->capture_default_str();
-    cmd->add_option("--ssao-resolution", o->resolution, "AO at every pixel (full) or every other pixel (half)")
-        ->check(CLI::IsMember({"full", "half"}))
-        ->capture_default_str();
-    cmd->add_option("--blur", o->blur, "AO blur: 4x4 box, depth-aware 4x4, or none")
-        ->check(CLI::IsMember({"box4", "bilateral", "none"}))
-        ->capture_default_str();
-    cmd->add_option("--depth", o->depth, "depth buffer: standard (GL) or reversed (float reversed-Z)")
-        ->check(CLI::IsMember({"standard", "reversed"}))
-        ->capture_default_str();
-    cmd->add_option("--ssao-center-offset", o->settings.ssao.center_offset,
-                    "move P toward the camera by this fraction before sampling (grazing-angle fix)")
-        ->capture_default_str();
+    for (const ChoiceOption& c : choice_options()) {
+        std::vector<std::string> accepted = c.choices;
+        accepted.insert(accepted.end(), c.aliases.begin(), c.aliases.end());
+        cmd->add_option(c.flag, (*o).*c.value, c.help)->check(CLI::IsMember(accepted))->capture_default_str();
+    }
+    for (const NumberOption& n : number_options()) {
+        if (n.real) cmd->add_option(n.flag, n.real(o->settings), n.help)->capture_default_str();
+        else cmd->add_option(n.flag, n.integer(o->settings), n.help)->capture_default_str();
+    }
     cmd->add_flag("--no-camera-relative", [o](std::int64_t) { o->settings.camera_relative = false; },
                   "compose model-view in float (shows the precision loss far from the origin)");
     cmd->add_flag("--no-ssao", o->no_ssao, "leave out SSAO and its blur (ambient is unoccluded)");
     cmd->add_option("--seed", o->settings.ssao.seed, "seed of the SSAO kernel and noise")->capture_default_str();
-    cmd->add_option("--exposure", o->settings.exposure, "exposure multiplier before tone mapping")->capture_default_str();
-    cmd->add_option("--ambient", o->settings.ambient, "ambient term k_a")->capture_default_str();
-    cmd->add_option("--ao-apply", o->ao_apply,
-                    "what the AO darkens: the ambient term, or all of the lighting (the lecture's last step)")
-        ->check(CLI::IsMember({"ambient", "all"}))
-        ->capture_default_str();
     cmd->add_flag("--no-cull", [o](std::int64_t) { o->settings.cull_back_faces = false; }, "draw back faces too");
     cmd->add_option_function<std::uint64_t>(
         "--memory-budget", [o](std::uint64_t mib) { o->settings.memory_budget = mib << 20; },

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
-#include "io/buffer_views.hpp"
+#include "io/frame_pictures.hpp"
 #include "io/image_io.hpp"
 
 namespace tessera::io {
@@ -42,42 +42,17 @@ std::string frame_report_json(const FrameReport& r) {
 
 std::vector<std::filesystem::path> write_frame(const std::filesystem::path& dir, const FrameResult& frame) {
     prepare_output_directory(dir);
-    const FrameBuffers& b = frame.buffers;
     std::vector<std::filesystem::path> written;
-    auto png = [&](const char* name, const ImageRGBA8& img) {
-        write_png(dir / name, img);
-        written.push_back(dir / name);
-    };
-    auto exr = [&](const char* name, const auto& img) {
-        write_exr(dir / name, img);
-        written.push_back(dir / name);
-    };
-    if (b.albedo) png("albedo.png", *b.albedo);
-    if (b.normal) {
-        exr("normal.exr", *b.normal);
-        png("normal.png", view_normal(*b.normal, b.position ? &*b.position : nullptr));
+    for (const FramePicture& p : frame_pictures(frame)) {
+        if (p.write_data) {
+            const auto exr = dir / (p.name + ".exr");
+            p.write_data(exr);
+            written.push_back(exr);
+        }
+        const auto png = dir / (p.name + ".png");
+        write_png(png, p.picture());
+        written.push_back(png);
     }
-    if (b.position) {
-        exr("position.exr", *b.position);
-        png("position.png", view_position(*b.position));
-    }
-    if (b.depth) {
-        exr("depth.exr", *b.depth);
-        png("depth.png", view_depth(*b.depth, frame.report.depth_mode == "reversed" ? 0.0f : 1.0f));
-    }
-    if (b.ssao) {
-        exr("ssao.exr", *b.ssao);
-        png("ssao.png", view_scalar(*b.ssao));
-    }
-    if (b.ssao_blur) {
-        exr("ssao_blur.exr", *b.ssao_blur);
-        png("ssao_blur.png", view_scalar(*b.ssao_blur));
-    }
-    if (b.lighting) {
-        exr("lighting.exr", *b.lighting);
-        png("lighting.png", view_linear(*b.lighting));
-    }
-    if (b.final) png("final.png", *b.final);
     write_text_atomically(dir / "frame.json", frame_report_json(frame.report));
     written.push_back(dir / "frame.json");
     return written;

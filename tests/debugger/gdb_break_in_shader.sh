@@ -9,7 +9,8 @@ trap 'rm -rf "$out"' EXIT
 log=$(gdb -batch -nx -ex 'set pagination off' -ex 'break tessera_debug_break' -ex run -ex finish -ex step -ex 'bt 1' -ex kill \
   --args "$tessera" render cornell --width 64 --height 36 --threads 0 --break-pixel "20,25:$stage" --out "$out" --quiet 2>&1)
 echo "$log" | tail -8
-if echo "$log" | grep -E "^#0 .*${shader} \(" | grep -qF -- "$args"; then
+# gdb names the frame "SHADER (in=...)" or, with the parameter types, "SHADER(const In&, ...) (in=...)".
+if echo "$log" | grep -E "^#0 .*${shader} ?\(" | grep -qF -- "$args"; then
   echo "PASS: stopped in $shader"
   exit 0
 fi
