@@ -112,7 +112,11 @@ void pixel_section(ViewState& st) {
 
 }  // namespace
 
-void draw_panels(ViewState& st, float x, float width, float height) {
+void draw_panels(ViewState& st, float x, float width, float height, float image_bottom) {
+    // The pixel's values and trace go below the image where there is room for them, so the
+    // trace and the image are seen together; else into the side panel.
+    constexpr float kTraceRoom = 180.0f;
+    const bool trace_below = height - image_bottom >= kTraceRoom;
     ImGui::SetNextWindowPos(ImVec2(x, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, height));
     ImGui::Begin("Tessera", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
@@ -120,11 +124,18 @@ void draw_panels(ViewState& st, float x, float width, float height) {
     if (st.frame && st.frame->error.empty()) frame_section(st);
     if (ImGui::CollapsingHeader("Render options", ImGuiTreeNodeFlags_DefaultOpen)) options_section(st);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_section(st, st.camera_count);
-    if (ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen) && st.frame && st.frame->error.empty()) pixel_section(st);
+    if (!trace_below && ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen) && st.frame && st.frame->error.empty())
+        pixel_section(st);
     // Last, so that a message never moves the controls above it.
     if (!st.status.empty()) ImGui::TextWrapped("%s", st.status.c_str());
     ImGui::TextDisabled("F1: keys");
     ImGui::PopItemWidth();
+    ImGui::End();
+    if (!trace_below || !st.frame || !st.frame->error.empty()) return;
+    ImGui::SetNextWindowPos(ImVec2(0.0f, image_bottom));
+    ImGui::SetNextWindowSize(ImVec2(x, height - image_bottom));
+    ImGui::Begin("Pixel", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    pixel_section(st);
     ImGui::End();
 }
 

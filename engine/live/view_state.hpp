@@ -50,7 +50,9 @@ struct ViewState {
 
 // The panels (live/panels.cpp). Each edits `state` and sets state.changed when the frame
 // must be rendered again.
-void draw_panels(ViewState& state, float x, float width, float height);
+// The side panel at x (width wide); the pixel's panel below the image when image_bottom
+// leaves room for it.
+void draw_panels(ViewState& state, float x, float width, float height, float image_bottom);
 void draw_pixel_overlay(ViewState& state, glm::vec2 image_origin, float scale);
 void draw_help(ViewState& state);
 

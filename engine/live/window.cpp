@@ -26,6 +26,7 @@ namespace {
 
 constexpr int kPanelWidth = 380;
 constexpr int kMinHeight = 760;
+constexpr int kTraceHeight = 320;  // room below the image for the picked pixel's trace
 
 // The one GL object the viewer owns: the texture of the buffer on screen.
 class ImageTexture {
@@ -109,6 +110,10 @@ struct Window {
         SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
         SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
         SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+        // No larger than the screen: a 4K render is shown scaled down (the image keeps 1:1
+        // only where it fits; S still saves the full-resolution buffers).
+        SDL_Rect usable;
+        if (SDL_GetDisplayUsableBounds(0, &usable) == 0) w = std::min(w, usable.w), h = std::min(h, usable.h);
         window = SDL_CreateWindow("Tessera", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, w, h, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE);
         if (!window) {
             const std::string why = SDL_GetError();
@@ -362,7 +367,7 @@ void LiveApp::echo_controls() {
 
 int LiveApp::run() {
     const RenderSettings first = cli::resolve_render_settings(st_.options.render);
-    Window win(first.width + kPanelWidth, std::max(first.height, kMinHeight));
+    Window win(first.width + kPanelWidth, std::max(first.height + kTraceHeight, kMinHeight));
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; write no imgui.ini beside the user's files
@@ -418,7 +423,7 @@ int LiveApp::run() {
             ImGui::GetBackgroundDrawList()->AddImage(texture_->id(), ImVec2(0, 0), ImVec2(image_size.x * scale_, image_size.y * scale_));
             draw_pixel_overlay(st_, glm::vec2(0.0f), scale_);
         }
-        draw_panels(st_, static_cast<float>(window_w_ - kPanelWidth), kPanelWidth, static_cast<float>(window_h_));
+        draw_panels(st_, static_cast<float>(window_w_ - kPanelWidth), kPanelWidth, static_cast<float>(window_h_), image_size.y * scale_);
         draw_help(st_);
         ImGui::Render();
         glViewport(0, 0, window_w_, window_h_);
