@@ -18,6 +18,7 @@ struct FramePicture {
     std::function<void(const std::filesystem::path&)> write_data;
     std::function<ImageRGBA8()> picture;              // the PNG's pixels
     std::function<std::string(int x, int y)> value;   // the stored value at (x, y), e.g. "0.532" or "(0.1, 0.2, 0.3)"
+    int channels = 1;                                 // of the stored value
 };
 
 // The buffers `frame` holds, in the order the frame writer writes them. Each entry refers

@@ -164,8 +164,8 @@ void draw_pixel_overlay(ViewState& st, glm::vec2 origin, float scale) {
     // one-channel buffer, its stored value.
     constexpr int kHalf = 3;
     constexpr float kCell = 46.0f;
-    const ImageRGBA8 img = pic->picture();
-    const bool scalar = pic->value(cx, cy).find('(') == std::string::npos;
+    const ImageRGBA8& img = st.shown;
+    const bool scalar = pic->channels == 1;
     const ImVec2 o(m.x + 20.0f, m.y + 20.0f);
     dl->AddRectFilled(ImVec2(o.x - 4, o.y - 4), ImVec2(o.x + kCell * 7 + 4, o.y + kCell * 7 + 22), IM_COL32(20, 20, 20, 240));
     for (int dy = -kHalf; dy <= kHalf; ++dy)

@@ -31,6 +31,7 @@ struct ViewState {
 
     std::shared_ptr<const LiveFrame> frame;      // the frame on screen
     std::vector<io::FramePicture> pictures;      // of `frame`
+    ImageRGBA8 shown;                            // the picture of `buffer` on screen, made once per frame or buffer change
     std::shared_ptr<const LiveFrame> traced;     // the last frame that carries a trace
     int camera_count = 0;                // the file's cameras
     int frames_rendered = 0;

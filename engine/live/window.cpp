@@ -44,7 +44,7 @@ public:
     ~ImageTexture() { glDeleteTextures(1, &id_); }
     // Opaque, as the PNG is written (write_png drops alpha): albedo's uncovered pixels have
     // alpha 0, and would otherwise show the window's background through them.
-    void upload(ImageRGBA8 img) {
+    void upload(ImageRGBA8 img) {  // a copy: the caller's picture keeps its alpha
         for (int y = 0; y < img.height(); ++y)
             for (int x = 0; x < img.width(); ++x) img.at(x, y).a = 255;
         glBindTexture(GL_TEXTURE_2D, id_);
@@ -194,7 +194,7 @@ CameraRig& LiveApp::rig() {
 }
 
 bool LiveApp::image_pixel(int wx, int wy, glm::ivec2& out) const {
-    if (!st_.frame || st_.frame->frame.buffers.final == std::nullopt) return false;
+    if (!st_.frame || !st_.frame->error.empty()) return false;
     const int x = static_cast<int>(static_cast<float>(wx) / scale_), y = static_cast<int>(static_cast<float>(wy) / scale_);
     if (wx < 0 || wy < 0 || x >= st_.frame->settings.width || y >= st_.frame->settings.height) return false;
     out = {x, y};
@@ -413,7 +413,8 @@ int LiveApp::run() {
             const io::FramePicture* pic = st_.picture(st_.buffer);
             if (!pic) pic = &st_.pictures.back(), st_.buffer = pic->name;
             if (shown_frame_ != st_.frame.get() || shown_ != st_.buffer) {
-                texture_->upload(pic->picture());
+                st_.shown = pic->picture();
+                texture_->upload(st_.shown);
                 shown_frame_ = st_.frame.get();
                 shown_ = st_.buffer;
             }

@@ -21,6 +21,15 @@ RenderSettings small() {
     return s;
 }
 
+// A request for the file's first camera at small().
+LiveRequest request(std::uint64_t serial) {
+    LiveRequest r;
+    r.serial = serial;
+    r.settings = small();
+    r.settings.camera = 0;
+    return r;
+}
+
 std::shared_ptr<const LiveFrame> wait_for(RenderWorker& w, std::uint64_t serial) {
     for (int i = 0; i < 3000; ++i) {
         if (auto f = w.take(); f && f->serial == serial) return f;
@@ -40,11 +49,7 @@ bool same_final(const FrameResult& a, const FrameResult& b) {
 
 TEST(RenderWorker, GivesTheFrameRenderFrameGives) {
     RenderWorker w(make_cornell_box());
-    LiveRequest r;
-    r.serial = 1;
-    r.settings = small();
-    r.settings.camera = 0;
-    w.submit(r);
+    w.submit(request(1));
     const auto f = wait_for(w, 1);
     ASSERT_TRUE(f);
     ASSERT_TRUE(f->error.empty()) << f->error;
@@ -55,9 +60,8 @@ TEST(RenderWorker, ASceneWithoutCamerasIsSeenThroughTheDefaultCamera) {
     Scene scene = make_cornell_box();
     scene.cameras.clear();
     RenderWorker w(scene);
-    LiveRequest r;
-    r.serial = 7;
-    r.settings = small();
+    LiveRequest r = request(7);
+    r.settings.camera = -1;  // as tessera render without --camera
     w.submit(r);
     const auto f = wait_for(w, 7);
     ASSERT_TRUE(f && f->error.empty());
@@ -68,10 +72,7 @@ TEST(RenderWorker, ASceneWithoutCamerasIsSeenThroughTheDefaultCamera) {
 TEST(RenderWorker, TheNewestRequestWins) {
     RenderWorker w(make_cornell_box());
     for (std::uint64_t i = 1; i <= 5; ++i) {
-        LiveRequest r;
-        r.serial = i;
-        r.settings = small();
-        r.settings.camera = 0;
+        LiveRequest r = request(i);
         r.settings.ssao.samples = static_cast<int>(4 * i);
         w.submit(r);
     }
@@ -84,10 +85,7 @@ TEST(RenderWorker, TheNewestRequestWins) {
 
 TEST(RenderWorker, ARefusedFrameComesBackAsAMessage) {
     RenderWorker w(make_cornell_box());
-    LiveRequest r;
-    r.serial = 3;
-    r.settings = small();
-    r.settings.camera = 0;
+    LiveRequest r = request(3);
     r.settings.memory_budget = 1024;  // bytes: no frame fits
     w.submit(r);
     const auto f = wait_for(w, 3);
@@ -98,10 +96,7 @@ TEST(RenderWorker, ARefusedFrameComesBackAsAMessage) {
 
 TEST(RenderWorker, TracesThePickedPixelOfTheSameFrame) {
     RenderWorker w(make_cornell_box());
-    LiveRequest r;
-    r.serial = 2;
-    r.settings = small();
-    r.settings.camera = 0;
+    LiveRequest r = request(2);
     r.trace = glm::ivec2(30, 20);
     w.submit(r);
     const auto f = wait_for(w, 2);
