@@ -34,6 +34,15 @@ await() {
   fail "no line matching '$1' within 60 s"
 }
 count() { grep -E -c "$1" echo.log || true; }
+# Waits (up to 60 s) until more than $2 lines match $1.
+await_more() {
+  for _ in $(seq 600); do
+    [[ $(count "$1") -gt $2 ]] && return 0
+    kill -0 $viewer 2>/dev/null || fail "the viewer exited while waiting for '$1'"
+    sleep 0.1
+  done
+  fail "no new line matching '$1' within 60 s"
+}
 await '^control --ssao-samples ' >/dev/null
 win=$(xdotool search --sync --name '^Tessera$' | head -1)
 press() {  # a key, then wait for the save it causes when $2 is given
@@ -55,8 +64,10 @@ done
 # 2. A click shows that pixel's values.
 # As a hand would: the pointer rests on the spot for a frame before the button goes down.
 click() { xdotool mousemove --window "$win" "$1" "$2"; sleep 0.3; xdotool click 1; }
+frames=$(count '^frame ')
 click 100 120
 line=$(await '^pixel 100,120:')
+await_more '^frame ' "$frames"  # the click also renders the pixel's trace: wait for that frame
 depth=$(sed -E 's/.* depth=([^ ]+).*/\1/' <<<"$line")
 traced=$("$tessera" trace cornell "${size[@]}" --pixel 100,120 | sed -n -E 's/.*depth buffer holds ([0-9.e+-]+).*/\1/p' | head -1)
 [[ $(awk -v d="$traced" 'BEGIN { printf "%.6g", d }') == "$depth" ]] || fail "clicked depth $depth, tessera trace: $traced"
@@ -65,7 +76,7 @@ traced=$("$tessera" trace cornell "${size[@]}" --pixel 100,120 | sed -n -E 's/.*
 read -r _ _ x y w h < <(await '^control --ssao-samples ')
 frames=$(count '^frame ')
 click $((x + w * 3 / 4)) $((y + h / 2))
-for _ in $(seq 300); do [[ $(count '^frame ') -gt $frames ]] && break; sleep 0.1; done
+await_more '^frame ' "$frames"
 samples=$(grep '^frame ' echo.log | tail -1 | sed -E 's/.* samples ([0-9]+) .*/\1/')
 [[ $samples != 16 ]] || fail "the slider click did not change the sample count"
 xdotool mousemove --window "$win" 5 5
@@ -80,14 +91,16 @@ press 1
 press s save
 "$tessera" compare saved/screenshot.png saved/albedo.png --fail 0 >/dev/null || fail "key 1: the window does not show albedo.png"
 
-# 5. A drag orbits; Home returns to the file's camera.
-frames=$(count "camera 'viewer")
+# 5. A drag orbits; Home returns to the file's camera. Each wait is for a frame printed after
+# the input: the log already holds frames of the file's camera from before the drag.
+orbit_frames=$(count "^frame .* camera 'viewer")
 xdotool mousemove --window "$win" 160 120
 sleep 0.3
 xdotool mousedown 1 mousemove --window "$win" 200 130 sleep 0.1 mousemove --window "$win" 240 140 sleep 0.1 mouseup 1
-await "camera 'viewer" >/dev/null
+await_more "^frame .* camera 'viewer" "$orbit_frames"
+home_frames=$(count "^frame .* samples $samples .* camera 'cornell'")
 press Home
-await "samples $samples .* camera 'cornell'" >/dev/null
+await_more "^frame .* samples $samples .* camera 'cornell'" "$home_frames"
 press s save
 cmp -s saved/final.png "ref$samples/final.png" || fail "Home: the file's camera does not give its image back"
 
