@@ -55,6 +55,7 @@ add_library(tessera_engine_objects OBJECT
   reference/ao_estimator.cpp
   reference/path_tracer.cpp
   analysis/metrics.cpp
+  analysis/image_difference.cpp
   analysis/chart.cpp
   analysis/sweep.cpp
   analysis/sweep_report.cpp
@@ -81,8 +82,9 @@ target_link_libraries(tessera_engine PUBLIC tessera_shaders ${tessera_engine_dep
 add_library(tessera_render_options STATIC cli/render_options.cpp)
 target_link_libraries(tessera_render_options PUBLIC tessera_engine PRIVATE CLI11::CLI11 tessera_warnings)
 
-# The live viewer's window-free parts: the render thread and the camera rig (unit-tested).
-add_library(tessera_live_core STATIC live/render_worker.cpp live/camera_rig.cpp)
+# The live viewer's window-free parts: the render thread, the camera rig and lab mode's
+# images (unit-tested).
+add_library(tessera_live_core STATIC live/render_worker.cpp live/camera_rig.cpp live/lab_view.cpp)
 target_link_libraries(tessera_live_core PUBLIC tessera_engine PRIVATE tessera_warnings)
 
 # `tessera view`: its own part, built where SDL2, Dear ImGui and OpenGL are installed

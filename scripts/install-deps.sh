@@ -5,6 +5,8 @@
 #   scripts/install-deps.sh --build-only     what building the engine and the labs' graders
 #                                            needs, without the test tools (a student kit, a
 #                                            Gradescope or GitHub Classroom grader)
+#   scripts/install-deps.sh --viewer         the same and what `tessera view` needs (a student
+#                                            kit's scripts/lab.sh view)
 set -euo pipefail
 
 build_packages=(
@@ -12,16 +14,19 @@ build_packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev libcli11-dev libembree-dev fonts-dejavu-core
 )
+# `tessera view`, built where these are installed
+viewer_packages=(libsdl2-dev libimgui-dev libgl-dev libgl1-mesa-dri)
 if [[ ${1:-} == --build-only ]]; then
   packages=("${build_packages[@]}")
+elif [[ ${1:-} == --viewer ]]; then
+  packages=("${build_packages[@]}" "${viewer_packages[@]}")
 else
   packages=(
     "${build_packages[@]}" git
     libgtest-dev libgmock-dev libbenchmark-dev
     gdb
     chromium
-    # `tessera view` (built where these are installed) and its test under Xvfb
-    libsdl2-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
+    "${viewer_packages[@]}" xvfb xauth xdotool  # the viewer's test runs under Xvfb
   )
   # Extra packages for one script only (scripts/fuzz.sh: clang and libFuzzer's runtime).
   packages+=("$@")

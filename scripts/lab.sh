@@ -4,6 +4,9 @@
 #   scripts/lab.sh grade LAB [--solution] [--format text|json|gradescope|github|prairielearn]
 #                  [--results FILE] [--check N.K]
 #                                            build and grade your file (or the reference solution)
+#   scripts/lab.sh view LAB [--solution] [tessera view options]
+#                                            build, grade, and open the grade in the live window:
+#                                            yours / the reference (R), the difference (D)
 #   scripts/lab.sh build LAB                 build the lab's grader only (CI set-up steps)
 #   scripts/lab.sh expected [LAB...]         instructors: rewrite labs/*/expected from the solutions
 #   scripts/lab.sh kit DIR                   instructors: a student kit in DIR, without solutions
@@ -45,6 +48,23 @@ case $cmd in
     fi
     build "$target"
     exec "build/release/labs/$target" --out "out/$lab" --expected "labs/$lab/expected" "${pass[@]}" ;;
+  view)
+    [[ $# -ge 1 ]] || { echo "usage: scripts/lab.sh view LAB [--solution] [tessera view options]" >&2; exit 2; }
+    lab=$(resolve "$1")
+    shift
+    target=${lab}_grader
+    if [[ ${1:-} == --solution ]]; then
+      [[ -f labs/KIT ]] && { echo "lab.sh: a student kit has no solutions" >&2; exit 2; }
+      target=${lab}_grader_solution
+      shift
+    fi
+    [[ -f labs/KIT ]] && scripts/install-deps.sh --viewer  # a kit builds without the window's packages
+    build "$target" tessera
+    # A failed check is what the window is for; a grader that crashes is not.
+    status=0
+    "build/release/labs/$target" --out "out/$lab" --expected "labs/$lab/expected" || status=$?
+    [[ $status -le 1 ]] || { echo "lab.sh: the grader of $lab stopped with status $status; the window shows the checks that ran" >&2; }
+    exec build/release/engine/tessera view --lab "$lab" --grade "out/$lab" "$@" ;;
   build)
     [[ $# -eq 1 ]] || { echo "usage: scripts/lab.sh build LAB" >&2; exit 2; }
     lab=$(resolve "$1")

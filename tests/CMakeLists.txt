@@ -20,7 +20,8 @@ add_executable(tessera_unit_tests
   unit/test_metrics.cpp
   unit/test_ao_methods.cpp
   unit/test_trace.cpp
-  unit/test_live_core.cpp)
+  unit/test_live_core.cpp
+  unit/test_lab_view.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_engine tessera_live_core GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -148,6 +149,11 @@ if(TESSERA_LIVE_VIEW AND TESSERA_XVFB_RUN AND TESSERA_XDOTOOL)
   add_test(NAME live.window_equals_render
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live/check_live_view.sh $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/live_out)
   set_tests_properties(live.window_equals_render PROPERTIES LABELS live TIMEOUT 300)
+  # Lab mode (tessera view --lab): the grade of lab 3's starter, yours / reference / difference.
+  add_test(NAME live.lab_mode
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live/check_lab_view.sh $<TARGET_FILE:tessera> $<TARGET_FILE:lab03_ssao_grader>
+            ${PROJECT_SOURCE_DIR}/labs ${CMAKE_CURRENT_BINARY_DIR}/lab_view_out)
+  set_tests_properties(live.lab_mode PROPERTIES LABELS live TIMEOUT 300)
 elseif(TESSERA_LIVE_VIEW)
   message(WARNING "xvfb-run or xdotool not found: the live window's test is not registered (scripts/install-deps.sh installs them)")
 endif()

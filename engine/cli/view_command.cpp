@@ -18,7 +18,17 @@ Command add_view_command(CLI::App& app) {
     cmd->add_flag("--echo", view->echo, "print each frame, picked pixel, save and control position on stdout (for scripts)");
     cmd->add_flag("--continuous", view->continuous, "render every frame, even when nothing changed (frames per second)");
     cmd->add_option("--frames", view->frames, "quit after this many rendered frames (0: when the window is closed)")->capture_default_str();
+    cmd->add_option("--lab", view->lab, "lab mode: the lab's graded images, yours and the reference (R), their difference (D); LAB as scripts/lab.sh takes it");
+    cmd->add_option("--labs", view->labs_dir, "lab mode: the folder of labs.txt")->capture_default_str();
+    cmd->add_option("--grade", view->grade_dir, "lab mode: the grade to show (the grader's --out folder; default out/LAB)");
+    // In lab mode the scene may be left out: the live render is then the Cornell box, the
+    // scene every lab's images come from.
+    cmd->get_option("scene")->required(false);
     return [render, view]() -> int {
+        if (render->scene.empty()) {
+            if (view->lab.empty()) throw InputError("tessera view: give a SCENE (a .gltf/.glb file, or 'cornell')");
+            render->scene = "cornell";
+        }
 #ifdef TESSERA_LIVE_VIEW
         view->render = *render;
         return live::run_live_view(*view);

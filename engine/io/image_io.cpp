@@ -1,5 +1,6 @@
 #include "io/image_io.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include <OpenImageIO/imageio.h>
@@ -66,6 +67,23 @@ void write_png(const std::filesystem::path& path, const ImageRGBA8& image, bool 
     rgb.reserve(image.texels().size() * 3);
     for (const auto& t : image.texels()) rgb.insert(rgb.end(), {t.r, t.g, t.b});
     write_png(path, image.width(), image.height(), 3, rgb.data());
+}
+
+void write_exr(const std::filesystem::path& path, const FloatImage& image) {
+    std::vector<std::string> names;
+    for (int c = 0; c < image.channels; ++c) names.push_back(std::string(1, "RGBA"[std::min(c, 3)]));
+    write_exr(path, image.width, image.height, image.channels, image.data.data(), names);
+}
+
+FloatImage read_float_image(const std::filesystem::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) throw InputError(path.string() + ": cannot read the image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    FloatImage img{spec.width, spec.height, spec.nchannels, {}};
+    img.data.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) * static_cast<std::size_t>(spec.nchannels));
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.data.data()))
+        throw InputError(path.string() + ": cannot read the image: " + in->geterror());
+    return img;
 }
 
 }  // namespace tessera::io

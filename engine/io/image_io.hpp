@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/float_image.hpp"
 #include "core/image.hpp"
 
 namespace tessera::io {
@@ -23,5 +24,11 @@ void write_exr(const std::filesystem::path& path, const ImageR32F& image, const 
 void write_exr(const std::filesystem::path& path, const ImageRGB32F& image);
 void write_exr(const std::filesystem::path& path, const ImageRGBA32F& image);
 void write_png(const std::filesystem::path& path, const ImageRGBA8& image, bool with_alpha = false);
+// Channels named R, G, B, A (a fifth and later channel: A again, as OpenEXR allows no gaps).
+void write_exr(const std::filesystem::path& path, const FloatImage& image);
+
+// Any image OpenImageIO reads, as floats with all its channels; throws InputError naming the
+// file when it cannot be read.
+FloatImage read_float_image(const std::filesystem::path& path);
 
 }  // namespace tessera::io

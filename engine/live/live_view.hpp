@@ -14,6 +14,9 @@ struct LiveViewOptions {
     bool echo = false;              // print each frame, pick and save on stdout (for scripts and tests)
     bool continuous = false;        // render every frame even when nothing changed (the fps benchmark)
     int frames = 0;                 // quit after this many rendered frames (0: when the window closes)
+    // Lab mode (live/lab_view.hpp): the lab (a number or a name), the folder of labs.txt, and
+    // the grade to show (default out/<lab>, where scripts/lab.sh grade writes it).
+    std::string lab, labs_dir = "labs", grade_dir;
 };
 
 // Opens the window and runs until it is closed; returns the process exit status.

@@ -27,7 +27,7 @@ void frame_section(ViewState& st) {
     if (ImGui::BeginCombo("Buffer", st.buffer.c_str())) {
         for (std::size_t i = 0; i < st.pictures.size(); ++i) {
             const std::string label = std::to_string(i + 1) + "  " + st.pictures[i].name;
-            if (ImGui::Selectable(label.c_str(), st.pictures[i].name == st.buffer)) st.buffer = st.pictures[i].name;
+            if (ImGui::Selectable(label.c_str(), st.pictures[i].name == st.buffer && !st.on_lab)) st.buffer = st.pictures[i].name, st.on_lab = false;
         }
         ImGui::EndCombo();
     }
@@ -98,7 +98,60 @@ void trace_section(const debug::PixelTrace& t) {
     for (const auto& m : t.mismatches) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "mismatch: %s", m.c_str());
 }
 
+// Lab mode: the lab's graded images, which of yours / the reference / the difference is on
+// screen, and the grader's figure for it.
+void lab_section(ViewState& st) {
+    LabView& lab = *st.lab;
+    ImGui::Text("%s, graded in %s", lab.lab.c_str(), lab.grade_dir.c_str());
+    if (!lab.stale.empty()) ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.2f, 1.0f), "%s", lab.stale.c_str());
+    const LabImage& img = lab.images[st.lab_image];
+    if (ImGui::BeginCombo("Image (Tab)", img.name.c_str())) {
+        for (std::size_t i = 0; i < lab.images.size(); ++i)
+            if (ImGui::Selectable(lab.images[i].name.c_str(), i == st.lab_image && st.on_lab))
+                st.lab_image = i, st.on_lab = true, st.lab_picked.reset();
+        ImGui::EndCombo();
+    }
+    remember(st, "lab-image");
+    int show = st.on_lab ? static_cast<int>(st.lab_show) : -1;
+    bool moved = ImGui::RadioButton("yours (R)", &show, static_cast<int>(LabShow::Yours));
+    ImGui::SameLine();
+    moved |= ImGui::RadioButton("reference (R)", &show, static_cast<int>(LabShow::Reference));
+    ImGui::SameLine();
+    moved |= ImGui::RadioButton("difference (D)", &show, static_cast<int>(LabShow::Difference));
+    if (moved) st.on_lab = true, st.lab_show = static_cast<LabShow>(show);
+    if (st.on_lab && st.lab_show == LabShow::Difference) ImGui::Checkbox("normalised (Shift+D)", &st.lab_normalised);
+    ImGui::TextWrapped("check %s (%d points): %s", img.check.c_str(), img.points, img.what.c_str());
+    ImGui::TextColored(img.passes() ? ImVec4(0.4f, 1.0f, 0.5f, 1.0f) : ImVec4(1.0f, 0.4f, 0.3f, 1.0f), "%s", img.passes() ? "PASS" : "FAIL");
+    ImGui::SameLine();
+    ImGui::TextWrapped("%zu of %zu pixels (%.1f %%) differ by more than %g; allowed %g %%; worst %.3g at %d,%d", img.difference.over,
+                       img.difference.pixels(), 100.0 * img.difference.fraction(), static_cast<double>(img.tolerance),
+                       100.0 * static_cast<double>(img.max_fraction), static_cast<double>(img.difference.worst), img.difference.worst_x,
+                       img.difference.worst_y);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    if (st.lab_show != LabShow::Difference)
+        ImGui::TextWrapped("shown: %g (black) to %g (white); magenta: NaN", static_cast<double>(img.lo), static_cast<double>(img.hi));
+    else if (st.lab_normalised) ImGui::TextWrapped("shown: 0 (black) to the worst difference (white)");
+    else ImGui::TextWrapped("shown: dark red within the tolerance; beyond it yellow, to red at 4x the tolerance");
+    ImGui::PopStyleColor();
+}
+
+void lab_pixel_section(ViewState& st) {
+    if (!st.lab_picked) {
+        ImGui::TextDisabled("click the image to compare a pixel (Z: zoomed grid)");
+        return;
+    }
+    const LabImage& img = st.lab->images[st.lab_image];
+    const glm::ivec2 p = *st.lab_picked;
+    ImGui::Text("%s, pixel %d,%d", img.name.c_str(), p.x, p.y);
+    for (LabShow show : {LabShow::Yours, LabShow::Reference, LabShow::Difference})
+        ImGui::BulletText("%s %s", lab_show_name(show), img.value(show, p.x, p.y).c_str());
+}
+
 void pixel_section(ViewState& st) {
+    if (st.on_lab) {
+        lab_pixel_section(st);
+        return;
+    }
     if (!st.picked) {
         ImGui::TextDisabled("click the image to inspect a pixel (Z: zoomed grid)");
         return;
@@ -121,17 +174,18 @@ void draw_panels(ViewState& st, float x, float width, float height, float image_
     ImGui::SetNextWindowSize(ImVec2(width, height));
     ImGui::Begin("Tessera", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::PushItemWidth(width * 0.55f);
+    if (st.lab && ImGui::CollapsingHeader("Lab", ImGuiTreeNodeFlags_DefaultOpen)) lab_section(st);
     if (st.frame && st.frame->error.empty()) frame_section(st);
     if (ImGui::CollapsingHeader("Render options", ImGuiTreeNodeFlags_DefaultOpen)) options_section(st);
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_section(st, st.camera_count);
-    if (!trace_below && ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen) && st.frame && st.frame->error.empty())
-        pixel_section(st);
+    const bool pixels = st.on_lab || (st.frame && st.frame->error.empty());
+    if (!trace_below && ImGui::CollapsingHeader("Pixel", ImGuiTreeNodeFlags_DefaultOpen) && pixels) pixel_section(st);
     // Last, so that a message never moves the controls above it.
     if (!st.status.empty()) ImGui::TextWrapped("%s", st.status.c_str());
     ImGui::TextDisabled("F1: keys");
     ImGui::PopItemWidth();
     ImGui::End();
-    if (!trace_below || !st.frame || !st.frame->error.empty()) return;
+    if (!trace_below || !pixels) return;
     ImGui::SetNextWindowPos(ImVec2(0.0f, image_bottom));
     ImGui::SetNextWindowSize(ImVec2(x, height - image_bottom));
     ImGui::Begin("Pixel", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
@@ -142,10 +196,11 @@ void draw_panels(ViewState& st, float x, float width, float height, float image_
 void draw_pixel_overlay(ViewState& st, glm::vec2 origin, float scale) {
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     auto at = [&](float px, float py) { return ImVec2(origin.x + px * scale, origin.y + py * scale); };
-    if (st.picked) {
-        const glm::ivec2 p = *st.picked;
+    const std::optional<glm::ivec2>& picked = st.on_lab ? st.lab_picked : st.picked;
+    if (picked) {
+        const glm::ivec2 p = *picked;
         dl->AddRect(at(p.x - 1.0f, p.y - 1.0f), at(p.x + 2.0f, p.y + 2.0f), IM_COL32(255, 255, 0, 255));
-        if (st.traced && st.traced->trace && st.traced->trace->x == p.x && st.traced->trace->y == p.y) {
+        if (!st.on_lab && st.traced && st.traced->trace && st.traced->trace->x == p.x && st.traced->trace->y == p.y) {
             const debug::PixelTrace& t = *st.traced->trace;
             for (const auto& tap : t.taps) dl->AddRect(at(tap.x + 0.0f, tap.y + 0.0f), at(tap.x + 1.0f, tap.y + 1.0f), IM_COL32(80, 160, 255, 200));
             for (const auto& s : t.samples)
@@ -153,19 +208,17 @@ void draw_pixel_overlay(ViewState& st, glm::vec2 origin, float scale) {
                     dl->AddCircleFilled(at(s.pixel_x + 0.5f, s.pixel_y + 0.5f), 2.5f, s.occluded ? IM_COL32(255, 60, 60, 255) : IM_COL32(60, 255, 90, 255));
         }
     }
-    if (!st.zoom || !st.frame || ImGui::GetIO().WantCaptureMouse) return;
+    if (!st.zoom || !st.shown_value || ImGui::GetIO().WantCaptureMouse) return;
     const ImVec2 m = ImGui::GetIO().MousePos;
     const int cx = static_cast<int>((m.x - origin.x) / scale), cy = static_cast<int>((m.y - origin.y) / scale);
-    const int w = st.frame->settings.width, h = st.frame->settings.height;
+    const ImageRGBA8& img = st.shown;
+    const int w = img.width(), h = img.height();
     if (cx < 0 || cy < 0 || cx >= w || cy >= h) return;
-    const io::FramePicture* pic = st.picture(st.buffer);
-    if (!pic) return;
     // The zoomed grid: 7x7 pixels around the mouse, each with the picture's colour and, for a
-    // one-channel buffer, its stored value.
+    // one-channel image, its stored value.
     constexpr int kHalf = 3;
     constexpr float kCell = 46.0f;
-    const ImageRGBA8& img = st.shown;
-    const bool scalar = pic->channels == 1;
+    const bool scalar = st.shown_channels == 1;
     const ImVec2 o(m.x + 20.0f, m.y + 20.0f);
     dl->AddRectFilled(ImVec2(o.x - 4, o.y - 4), ImVec2(o.x + kCell * 7 + 4, o.y + kCell * 7 + 22), IM_COL32(20, 20, 20, 240));
     for (int dy = -kHalf; dy <= kHalf; ++dy)
@@ -175,13 +228,13 @@ void draw_pixel_overlay(ViewState& st, glm::vec2 origin, float scale) {
             const ImVec2 a(o.x + (dx + kHalf) * kCell, o.y + (dy + kHalf) * kCell), b(a.x + kCell - 1, a.y + kCell - 1);
             dl->AddRectFilled(a, b, IM_COL32(c.r, c.g, c.b, 255));
             if (scalar) {
-                const std::string v = pic->value(x, y).substr(0, 6);
+                const std::string v = st.shown_value(x, y).substr(0, 6);
                 const ImU32 ink = c.r + c.g + c.b > 384 ? IM_COL32(0, 0, 0, 255) : IM_COL32(255, 255, 255, 255);
                 dl->AddText(ImVec2(a.x + 3, a.y + 16), ink, v.c_str());
             }
             if (dx == 0 && dy == 0) dl->AddRect(a, b, IM_COL32(255, 255, 0, 255));
         }
-    const std::string centre = std::to_string(cx) + "," + std::to_string(cy) + " " + st.buffer + " " + pic->value(cx, cy);
+    const std::string centre = std::to_string(cx) + "," + std::to_string(cy) + " " + st.shown_name + " " + st.shown_value(cx, cy);
     dl->AddText(ImVec2(o.x, o.y + kCell * 7 + 4), IM_COL32(255, 255, 255, 255), centre.c_str());
 }
 
@@ -193,6 +246,9 @@ void draw_help(ViewState& st) {
         {"1-9", "show a buffer (final, lighting, albedo, normal, position, depth, AO, ...)"},
         {"click", "inspect a pixel: its values and its trace (SSAO samples: red occluded, green open; blue: blur taps)"},
         {"Z", "zoomed pixel grid with values under the mouse"},
+        {"R (--lab)", "the lab's image: yours <-> the reference"},
+        {"D / Shift+D (--lab)", "their difference, as graded / normalised to the worst pixel"},
+        {"Tab (--lab)", "the lab's next graded image"},
         {"left drag / wheel", "orbit / dolly"},
         {"right drag + W A S D Q E", "fly"},
         {"C", "next camera of the file"},

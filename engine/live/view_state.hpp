@@ -2,6 +2,7 @@
 // What the live window shows and what its controls edit, shared by the event loop
 // (live/window.cpp) and the panels (live/panels.cpp). One struct, no globals: a breakpoint in
 // a panel sees everything the next frame will be rendered with.
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "io/frame_pictures.hpp"
 #include "live/camera_rig.hpp"
+#include "live/lab_view.hpp"
 #include "live/live_view.hpp"
 #include "live/render_worker.hpp"
 
@@ -31,7 +33,20 @@ struct ViewState {
 
     std::shared_ptr<const LiveFrame> frame;      // the frame on screen
     std::vector<io::FramePicture> pictures;      // of `frame`
-    ImageRGBA8 shown;                            // the picture of `buffer` on screen, made once per frame or buffer change
+    // What is on screen: the picture of `buffer` (or of the lab image), made once per frame or
+    // change, its name, and its stored values (for the zoomed grid).
+    ImageRGBA8 shown;
+    std::string shown_name;
+    std::function<std::string(int, int)> shown_value;
+    int shown_channels = 1;
+
+    // Lab mode: the lab's graded images; when on_lab, lab_image is on screen instead of a
+    // frame buffer, as yours, the reference or their difference.
+    std::optional<LabView> lab;
+    bool on_lab = false, lab_normalised = false;
+    std::size_t lab_image = 0;
+    LabShow lab_show = LabShow::Yours;
+    std::optional<glm::ivec2> lab_picked;  // the clicked pixel of the lab image
     std::shared_ptr<const LiveFrame> traced;     // the last frame that carries a trace
     int camera_count = 0;                // the file's cameras
     int frames_rendered = 0;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include <imgui.h>
@@ -27,6 +28,7 @@ namespace {
 constexpr int kPanelWidth = 380;
 constexpr int kMinHeight = 760;
 constexpr int kTraceHeight = 320;  // room below the image for the picked pixel's trace
+constexpr int kLabRoomWidth = 768, kLabRoomHeight = 576;  // the image's room at least, in lab mode
 
 // The one GL object the viewer owns: the texture of the buffer on screen.
 class ImageTexture {
@@ -103,6 +105,34 @@ void echo_pick(const ViewState& st) {
     std::fflush(stdout);
 }
 
+void echo_lab(const ViewState& st) {
+    const LabImage& img = st.lab->images[st.lab_image];
+    std::printf("lab %s %s%s: %s\n", img.name.c_str(), lab_show_name(st.lab_show),
+                st.lab_show == LabShow::Difference && st.lab_normalised ? " (normalised)" : "", img.summary().c_str());
+    std::fflush(stdout);
+}
+
+void echo_lab_pick(const ViewState& st) {
+    const LabImage& img = st.lab->images[st.lab_image];
+    const glm::ivec2 p = *st.lab_picked;
+    std::printf("lab pixel %d,%d %s:", p.x, p.y, img.name.c_str());
+    for (LabShow show : {LabShow::Yours, LabShow::Reference, LabShow::Difference})
+        std::printf(" %s=%s", lab_show_name(show), img.value(show, p.x, p.y).c_str());
+    std::printf("\n");
+    std::fflush(stdout);
+}
+
+// The scale an image of w x h is drawn at in the room left of the panels: scaled down where
+// it does not fit the window; else the largest whole number of window pixels per image pixel
+// that leaves the pixel panel its room below (a 96x72 lab image is seen, not squinted at), so
+// every image pixel is a square of equal size and nearest filtering shows it exactly.
+float fit_scale(int w, int h, int room_w, int room_h, int room_h_with_panel) {
+    const float fit = std::min(static_cast<float>(room_w) / static_cast<float>(w), static_cast<float>(room_h) / static_cast<float>(h));
+    if (fit < 1.0f) return fit;
+    return std::max(1.0f, std::floor(std::min(static_cast<float>(room_w) / static_cast<float>(w),
+                                              static_cast<float>(room_h_with_panel) / static_cast<float>(h))));
+}
+
 struct Window {
     SDL_Window* window = nullptr;
     SDL_GLContext gl = nullptr;
@@ -142,7 +172,7 @@ struct Pointer {
 
 class LiveApp {
 public:
-    LiveApp(LiveViewOptions options, Scene scene, Uint32 frame_event)
+    LiveApp(LiveViewOptions options, Scene scene, std::optional<LabView> lab, Uint32 frame_event)
         : file_cameras_(scene.cameras), bounds_(scene.world_bounds()), worker_(std::move(scene), [frame_event] {
               // Wakes the event loop the moment a frame is ready (SDL_PushEvent is thread-safe).
               SDL_Event e{};
@@ -153,16 +183,20 @@ public:
         const int requested = st_.options.render.settings.camera;
         st_.file_camera = file_cameras_.empty() ? -1 : std::max(requested, 0);
         st_.camera_count = static_cast<int>(file_cameras_.size());
+        st_.lab = std::move(lab);
+        st_.on_lab = st_.lab.has_value();  // lab mode opens on the lab's first image, yours
     }
 
     int run();
 
 private:
     void handle(const SDL_Event& e);
-    void key(SDL_Keycode k);
+    void key(SDL_Keycode k, Uint16 mod);
     void fly(double seconds);
     void take_frame();
     void save();
+    void show_lab(LabShow show, bool normalised);
+    void update_shown();
     CameraRig& rig();
     bool image_pixel(int wx, int wy, glm::ivec2& out) const;
     bool on_image(int wx, int wy) const;
@@ -173,7 +207,7 @@ private:
     Bounds bounds_;
     RenderWorker worker_;
     std::optional<ImageTexture> texture_;
-    std::string shown_;           // the buffer the texture holds, for frame st_.frame
+    std::string shown_;           // what the texture holds (a buffer's or a lab image's name and view), for frame st_.frame
     const LiveFrame* shown_frame_ = nullptr;
     Pointer pointer_;
     bool quit_ = false, save_requested_ = false;
@@ -194,29 +228,48 @@ CameraRig& LiveApp::rig() {
 }
 
 bool LiveApp::image_pixel(int wx, int wy, glm::ivec2& out) const {
-    if (!st_.frame || !st_.frame->error.empty()) return false;
+    if (st_.shown.width() == 0) return false;
     const int x = static_cast<int>(static_cast<float>(wx) / scale_), y = static_cast<int>(static_cast<float>(wy) / scale_);
-    if (wx < 0 || wy < 0 || x >= st_.frame->settings.width || y >= st_.frame->settings.height) return false;
+    if (wx < 0 || wy < 0 || x >= st_.shown.width() || y >= st_.shown.height()) return false;
     out = {x, y};
     return true;
 }
 
-void LiveApp::key(SDL_Keycode k) {
+// `mod` is the modifiers as they were when the key went down (the event's): SDL_GetModState()
+// is their state after every event pumped so far, and a quick Ctrl+Q has let go of Ctrl by the
+// time a busy loop reads its Q.
+void LiveApp::key(SDL_Keycode k, Uint16 mod) {
     if (k >= SDLK_1 && k <= SDLK_9) {
         const auto i = static_cast<std::size_t>(k - SDLK_1);
-        if (i < st_.pictures.size()) st_.buffer = st_.pictures[i].name;
+        if (i < st_.pictures.size()) st_.buffer = st_.pictures[i].name, st_.on_lab = false;
         return;
     }
+    const bool shift = mod & KMOD_SHIFT;
     switch (k) {
+        case SDLK_r:  // yours <-> the reference (from a frame buffer or the difference: yours)
+            if (st_.lab) show_lab(st_.on_lab && st_.lab_show == LabShow::Yours ? LabShow::Reference : LabShow::Yours, false);
+            break;
+        case SDLK_d:  // the difference, graded (D) or normalised (Shift+D); again: back to yours
+            if (st_.lab)
+                show_lab(st_.on_lab && st_.lab_show == LabShow::Difference && st_.lab_normalised == shift ? LabShow::Yours : LabShow::Difference, shift);
+            break;
+        case SDLK_TAB:  // the lab's next image
+            if (st_.lab) {
+                st_.lab_image = st_.on_lab ? (st_.lab_image + 1) % st_.lab->images.size() : st_.lab_image;
+                st_.lab_picked.reset();
+                show_lab(st_.lab_show, st_.lab_normalised);
+            }
+            break;
         case SDLK_z: st_.zoom = !st_.zoom; break;
         case SDLK_F1: st_.help = !st_.help; break;
         case SDLK_ESCAPE:  // closes the key list, else lets go of the picked pixel and its marks
             if (st_.help) st_.help = false;
+            else if (st_.on_lab) st_.lab_picked.reset();
             else st_.picked.reset();
             break;
         case SDLK_s: save_requested_ = true; break;
         case SDLK_q:
-            if (SDL_GetModState() & KMOD_CTRL) quit_ = true;
+            if (mod & KMOD_CTRL) quit_ = true;
             break;
         case SDLK_c:
             if (!file_cameras_.empty()) {
@@ -248,7 +301,7 @@ void LiveApp::handle(const SDL_Event& e) {
     switch (e.type) {
         case SDL_QUIT: quit_ = true; break;
         case SDL_KEYDOWN:
-            if (!io.WantCaptureKeyboard && !(SDL_GetMouseState(nullptr, nullptr) & SDL_BUTTON_RMASK)) key(e.key.keysym.sym);
+            if (!io.WantCaptureKeyboard && !(SDL_GetMouseState(nullptr, nullptr) & SDL_BUTTON_RMASK)) key(e.key.keysym.sym, e.key.keysym.mod);
             break;
         case SDL_MOUSEBUTTONDOWN:
             if (on_image(e.button.x, e.button.y) && e.button.button == SDL_BUTTON_LEFT)
@@ -258,7 +311,7 @@ void LiveApp::handle(const SDL_Event& e) {
             if (!pointer_.left_down && !on_image(e.motion.x, e.motion.y)) break;
             if (pointer_.left_down && (std::abs(e.motion.x - pointer_.press_x) + std::abs(e.motion.y - pointer_.press_y) > 3))
                 pointer_.dragged = true;
-            if (pointer_.left_down && pointer_.dragged) {
+            if (pointer_.left_down && pointer_.dragged && !st_.on_lab) {
                 rig().orbit(e.motion.xrel, e.motion.yrel);
                 st_.changed = true;
             } else if (e.motion.state & SDL_BUTTON_RMASK) {
@@ -269,7 +322,10 @@ void LiveApp::handle(const SDL_Event& e) {
         case SDL_MOUSEBUTTONUP:
             if (e.button.button == SDL_BUTTON_LEFT && pointer_.left_down && !pointer_.dragged) {
                 glm::ivec2 p;
-                if (image_pixel(e.button.x, e.button.y, p)) {
+                if (st_.on_lab && image_pixel(e.button.x, e.button.y, p)) {
+                    st_.lab_picked = p;
+                    if (st_.options.echo) echo_lab_pick(st_);
+                } else if (image_pixel(e.button.x, e.button.y, p)) {
                     st_.picked = p;
                     st_.trace_wanted = true;
                     st_.changed = true;
@@ -330,18 +386,65 @@ void LiveApp::take_frame() {
     if (st_.options.frames > 0 && st_.frames_rendered >= st_.options.frames) quit_ = true;
 }
 
+void LiveApp::show_lab(LabShow show, bool normalised) {
+    st_.on_lab = true;
+    st_.lab_show = show;
+    st_.lab_normalised = show == LabShow::Difference && normalised;
+    if (st_.options.echo) echo_lab(st_);
+}
+
+// Makes the picture of what is to be on screen (a frame's buffer or the lab image) when that
+// changed, and puts it in the texture.
+void LiveApp::update_shown() {
+    std::string key;
+    if (st_.on_lab) {
+        const LabImage& img = st_.lab->images[st_.lab_image];
+        const LabShow show = st_.lab_show;
+        key = "lab_" + img.name + "_" + lab_show_name(show) + (show == LabShow::Difference && st_.lab_normalised ? "_normalised" : "");
+        if (key == shown_) return;
+        st_.shown = img.picture(show, st_.lab_normalised);
+        st_.shown_value = [&img, show](int x, int y) { return img.value(show, x, y); };
+        st_.shown_channels = show == LabShow::Difference ? 1 : img.yours.channels;
+    } else {
+        if (!st_.frame || !st_.frame->error.empty()) return;
+        const io::FramePicture* pic = st_.picture(st_.buffer);
+        if (!pic) pic = &st_.pictures.back(), st_.buffer = pic->name;
+        key = st_.buffer;
+        if (shown_frame_ == st_.frame.get() && key == shown_) return;
+        st_.shown = pic->picture();
+        st_.shown_value = pic->value;
+        st_.shown_channels = pic->channels;
+        shown_frame_ = st_.frame.get();
+    }
+    st_.shown_name = shown_ = key;
+    texture_->upload(st_.shown);
+}
+
 void LiveApp::save() {
     save_requested_ = false;
-    if (!st_.frame || !st_.frame->error.empty()) return;
+    const bool frame = st_.frame && st_.frame->error.empty();
+    if (!frame && !st_.on_lab) return;
     try {
-        const auto written = io::write_frame(st_.options.out, st_.frame->frame);
-        // The window's own pixels of the image: what was on screen when S was pressed.
-        const int w = st_.frame->settings.width, h = st_.frame->settings.height;
         const std::filesystem::path dir(st_.options.out);
-        if (scale_ == 1.0f) io::write_png(dir / "screenshot.png", read_window(0, 0, w, h, window_h_));
+        std::filesystem::create_directories(dir);
+        std::size_t written = frame ? io::write_frame(st_.options.out, st_.frame->frame).size() : 0;
+        if (st_.on_lab) io::write_png(dir / (st_.shown_name + ".png"), st_.shown), ++written;  // e.g. lab_ao_reference.png
+        // The window's own pixels of the image, one per image pixel: what was on screen when S
+        // was pressed (where the image is drawn at a whole number of window pixels per pixel).
+        const int w = st_.shown.width(), h = st_.shown.height();
+        if (w > 0 && scale_ >= 1.0f && scale_ == std::floor(scale_)) {
+            const int s = static_cast<int>(scale_);
+            const ImageRGBA8 area = read_window(0, 0, w * s, h * s, window_h_);
+            ImageRGBA8 shot(w, h);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) shot.at(x, y) = area.at(x * s + s / 2, y * s + s / 2);
+            io::write_png(dir / "screenshot.png", shot);
+        }
         io::write_png(dir / "window.png", read_window(0, 0, window_w_, window_h_, window_h_));  // panels included
-        st_.status = "saved " + std::to_string(written.size()) + " files to " + st_.options.out + "/";
+        st_.status = "saved " + std::to_string(written) + " files to " + st_.options.out + "/";
     } catch (const InputError& e) {
+        st_.status = std::string("not saved: ") + e.what();
+    } catch (const std::filesystem::filesystem_error& e) {
         st_.status = std::string("not saved: ") + e.what();
     }
     if (st_.options.echo) {
@@ -367,7 +470,9 @@ void LiveApp::echo_controls() {
 
 int LiveApp::run() {
     const RenderSettings first = cli::resolve_render_settings(st_.options.render);
-    Window win(first.width + kPanelWidth, std::max(first.height + kTraceHeight, kMinHeight));
+    // Lab mode's images are small (96x72, a 64x64 coverage): room to see them 6 to 8 times over.
+    const int room_w = std::max(first.width, st_.lab ? kLabRoomWidth : 0), room_h = std::max(first.height, st_.lab ? kLabRoomHeight : 0);
+    Window win(room_w + kPanelWidth, std::max(room_h + kTraceHeight, kMinHeight));
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; write no imgui.ini beside the user's files
@@ -375,6 +480,10 @@ int LiveApp::run() {
     ImGui_ImplSDL2_InitForOpenGL(win.window, win.gl);
     ImGui_ImplOpenGL3_Init("#version 130");
     texture_.emplace();
+    if (st_.lab && st_.options.echo) {
+        std::printf("lab %s: %zu image(s) graded in %s\n", st_.lab->lab.c_str(), st_.lab->images.size(), st_.lab->grade_dir.c_str());
+        echo_lab(st_);
+    }
     auto last = std::chrono::steady_clock::now();
     while (!quit_) {
         SDL_Event e;
@@ -409,18 +518,10 @@ int LiveApp::run() {
         }
         ImGui::NewFrame();
         glm::vec2 image_size(0.0f);
-        if (st_.frame && st_.frame->error.empty()) {
-            const io::FramePicture* pic = st_.picture(st_.buffer);
-            if (!pic) pic = &st_.pictures.back(), st_.buffer = pic->name;
-            if (shown_frame_ != st_.frame.get() || shown_ != st_.buffer) {
-                st_.shown = pic->picture();
-                texture_->upload(st_.shown);
-                shown_frame_ = st_.frame.get();
-                shown_ = st_.buffer;
-            }
-            image_size = {st_.frame->settings.width, st_.frame->settings.height};
-            const float room = static_cast<float>(window_w_ - kPanelWidth);
-            scale_ = std::min({1.0f, room / image_size.x, static_cast<float>(window_h_) / image_size.y});
+        update_shown();
+        if ((st_.on_lab || (st_.frame && st_.frame->error.empty())) && st_.shown.width() > 0) {
+            image_size = {st_.shown.width(), st_.shown.height()};
+            scale_ = fit_scale(st_.shown.width(), st_.shown.height(), window_w_ - kPanelWidth, window_h_, window_h_ - kTraceHeight);
             ImGui::GetBackgroundDrawList()->AddImage(texture_->id(), ImVec2(0, 0), ImVec2(image_size.x * scale_, image_size.y * scale_));
             draw_pixel_overlay(st_, glm::vec2(0.0f), scale_);
         }
@@ -450,7 +551,12 @@ int LiveApp::run() {
 }  // namespace
 
 int run_live_view(LiveViewOptions options) {
-    cli::resolve_render_settings(options.render);  // a bad option is refused before a window opens
+    cli::resolve_render_settings(options.render);  // a bad option, a missing grade: refused before a window opens
+    std::optional<LabView> lab;
+    if (!options.lab.empty()) {
+        const std::string name = resolve_lab(options.labs_dir, options.lab);
+        lab = load_lab_view(options.labs_dir, name, options.grade_dir);
+    }
     Scene scene = load_scene(options.render.scene);
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER | SDL_INIT_EVENTS) != 0)
         throw InputError(std::string("tessera view needs a display: ") + SDL_GetError());
@@ -466,7 +572,7 @@ int run_live_view(LiveViewOptions options) {
         throw InputError("tessera view needs a display: DISPLAY and WAYLAND_DISPLAY are not set (under no display, run it "
                          "inside xvfb-run, or use tessera render)");
     const Uint32 frame_event = SDL_RegisterEvents(1);
-    LiveApp app(std::move(options), std::move(scene), frame_event);
+    LiveApp app(std::move(options), std::move(scene), std::move(lab), frame_event);
     return app.run();
 }
 

@@ -8,8 +8,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
+#include "analysis/image_difference.hpp"
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
@@ -17,21 +18,8 @@ namespace tessera::lab {
 namespace {
 
 FloatImage read_exr(const std::filesystem::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) throw std::runtime_error(path.string() + ": cannot read the expected image (run scripts/lab.sh expected)");
-    const OIIO::ImageSpec& spec = in->spec();
-    FloatImage img{spec.width, spec.height, spec.nchannels, {}};
-    img.data.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                    static_cast<std::size_t>(spec.nchannels));
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.data.data()))
-        throw std::runtime_error(path.string() + ": " + in->geterror());
-    return img;
-}
-
-void write_exr(const std::filesystem::path& path, const FloatImage& img) {
-    std::vector<std::string> names;
-    for (int c = 0; c < img.channels; ++c) names.push_back(std::string(1, "RGBA"[std::min(c, 3)]));
-    io::write_exr(path, img.width, img.height, img.channels, img.data.data(), names);
+    if (!std::filesystem::exists(path)) throw std::runtime_error(path.string() + ": no expected image (run scripts/lab.sh expected)");
+    return io::read_float_image(path);
 }
 
 template <class T, int N>
@@ -168,44 +156,45 @@ void Grader::diagnose(const std::string& id, const std::string& description, con
 
 FloatImage Grader::input(const std::string& name, const std::function<FloatImage()>& make) {
     const auto path = expected_ / (name + ".exr");
-    if (write_expected_) write_exr(path, make());
+    if (write_expected_) io::write_exr(path, make());
     return read_exr(path);
 }
 
 void Grader::compare(int points, const std::string& what, const FloatImage& got, const std::string& name, float tolerance,
                      float max_fraction) {
     const auto path = expected_ / (name + ".exr");
-    if (write_expected_) write_exr(path, got);
+    if (write_expected_) io::write_exr(path, got);
+    const std::size_t before = report_.checks.size();
     check(points, what, [&]() -> std::string {
+        io::write_exr(out_ / (name + ".exr"), got);  // yours, for tessera view --lab
         const FloatImage want = read_exr(path);
         if (want.width != got.width || want.height != got.height || want.channels != got.channels)
             return format("%s is %dx%d with %d channel(s), the reference %dx%d with %d", name.c_str(), got.width, got.height,
                           got.channels, want.width, want.height, want.channels);
-        std::size_t bad = 0, pixels = static_cast<std::size_t>(got.width) * static_cast<std::size_t>(got.height);
-        float worst = 0.0f;
-        int wx = 0, wy = 0;
-        ImageRGBA8 diff(got.width, got.height, glm::u8vec4(0, 0, 0, 255));
-        for (int y = 0; y < got.height; ++y)
-            for (int x = 0; x < got.width; ++x) {
-                float d = 0.0f;
-                for (int c = 0; c < got.channels; ++c) {
-                    const float e = std::fabs(got.at(x, y, c) - want.at(x, y, c));
-                    d = std::isnan(e) ? INFINITY : std::fmax(d, e);
-                }
-                if (d > tolerance) ++bad;
-                if (d > worst) worst = d, wx = x, wy = y;
-                const float t = std::fmin(d / (4.0f * tolerance), 1.0f);
-                diff.at(x, y) = d > tolerance ? glm::u8vec4(255, static_cast<std::uint8_t>(255 * (1 - t)), 0, 255)
-                                              : glm::u8vec4(static_cast<std::uint8_t>(80 * d / tolerance), 0, 0, 255);
-            }
-        const double fraction = static_cast<double>(bad) / static_cast<double>(pixels);
-        if (fraction <= max_fraction) return "";
+        const analysis::ImageDifference d = analysis::image_difference(got, want, tolerance);
+        if (d.fraction() <= max_fraction) return "";
         const auto diff_path = out_ / (name + "_diff.png");
-        io::write_png(diff_path, diff);
-        write_exr(out_ / (name + ".exr"), got);
-        return format("%s differs from the reference on %.1f %% of pixels by more than %g (worst %.3g at pixel %d,%d); "
-                      "see %s", name.c_str(), 100.0 * fraction, tolerance, worst, wx, wy, diff_path.string().c_str());
+        io::write_png(diff_path, analysis::difference_picture(d, false));
+        return name + " differs from the reference " + d.summary() + "; see " + diff_path.string();
     });
+    if (report_.checks.size() == before) return;  // not run (--check picked another)
+    const CheckResult& c = report_.checks.back();
+    compared_.push_back({name, what, c.number, points, tolerance, max_fraction, c.output.empty()});
+    write_compared();
+}
+
+// The golden-image checks of this grade, for tessera view --lab (live/lab_view.cpp): each
+// image's name (yours is NAME.exr here, the reference's in the expected folder) and the rule
+// it was graded by.
+void Grader::write_compared() const {
+    nlohmann::json images = nlohmann::json::array();
+    for (const Compared& c : compared_)
+        images.push_back({{"name", c.name}, {"what", c.what}, {"check", c.check}, {"points", c.points}, {"tolerance", c.tolerance},
+                          {"max_fraction", c.max_fraction}, {"passed", c.passed}});
+    const nlohmann::json doc = {{"lab", lab_},
+                                {"expected", std::filesystem::absolute(expected_).lexically_normal().string()},
+                                {"images", images}};
+    io::write_text_atomically(out_ / "compared.json", doc.dump(2) + "\n");
 }
 
 int Grader::finish() {

@@ -8,19 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "core/float_image.hpp"
 #include "core/image.hpp"
 #include "grade_report.hpp"
 
 namespace tessera::lab {
 
-struct FloatImage {
-    int width = 0, height = 0, channels = 0;
-    std::vector<float> data;
-    float at(int x, int y, int c = 0) const {
-        return data[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) *
-                        static_cast<std::size_t>(channels) + static_cast<std::size_t>(c)];
-    }
-};
+using tessera::FloatImage;
 
 FloatImage to_float_image(const ImageR32F& img);
 FloatImage to_float_image(const ImageRGB32F& img);
@@ -44,8 +38,11 @@ public:
     void check(int points, const std::string& what, const std::function<std::string()>& check);
 
     // The reference's image `name` (an .exr in the expected folder) against `got`: it passes
-    // when at most `max_fraction` of the pixels differ by more than `tolerance` in some channel.
-    // With --write-expected, `got` becomes the expected image.
+    // when at most `max_fraction` of the pixels differ by more than `tolerance` in some channel
+    // (analysis::image_difference). `got` is written to the out folder as NAME.exr and listed
+    // in its compared.json with the rule, for `tessera view --lab` to show; on a failure the
+    // difference picture too (NAME_diff.png). With --write-expected, `got` becomes the
+    // expected image.
     void compare(int points, const std::string& what, const FloatImage& got, const std::string& name, float tolerance,
                  float max_fraction = 0.0f);
 
@@ -68,6 +65,7 @@ public:
 
 private:
     void write_results() const;
+    void write_compared() const;
 
     std::string lab_;
     std::filesystem::path out_, expected_, results_;
@@ -75,6 +73,13 @@ private:
     std::string format_ = "text", only_;
     int numbered_ = 0;  // checks seen so far, for their numbers N.K
     GradeReport report_;
+    struct Compared {
+        std::string name, what, check;
+        int points;
+        float tolerance, max_fraction;
+        bool passed;
+    };
+    std::vector<Compared> compared_;  // the golden-image checks run so far (out/compared.json)
     double started_ = 0.0;
 };
 
