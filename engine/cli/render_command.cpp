@@ -73,7 +73,7 @@ Command add_render_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render SCENE through G-buffer, SSAO, blur, lighting and composite");
     add_render_options(cmd, o->render);
     cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-    cmd->add_option("--outputs", o->outputs, "comma-separated outputs: depth,position,normal,albedo,ssao,ssao_blur,lighting,final")
+    cmd->add_option("--outputs", o->outputs, "comma-separated outputs: depth,position,normal,albedo,emissive,ssao,ssao_blur,lighting,final")
         ->delimiter(',');
     cmd->add_option("--break-pixel", o->break_pixel,
                     "X,Y[:STAGE]: call tessera_debug_break() before that pixel's shader (STAGE: gbuffer, ssao, blur, lighting, composite)");

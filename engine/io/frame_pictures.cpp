@@ -1,6 +1,7 @@
 #include "io/frame_pictures.hpp"
 
 #include <cstdio>
+#include <type_traits>
 
 #include "io/buffer_views.hpp"
 #include "io/image_io.hpp"
@@ -32,14 +33,24 @@ std::string text(const glm::u8vec4& v) {
     return s;
 }
 
-template <class Img>
-std::function<std::string(int, int)> value_of(const Img& img) {
-    return [&img](int x, int y) { return text(img.at(x, y)); };
-}
-
-template <class Img>
-std::function<void(const std::filesystem::path&)> exr_of(const Img& img) {
-    return [&img](const std::filesystem::path& p) { write_exr(p, img); };
+// An entry for `img`: its values as text, its raw values, and for a float buffer its data
+// file when `exr`.
+template <class Texel>
+FramePicture entry(std::string name, const Image<Texel>& img, std::function<ImageRGBA8()> picture, bool exr) {
+    FramePicture p;
+    p.name = std::move(name);
+    p.picture = std::move(picture);
+    p.width = img.width(), p.height = img.height();
+    p.value = [&img](int x, int y) { return text(img.at(x, y)); };
+    if constexpr (std::is_same_v<Texel, glm::u8vec4>) {
+        p.channels = 4;
+        p.bytes = &img.data()->x;
+    } else {
+        p.channels = static_cast<int>(sizeof(Texel) / sizeof(float));
+        p.floats = reinterpret_cast<const float*>(img.data());
+        if (exr) p.write_data = [&img](const std::filesystem::path& path) { write_exr(path, img); };
+    }
+    return p;
 }
 
 }  // namespace
@@ -47,18 +58,21 @@ std::function<void(const std::filesystem::path&)> exr_of(const Img& img) {
 std::vector<FramePicture> frame_pictures(const FrameResult& frame) {
     const FrameBuffers& b = frame.buffers;
     std::vector<FramePicture> out;
-    if (b.albedo) out.push_back({"albedo", {}, [&] { return *b.albedo; }, value_of(*b.albedo), 4});
-    if (b.normal)
-        out.push_back({"normal", exr_of(*b.normal), [&] { return view_normal(*b.normal, b.position ? &*b.position : nullptr); }, value_of(*b.normal), 3});
-    if (b.position) out.push_back({"position", exr_of(*b.position), [&] { return view_position(*b.position); }, value_of(*b.position), 4});
+    // The 8-bit buffers are their own pictures and have no data file.
+    if (b.albedo) out.push_back(entry("albedo", *b.albedo, [&] { return *b.albedo; }, false));
+    // Only for scenes with emissive materials: the emitted radiance, seen as lighting is.
+    if (b.emissive) out.push_back(entry("emissive", *b.emissive, [&] { return view_linear(*b.emissive); }, true));
+    if (b.normal) out.push_back(entry("normal", *b.normal, [&] { return view_normal(*b.normal, b.position ? &*b.position : nullptr); }, true));
+    if (b.position) out.push_back(entry("position", *b.position, [&] { return view_position(*b.position); }, true));
     if (b.depth) {
         const float background = frame.report.depth_mode == "reversed" ? 0.0f : 1.0f;
-        out.push_back({"depth", exr_of(*b.depth), [&b, background] { return view_depth(*b.depth, background); }, value_of(*b.depth)});
+        out.push_back(entry("depth", *b.depth, [&b, background] { return view_depth(*b.depth, background); }, true));
+        out.back().full_precision = true;
     }
-    if (b.ssao) out.push_back({"ssao", exr_of(*b.ssao), [&] { return view_scalar(*b.ssao); }, value_of(*b.ssao)});
-    if (b.ssao_blur) out.push_back({"ssao_blur", exr_of(*b.ssao_blur), [&] { return view_scalar(*b.ssao_blur); }, value_of(*b.ssao_blur)});
-    if (b.lighting) out.push_back({"lighting", exr_of(*b.lighting), [&] { return view_linear(*b.lighting); }, value_of(*b.lighting), 3});
-    if (b.final) out.push_back({"final", {}, [&] { return *b.final; }, value_of(*b.final), 4});
+    if (b.ssao) out.push_back(entry("ssao", *b.ssao, [&] { return view_scalar(*b.ssao); }, true));
+    if (b.ssao_blur) out.push_back(entry("ssao_blur", *b.ssao_blur, [&] { return view_scalar(*b.ssao_blur); }, true));
+    if (b.lighting) out.push_back(entry("lighting", *b.lighting, [&] { return view_linear(*b.lighting); }, true));
+    if (b.final) out.push_back(entry("final", *b.final, [&] { return *b.final; }, false));
     return out;
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/frame_pictures.hpp"
 
 namespace tessera::io {
 namespace {
@@ -52,21 +53,29 @@ std::string packed_base64(const void* data, std::size_t n, std::size_t size) {
 
 // A buffer's values as JSON for the page: float32 where precision matters (depth), half
 // floats elsewhere (3 significant digits), bytes for 8-bit buffers; packed as above.
-template <class T>
-std::string buffer_json(const char* name, const Image<T>& img, int channels, const char* type) {
-    std::string data;
-    const float* f = reinterpret_cast<const float*>(img.data());
-    const std::size_t n = img.texels().size() * static_cast<std::size_t>(channels);
-    if (std::string(type) == "f16") {
-        std::vector<std::uint16_t> half(n);
-        for (std::size_t i = 0; i < n; ++i) half[i] = glm::packHalf1x16(f[i]);
-        data = packed_base64(half.data(), n, 2);
-    } else if (std::string(type) == "u8") {
-        data = packed_base64(img.data(), n, 1);
+std::string buffer_json(const FramePicture& p) {
+    const std::size_t n = static_cast<std::size_t>(p.width) * static_cast<std::size_t>(p.height) * static_cast<std::size_t>(p.channels);
+    std::string type, data;
+    if (p.bytes) {
+        type = "u8", data = packed_base64(p.bytes, n, 1);
+    } else if (p.full_precision) {
+        type = "f32", data = packed_base64(p.floats, n, 4);
     } else {
-        data = packed_base64(f, n, 4);
+        std::vector<std::uint16_t> half(n);
+        for (std::size_t i = 0; i < n; ++i) half[i] = glm::packHalf1x16(p.floats[i]);
+        type = "f16", data = packed_base64(half.data(), n, 2);
     }
-    return std::string("\"") + name + "\":{\"channels\":" + std::to_string(channels) + ",\"type\":\"" + type + "\",\"data\":\"" + data + "\"}";
+    // Appended piece by piece: GCC 12 reports a false -Wrestrict on `"\"" + std::string` (bug 105329).
+    std::string json = "\"";
+    json += p.name;
+    json += "\":{\"channels\":";
+    json += std::to_string(p.channels);
+    json += ",\"type\":\"";
+    json += type;
+    json += "\",\"data\":\"";
+    json += data;
+    json += "\"}";
+    return json;
 }
 
 const char* kPage = R"HTML(<!doctype html>
@@ -198,27 +207,24 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 std::filesystem::path write_viewer(const std::filesystem::path& dir, const FrameResult& frame) {
-    const FrameBuffers& b = frame.buffers;
     const FrameReport& r = frame.report;
-    std::string images = "{";
-    for (const char* png : {"final.png", "albedo.png", "normal.png", "position.png", "depth.png", "ssao.png", "ssao_blur.png", "lighting.png"}) {
-        if (!std::filesystem::exists(dir / png)) continue;
-        if (images.size() > 1) images += ",";
-        images += std::string("\"") + png + "\":\"data:image/png;base64," + file_base64(dir / png) + "\"";
+    // The frame's buffers as the frame writer wrote them (io/frame_pictures): each one's PNG
+    // as a stage to look at, and its values to read under the mouse.
+    std::string images = "{", buffers;
+    for (const FramePicture& p : frame_pictures(frame)) {
+        const auto png = dir / (p.name + ".png");
+        if (std::filesystem::exists(png)) {
+            if (images.size() > 1) images += ",";
+            images += "\"";
+            images += p.name;
+            images += ".png\":\"data:image/png;base64,";
+            images += file_base64(png);
+            images += "\"";
+        }
+        if (!buffers.empty()) buffers += ",";
+        buffers += buffer_json(p);
     }
     images += "}";
-    std::vector<std::string> parts;
-    if (b.depth) parts.push_back(buffer_json("depth", *b.depth, 1, "f32"));
-    if (b.position) parts.push_back(buffer_json("position", *b.position, 4, "f16"));
-    if (b.normal) parts.push_back(buffer_json("normal", *b.normal, 3, "f16"));
-    if (b.albedo) parts.push_back(buffer_json("albedo", *b.albedo, 4, "u8"));
-    if (b.emissive) parts.push_back(buffer_json("emissive", *b.emissive, 3, "f16"));
-    if (b.ssao) parts.push_back(buffer_json("ssao", *b.ssao, 1, "f16"));
-    if (b.ssao_blur) parts.push_back(buffer_json("ssao_blur", *b.ssao_blur, 1, "f16"));
-    if (b.lighting) parts.push_back(buffer_json("lighting", *b.lighting, 3, "f16"));
-    if (b.final) parts.push_back(buffer_json("final", *b.final, 4, "u8"));
-    std::string buffers;
-    for (std::size_t i = 0; i < parts.size(); ++i) buffers += (i ? "," : "") + parts[i];
     std::string page = kPage;
     replace(page, "%FRAME%", "{\"scene\":" + json_string(r.scene) + ",\"camera\":" + json_string(r.camera) + ",\"width\":" +
                                  std::to_string(r.width) + ",\"height\":" + std::to_string(r.height) + "}");

@@ -1,5 +1,6 @@
 #include "pipeline/renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -110,8 +111,11 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
         for (const auto& name : all_output_names()) {
             if (!settings.ssao.enabled && (name == "ssao" || name == "ssao_blur")) continue;
             if (settings.blur == BlurMode::None && name == "ssao_blur") continue;
+            if (name == "emissive" && !scene.uses_emission()) continue;
             requested.push_back(name);
         }
+    } else if (std::count(requested.begin(), requested.end(), "emissive") && !scene.uses_emission()) {
+        throw InputError("--outputs emissive: " + scene.source + " has no emissive material");
     }
     const auto passes = make_deferred_pipeline();
     const FramePlan plan = plan_frame(passes, frame, requested);

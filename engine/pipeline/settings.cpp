@@ -13,7 +13,7 @@
 namespace tessera {
 
 const std::vector<std::string>& all_output_names() {
-    static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "ssao",
+    static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "emissive", "ssao",
                                                    "ssao_blur", "lighting", "final"};
     return names;
 }
@@ -62,8 +62,11 @@ void validate(const RenderSettings& s) {
     }
     const auto& known = all_output_names();
     for (const auto& o : s.outputs) {
-        if (std::find(known.begin(), known.end(), o) == known.end())
-            bad("--outputs: unknown output '" + o + "' (known: depth, position, normal, albedo, ssao, ssao_blur, lighting, final)");
+        if (std::find(known.begin(), known.end(), o) == known.end()) {
+            std::string list;
+            for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+            bad("--outputs: unknown output '" + o + "' (known: " + list + ")");
+        }
         if (!s.ssao.enabled && (o == "ssao" || o == "ssao_blur"))
             bad("--outputs " + o + ": not produced with --no-ssao");
         if (s.blur == BlurMode::None && o == "ssao_blur") bad("--outputs ssao_blur: not produced with --blur none");

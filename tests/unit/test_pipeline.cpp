@@ -12,6 +12,7 @@
 #include "core/color.hpp"
 #include "core/error.hpp"
 #include "image_checks.hpp"
+#include "io/frame_pictures.hpp"
 #include "pipeline/renderer.hpp"
 #include "scene/cornell.hpp"
 #include "scene/gltf_loader.hpp"
@@ -243,6 +244,44 @@ TEST(FrameGraph, UvVaryingOnlyForTexturedScenes) {
 TEST(FrameGraph, EmissiveBufferOnlyForEmissiveScenes) {
     EXPECT_TRUE(render_frame(make_cornell_box(), small()).buffers.emissive);
     EXPECT_FALSE(render_frame(load_gltf(kScenes + "/blocks.gltf"), small()).buffers.emissive);
+}
+
+// The frame's pictures (what tessera render writes, tessera view shows and the stage viewer
+// embeds) list every buffer the frame holds, emissive included where the scene emits, in
+// pipeline order, each with its values whole.
+TEST(FramePictures, ListEveryBufferTheFrameHoldsEmissiveWhereTheSceneEmits) {
+    auto names = [](const FrameResult& f) {
+        std::vector<std::string> n;
+        for (const auto& p : io::frame_pictures(f)) n.push_back(p.name);
+        return n;
+    };
+    const FrameResult cornell = render_frame(make_cornell_box(), small());
+    EXPECT_EQ(names(cornell), (std::vector<std::string>{"albedo", "emissive", "normal", "position", "depth", "ssao", "ssao_blur", "lighting", "final"}));
+    const std::vector<std::string> blocks = names(render_frame(load_gltf(kScenes + "/blocks.gltf"), small()));
+    EXPECT_EQ(std::count(blocks.begin(), blocks.end(), "emissive"), 0);
+    for (const auto& p : io::frame_pictures(cornell)) {
+        if (p.name != "emissive") continue;
+        const ImageRGB32F& e = *cornell.buffers.emissive;
+        ASSERT_EQ(p.width, e.width());
+        ASSERT_EQ(p.channels, 3);
+        EXPECT_EQ(p.floats, &e.data()->x);
+        EXPECT_TRUE(p.write_data);
+        // The lamp emits (17, 12, 4): somewhere the picture is not black.
+        const ImageRGBA8 pic = p.picture();
+        EXPECT_TRUE(std::any_of(pic.texels().begin(), pic.texels().end(), [](glm::u8vec4 c) { return c.r > 0; }));
+    }
+}
+
+TEST(FrameGraph, EmissiveOutputRefusedForAFrameWithoutEmission) {
+    RenderSettings s = small();
+    s.outputs = {"emissive"};
+    EXPECT_TRUE(render_frame(make_cornell_box(), s).buffers.emissive);
+    try {
+        render_frame(load_gltf(kScenes + "/blocks.gltf"), s);
+        FAIL() << "--outputs emissive accepted for a scene without emission";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("has no emissive material"), std::string::npos) << e.what();
+    }
 }
 
 TEST(FrameGraph, ReportCountsTriangles) {
