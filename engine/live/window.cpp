@@ -207,8 +207,7 @@ private:
     Bounds bounds_;
     RenderWorker worker_;
     std::optional<ImageTexture> texture_;
-    std::string shown_;           // what the texture holds (a buffer's or a lab image's name and view), for frame st_.frame
-    const LiveFrame* shown_frame_ = nullptr;
+    const LiveFrame* shown_frame_ = nullptr;  // the frame whose buffer the texture holds (st_.shown_name names it)
     Pointer pointer_;
     bool quit_ = false, save_requested_ = false;
     std::map<std::string, glm::vec4> echoed_;  // control positions already printed
@@ -401,7 +400,7 @@ void LiveApp::update_shown() {
         const LabImage& img = st_.lab->images[st_.lab_image];
         const LabShow show = st_.lab_show;
         key = "lab_" + img.name + "_" + lab_show_name(show) + (show == LabShow::Difference && st_.lab_normalised ? "_normalised" : "");
-        if (key == shown_) return;
+        if (key == st_.shown_name) return;
         st_.shown = img.picture(show, st_.lab_normalised);
         st_.shown_value = [&img, show](int x, int y) { return img.value(show, x, y); };
         st_.shown_channels = show == LabShow::Difference ? 1 : img.yours.channels;
@@ -410,13 +409,13 @@ void LiveApp::update_shown() {
         const io::FramePicture* pic = st_.picture(st_.buffer);
         if (!pic) pic = &st_.pictures.back(), st_.buffer = pic->name;
         key = st_.buffer;
-        if (shown_frame_ == st_.frame.get() && key == shown_) return;
+        if (shown_frame_ == st_.frame.get() && key == st_.shown_name) return;
         st_.shown = pic->picture();
         st_.shown_value = pic->value;
         st_.shown_channels = pic->channels;
         shown_frame_ = st_.frame.get();
     }
-    st_.shown_name = shown_ = key;
+    st_.shown_name = key;
     texture_->upload(st_.shown);
 }
 

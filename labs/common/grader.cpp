@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/image_difference.hpp"
+#include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
@@ -167,11 +168,12 @@ void Grader::compare(int points, const std::string& what, const FloatImage& got,
     const std::size_t before = report_.checks.size();
     check(points, what, [&]() -> std::string {
         io::write_exr(out_ / (name + ".exr"), got);  // yours, for tessera view --lab
-        const FloatImage want = read_exr(path);
-        if (want.width != got.width || want.height != got.height || want.channels != got.channels)
-            return format("%s is %dx%d with %d channel(s), the reference %dx%d with %d", name.c_str(), got.width, got.height,
-                          got.channels, want.width, want.height, want.channels);
-        const analysis::ImageDifference d = analysis::image_difference(got, want, tolerance);
+        analysis::ImageDifference d;
+        try {
+            d = analysis::image_difference(got, read_exr(path), tolerance);
+        } catch (const InputError& e) {  // another size or channel count
+            return name + ": " + e.what();
+        }
         if (d.fraction() <= max_fraction) return "";
         const auto diff_path = out_ / (name + "_diff.png");
         io::write_png(diff_path, analysis::difference_picture(d, false));
@@ -179,7 +181,7 @@ void Grader::compare(int points, const std::string& what, const FloatImage& got,
     });
     if (report_.checks.size() == before) return;  // not run (--check picked another)
     const CheckResult& c = report_.checks.back();
-    compared_.push_back({name, what, c.number, points, tolerance, max_fraction, c.output.empty()});
+    compared_.push_back({name, what, c.number, points, tolerance, max_fraction});
     write_compared();
 }
 
@@ -190,7 +192,7 @@ void Grader::write_compared() const {
     nlohmann::json images = nlohmann::json::array();
     for (const Compared& c : compared_)
         images.push_back({{"name", c.name}, {"what", c.what}, {"check", c.check}, {"points", c.points}, {"tolerance", c.tolerance},
-                          {"max_fraction", c.max_fraction}, {"passed", c.passed}});
+                          {"max_fraction", c.max_fraction}});
     const nlohmann::json doc = {{"lab", lab_},
                                 {"expected", std::filesystem::absolute(expected_).lexically_normal().string()},
                                 {"images", images}};

@@ -77,7 +77,6 @@ private:
         std::string name, what, check;
         int points;
         float tolerance, max_fraction;
-        bool passed;
     };
     std::vector<Compared> compared_;  // the golden-image checks run so far (out/compared.json)
     double started_ = 0.0;

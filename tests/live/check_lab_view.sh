@@ -15,7 +15,7 @@ if [[ -z ${TESSERA_IN_XVFB:-} ]]; then
   TESSERA_IN_XVFB=1 exec xvfb-run -a -s "-screen 0 1600x1000x24" "$self" "$tessera" "$grader" "$labs" "$work"
 fi
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-fail() { echo "FAIL: $*"; echo "--- viewer output:"; cat echo.log 2>/dev/null; exit 1; }
+source "$(dirname "$self")/live_lib.sh"
 
 # No grade yet: refused, naming the file, with no window.
 if "$tessera" view --lab 3 --labs "$labs" --grade nowhere >refused.log 2>&1; then fail "--lab without a grade was accepted"; fi
@@ -24,25 +24,7 @@ grep -q "nowhere/compared.json" refused.log || { cat refused.log; fail "the refu
 "$grader" --out grade --expected "$labs/lab03_ssao/expected" >grade.log || true
 graded=$(grep -o 'ao differs from the reference on [^;]*' grade.log) || { cat grade.log; fail "the starter's grade has no failed AO comparison"; }
 
-ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "$tessera" view --lab 3 --labs "$labs" --grade grade \
-  --width 320 --height 240 --threads 2 --echo --out saved >echo.log 2>&1 &
-viewer=$!
-trap 'kill $viewer 2>/dev/null || true' EXIT
-count() { grep -E -c "$1" echo.log || true; }
-await() {  # until a line matches $1 (60 s at most); prints the last match
-  for _ in $(seq 600); do
-    if grep -E -q "$1" echo.log; then grep -E "$1" echo.log | tail -1; return 0; fi
-    kill -0 $viewer 2>/dev/null || fail "the viewer exited while waiting for '$1'"
-    sleep 0.1
-  done
-  fail "no line matching '$1' within 60 s"
-}
-save() {  # S, then wait for the save
-  local before; before=$(count '^saved ')
-  xdotool key --window "$win" s
-  for _ in $(seq 300); do [[ $(count '^saved ') -gt $before ]] && return 0; sleep 0.1; done
-  fail "S: nothing saved"
-}
+start_viewer "$tessera" --lab 3 --labs "$labs" --grade grade --width 320 --height 240 --threads 2 --out saved
 shows() {  # the window's image is saved/$1.png
   "$tessera" compare saved/screenshot.png "saved/$1.png" --fail 0 >/dev/null || fail "the window does not show $1.png"
 }
@@ -51,18 +33,17 @@ line=$(await '^lab ao yours: ')
 [[ $line == *"$graded"* ]] || fail "the window says '$line', the grade said '$graded'"
 read -r _ _ _ _ _ _ scale < <(await '^window .* scale ')
 await '^frame 1:' >/dev/null
-win=$(xdotool search --sync --name '^Tessera$' | head -1)
 
-save
+press s save
 shows lab_ao_yours
-xdotool key --window "$win" r
+press r
 await '^lab ao reference: ' >/dev/null
-save
+press s save
 shows lab_ao_reference
 cmp -s saved/lab_ao_yours.png saved/lab_ao_reference.png && fail "R: the reference looks like the failing starter's image"
-xdotool key --window "$win" d
+press d
 await '^lab ao difference: ' >/dev/null
-save
+press s save
 shows lab_ao_difference
 "$tessera" compare saved/lab_ao_difference.png grade/ao_diff.png --fail 0 >/dev/null || fail "D: the difference is not the grader's ao_diff.png"
 
@@ -77,14 +58,10 @@ got=$(sed -E 's/.* difference=([^ ]+).*/\1/' <<<"$picked")
 [[ $(awk -v d="$got" 'BEGIN { printf "%.3g", d }') == "$worst" ]] || fail "pixel $wx,$wy: difference $got, the grade's worst $worst"
 
 # Key 1: the live frame's first buffer again.
-xdotool key --window "$win" Escape 1
-save
+press Escape
+press 1
+press s save
 shows albedo  # the first of the frame's buffers (io/frame_pictures)
 
-xdotool key --window "$win" ctrl+q 2>/dev/null || true
-for _ in $(seq 300); do kill -0 $viewer 2>/dev/null || break; sleep 0.1; done
-kill -0 $viewer 2>/dev/null && fail "Ctrl+Q: the viewer is still running"
-status=0
-wait $viewer || status=$?
-[[ $status -eq 0 ]] || fail "the viewer exited with status $status"
+quit_viewer
 echo "lab view: the grader's figure, yours / reference / difference (the grader's picture), the worst pixel, back to the frame"

@@ -15,43 +15,9 @@ if [[ -z ${TESSERA_IN_XVFB:-} ]]; then
   TESSERA_IN_XVFB=1 exec xvfb-run -a -s "-screen 0 1600x1000x24" "$self" "$tessera" "$work"
 fi
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
-fail() { echo "FAIL: $*"; echo "--- viewer output:"; cat echo.log; exit 1; }
+source "$(dirname "$self")/live_lib.sh"
 size=(--width 320 --height 240 --threads 2)
-# Under ASan the viewer runs without LeakSanitizer: at exit, SDL's D-Bus connection and Mesa
-# hold blocks by design, and their stacks (libraries without frame pointers) cannot be told
-# apart for a suppression. Every other ASan and UBSan check stays on, and the render thread's
-# code is leak-checked by the unit tests (RenderWorker.*).
-ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0 "$tessera" view cornell "${size[@]}" --echo --out saved >echo.log 2>&1 &
-viewer=$!
-trap 'kill $viewer 2>/dev/null || true' EXIT
-# Waits (up to 60 s) until the viewer has printed a line matching $1; prints the last match.
-await() {
-  for _ in $(seq 600); do
-    if grep -E -q "$1" echo.log; then grep -E "$1" echo.log | tail -1; return 0; fi
-    kill -0 $viewer 2>/dev/null || fail "the viewer exited while waiting for '$1'"
-    sleep 0.1
-  done
-  fail "no line matching '$1' within 60 s"
-}
-count() { grep -E -c "$1" echo.log || true; }
-# Waits (up to 60 s) until more than $2 lines match $1.
-await_more() {
-  for _ in $(seq 600); do
-    [[ $(count "$1") -gt $2 ]] && return 0
-    kill -0 $viewer 2>/dev/null || fail "the viewer exited while waiting for '$1'"
-    sleep 0.1
-  done
-  fail "no new line matching '$1' within 60 s"
-}
-await '^control --ssao-samples ' >/dev/null
-win=$(xdotool search --sync --name '^Tessera$' | head -1)
-press() {  # a key, then wait for the save it causes when $2 is given
-  local before; before=$(count '^saved ')
-  xdotool key --window "$win" "$1"
-  [[ -z ${2:-} ]] && return 0
-  for _ in $(seq 300); do [[ $(count '^saved ') -gt $before ]] && return 0; sleep 0.1; done
-  fail "key $1: nothing saved"
-}
+start_viewer "$tessera" cornell "${size[@]}" --out saved
 
 # 1. The first frame, saved, is tessera render's.
 "$tessera" render cornell "${size[@]}" --out ref16 --quiet
@@ -104,12 +70,6 @@ await_more "^frame .* samples $samples .* camera 'cornell'" "$home_frames"
 press s save
 cmp -s saved/final.png "ref$samples/final.png" || fail "Home: the file's camera does not give its image back"
 
-# 6. Ctrl+Q ends it cleanly (under ASan, LeakSanitizer checks the exit).
-# (The window may be gone before xdotool sends the key releases: its BadWindow is expected.)
-xdotool key --window "$win" ctrl+q 2>/dev/null || true
-for _ in $(seq 300); do kill -0 $viewer 2>/dev/null || break; sleep 0.1; done
-kill -0 $viewer 2>/dev/null && fail "Ctrl+Q: the viewer is still running"
-status=0
-wait $viewer || status=$?
-[[ $status -eq 0 ]] || fail "the viewer exited with status $status"
+# 6. Ctrl+Q ends it cleanly.
+quit_viewer
 echo "live view: saved buffers equal tessera render's, the window shows them, click, slider, buffer key and camera work"

@@ -41,7 +41,7 @@ struct LabFixture {
         io::write_exr(grade / "ao.exr", image(2, 2, 1, {1.0f, 1.0f, 0.255f, 0.0f}));
         write_text(grade / "compared.json", R"({"lab": "lab03_ssao", "expected": ")" + (labs / "lab03_ssao" / "expected").string() +
                                                 R"(", "images": [{"name": "ao", "what": "AO equals the reference", "check": "3.11",
-                                                "points": 6, "tolerance": 0.01, "max_fraction": 0.005, "passed": false}]})");
+                                                "points": 6, "tolerance": 0.01, "max_fraction": 0.005}]})");
     }
     ~LabFixture() { fs::remove_all(root); }
 };
