@@ -22,6 +22,8 @@ add_library(tessera_engine_objects OBJECT
   scene/gltf_loader.cpp
   scene/gltf_document.cpp
   scene/gltf_images.cpp
+  scene/mip_chain.cpp
+  scene/textured_plane.cpp
   scene/scene_source.cpp
   raster/clipper.cpp
   raster/setup.cpp
@@ -54,10 +56,13 @@ add_library(tessera_engine_objects OBJECT
   reference/reference_ao.cpp
   reference/ao_estimator.cpp
   reference/path_tracer.cpp
+  reference/reference_albedo.cpp
+  reference/surface.cpp
   analysis/metrics.cpp
   analysis/image_difference.cpp
   analysis/chart.cpp
   analysis/sweep.cpp
+  analysis/filter_sweep.cpp
   analysis/sweep_report.cpp
   raster/coverage_rules.cpp
   debug/pixel_trace.cpp

@@ -2,8 +2,9 @@
 # Regenerates the charts and tables of docs/error-vs-runtime.md: `tessera sweep` on the Cornell
 # box, the procedural crevice scene, and a Khronos sample (Suzanne, from ../shared/ when it is
 # there, or the path given as the first argument), at 320x240, and the Cornell box again at
-# 1280x720. Takes about half an hour on 2 cores.
-#   scripts/error-vs-runtime.sh [KHRONOS_SUZANNE_GLTF]
+# 1280x720; and `tessera filter-sweep` on the texture-filtering plane at 1280x720. Takes about
+# half an hour on 2 cores; --filters runs only the texture-filtering table (under a minute).
+#   scripts/error-vs-runtime.sh [--filters] [KHRONOS_SUZANNE_GLTF]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -11,6 +12,8 @@ scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target tessera -j2 >/dev/null
 tessera=build/release/engine/tessera
+filters_only=0
+if [[ ${1:-} == --filters ]]; then filters_only=1; shift; fi
 suzanne=${1:-$root/../shared/assets/khronos/Suzanne/glTF/Suzanne.gltf}
 docs=docs/images/error-vs-runtime
 small=(--width 320 --height 240 --reference-rays 512 --path-spp 1,2,4,8,16,32,64 --path-reference-spp 1024)
@@ -31,6 +34,22 @@ run() {  # NAME SCENE [extra options, the size among them]
     cp "$out/$f" "$docs/$name/$f"
   done
 }
+
+# The texture-filtering table: every filter's albedo against 256 rays per pixel, at 1280x720,
+# between <!-- filters:plane --> and <!-- /filters:plane --> in docs/error-vs-runtime.md.
+filters() {
+  local out=out/filters/plane
+  "$tessera" filter-sweep plane --width 1280 --height 720 --rays-per-axis 16 --out "$out" "${common[@]}"
+  mkdir -p "$docs/texture_filtering"
+  cp "$out"/filters.csv "$out"/error_vs_time.svg "$out"/error_vs_time.png "$out"/horizon_strip.png "$docs/texture_filtering/"
+  awk '/^\| filter \|/{t=1} t&&/^$/{exit} t' "$out/report.md" >"$out/table.md"
+  awk -v table="$out/table.md" '
+    $0 == "<!-- filters:plane -->" { print; while ((getline line < table) > 0) print line; skip = 1; next }
+    $0 == "<!-- /filters:plane -->" { skip = 0 }
+    !skip' docs/error-vs-runtime.md >"$out/doc.md" && mv "$out/doc.md" docs/error-vs-runtime.md
+}
+filters
+if ((filters_only)); then echo "wrote $docs/texture_filtering/"; exit 0; fi
 
 run cornell cornell "${small[@]}"
 run crevices tests/scenes/crevices.gltf "${small[@]}"

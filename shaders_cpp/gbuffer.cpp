@@ -38,9 +38,10 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
     // A double-sided material seen from behind shows its back: flip the normal (glTF 3.9.5).
     if (u.double_sided && !in.front_facing) out.view_normal = -out.view_normal;
     out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
-    if (u.base_color_texture != nullptr) out.albedo = out.albedo * sample(*u.base_color_texture, in.uv);
+    // glTF 3.9.2: the base colour is the factor times the texture, filtered over the pixel's footprint.
+    if (u.base_color_texture) out.albedo = out.albedo * sample(u.base_color_texture, in.uv, in.uv_dx, in.uv_dy);
     out.emissive = vec3<Float>(u.emissive);
-    if (u.emissive_texture != nullptr) out.emissive = out.emissive * sample(*u.emissive_texture, in.uv).xyz();
+    if (u.emissive_texture) out.emissive = out.emissive * sample(u.emissive_texture, in.uv, in.uv_dx, in.uv_dy).xyz();
     return out;
 }
 TESSERA_SCALAR_ONLY(template GBufferFragmentOut<float> gbuffer_fragment<float>(const GBufferFragmentIn<float>&, const GBufferUniforms&);)

@@ -12,6 +12,7 @@
 #include "scene/scene.hpp"
 #include "shaders_cpp/lib/invocation.hpp"
 #include "shaders_cpp/lib/vec.hpp"
+#include "shaders_cpp/texture.hpp"
 
 namespace tessera::shaders {
 
@@ -20,9 +21,9 @@ struct GBufferUniforms {
     glm::mat3 normal_matrix{1.0f};  // inverse transpose of model_view's upper 3x3
     glm::mat4 projection{1.0f};
     glm::vec4 base_color{1.0f};
-    const Texture* base_color_texture = nullptr;  // nullptr: untextured
+    TextureBinding base_color_texture;  // none: untextured
     glm::vec3 emissive{0.0f};
-    const Texture* emissive_texture = nullptr;
+    TextureBinding emissive_texture;
     bool double_sided = false;
 };
 
@@ -47,13 +48,16 @@ struct GBufferVertexOutput {
 GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUniforms& u);
 
 // The fragment shader's input, for one pixel (Float = float) or W pixels of one triangle's run
-// of a row (the triangle, hence front_facing, is the same for every lane).
+// of a row (the triangle, hence front_facing, is the same for every lane). uv_dx and uv_dy are
+// the UV's change one pixel right and one row down (GLSL's dFdx(uv), dFdy(uv)), which the
+// texture unit turns into a mip level.
 template <class Float>
 struct GBufferFragmentIn {
     vec3<Float> view_position;
     vec3<Float> view_normal;
     vec2<Float> uv;
     bool front_facing = true;
+    vec2<Float> uv_dx{Float{} + 0.0f, Float{} + 0.0f}, uv_dy{Float{} + 0.0f, Float{} + 0.0f};
 };
 
 template <class Float>
@@ -86,6 +90,7 @@ struct GBufferRun {
     const float* corners = nullptr;
     int stride = 0;
     int position = -1, normal = -1, uv = -1;
+    TriangleGradients gradients;  // for the UV's derivatives, where uv >= 0
 };
 
 // The fragment shader over a run, one pixel (Float = float) or W at a time, and the stores.
@@ -99,6 +104,7 @@ void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmen
 struct GBufferFragmentInput {
     GBufferVaryings varyings;
     bool front_facing = true;
+    glm::vec2 uv_dx{0.0f}, uv_dy{0.0f};  // dFdx(uv), dFdy(uv); zero: the texture's level 0
 };
 
 struct GBufferFragmentOutput {
@@ -111,7 +117,8 @@ struct GBufferFragmentOutput {
 inline GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBufferUniforms& u) {
     const GBufferVaryings& v = in.varyings;
     const GBufferFragmentOut<float> o =
-        gbuffer_fragment<float>({vec3<float>(v.view_position), vec3<float>(v.view_normal), {v.uv.x, v.uv.y}, in.front_facing}, u);
+        gbuffer_fragment<float>({vec3<float>(v.view_position), vec3<float>(v.view_normal), {v.uv.x, v.uv.y}, in.front_facing,
+                                 {in.uv_dx.x, in.uv_dx.y}, {in.uv_dy.x, in.uv_dy.y}}, u);
     return {o.view_position, o.view_normal, {o.albedo.x, o.albedo.y, o.albedo.z, o.albedo.w}, o.emissive};
 }
 

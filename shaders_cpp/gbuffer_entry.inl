@@ -29,6 +29,13 @@ Float varying(const GBufferRun& r, int slot, int c, const Float (&w)[3]) {
     return interpolate(w[0], w[1], w[2], v[0], v[r.stride], v[2 * r.stride]);
 }
 
+// Its derivative along x or y (dq: the triangle's dq_dx or dq_dy), at value v.
+template <class Float>
+Float derivative(const GBufferRun& r, int slot, int c, const Float (&w)[3], const float (&dq)[3], Float v) {
+    const float* k = r.corners + slot + c;
+    return interpolate_derivative(w[0], w[1], w[2], dq, r.gradients.clip_w, k[0], k[r.stride], k[2 * r.stride], v);
+}
+
 }  // namespace
 
 TESSERA_SCALAR_ONLY(void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmentOut<float>& o) {
@@ -44,7 +51,7 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
     thread_local glm::vec4 encoded_colour{-1.0f};
     thread_local vec4<std::int32_t> codes{};
     vec4<IntOf<Float>> flat{};
-    if (u.base_color_texture == nullptr) {
+    if (!u.base_color_texture) {
         if (u.base_color != encoded_colour)
             encoded_colour = u.base_color, codes = encode_albedo(vec4<float>{u.base_color.r, u.base_color.g, u.base_color.b, u.base_color.a});
         flat = {IntOf<Float>{} + codes.x, IntOf<Float>{} + codes.y, IntOf<Float>{} + codes.z, IntOf<Float>{} + codes.w};
@@ -62,11 +69,16 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
         };
         in.view_position = v3(r.position, glm::vec3(0.0f));
         in.view_normal = v3(r.normal, glm::vec3(0.0f, 0.0f, 1.0f));
-        in.uv = r.uv < 0 ? vec2<Float>{Float{} + 0.0f, Float{} + 0.0f} : vec2<Float>{varying(r, r.uv, 0, w), varying(r, r.uv, 1, w)};
+        in.uv = in.uv_dx = in.uv_dy = vec2<Float>{Float{} + 0.0f, Float{} + 0.0f};
+        if (r.uv >= 0) {
+            in.uv = {varying(r, r.uv, 0, w), varying(r, r.uv, 1, w)};
+            in.uv_dx = {derivative(r, r.uv, 0, w, r.gradients.dq_dx, in.uv.x), derivative(r, r.uv, 1, w, r.gradients.dq_dx, in.uv.y)};
+            in.uv_dy = {derivative(r, r.uv, 0, w, r.gradients.dq_dy, in.uv.x), derivative(r, r.uv, 1, w, r.gradients.dq_dy, in.uv.y)};
+        }
         in.front_facing = r.front_facing;
         Invocation<Float> inv;
         inv.i0 = r.x + i, inv.j = r.y, inv.count = n;
-        store_fragment(out, inv, gbuffer_fragment(in, u), u.base_color_texture == nullptr ? &flat : nullptr);
+        store_fragment(out, inv, gbuffer_fragment(in, u), !u.base_color_texture ? &flat : nullptr);
     }
 }
 TESSERA_SHADER_ENTRY(gbuffer_run, const GBufferRun&, const GBufferUniforms&, const GBufferTargets&)

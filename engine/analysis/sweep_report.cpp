@@ -89,27 +89,6 @@ Chart realism_chart(const SweepResult& r) {
     return c;
 }
 
-// |display error| as a heat map: black 0, red 0.125, yellow 0.25, white >= 0.375.
-ImageRGBA8 error_map(const ImageRGB32F& a, const ImageRGB32F& b) {
-    ImageRGBA8 out(a.width(), a.height(), glm::u8vec4(0, 0, 0, 255));
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const glm::vec3 d = glm::abs(a.at(x, y) - b.at(x, y));
-            const float t = std::fmin(std::fmax(std::fmax(d.x, d.y), d.z) * 8.0f, 3.0f);
-            const glm::vec3 c(std::fmin(t, 1.0f), std::fmin(std::fmax(t - 1.0f, 0.0f), 1.0f), std::fmax(t - 2.0f, 0.0f));
-            out.at(x, y) = glm::u8vec4(glm::vec3(c * 255.0f + 0.5f), 255);
-        }
-    return out;
-}
-
-ImageRGBA8 to_rgba8(const ImageRGB32F& display) {
-    ImageRGBA8 out(display.width(), display.height());
-    for (int y = 0; y < display.height(); ++y)
-        for (int x = 0; x < display.width(); ++x)
-            out.at(x, y) = glm::u8vec4(glm::vec3(glm::clamp(display.at(x, y), 0.0f, 1.0f) * 255.0f + 0.5f), 255);
-    return out;
-}
-
 std::string report(const SweepResult& r, const SweepSettings& s) {
     std::string m = "# Error against run time: " + r.scene + ", " + std::to_string(r.width) + "x" + std::to_string(r.height) + "\n\n";
     double max_se = 0.0, mean_se = 0.0;
@@ -195,11 +174,11 @@ std::vector<std::filesystem::path> write_sweep(const std::filesystem::path& dir,
     if (r.has_whole_image) {
         write_chart(realism_chart(r), dir / "realism_vs_time.svg", dir / "realism_vs_time.png");
         io::write_exr(dir / "pathtrace.exr", r.whole.path_radiance);
-        io::write_png(dir / "pathtrace.png", to_rgba8(r.whole.path_display));
+        io::write_png(dir / "pathtrace.png", io::view_display(r.whole.path_display));
         for (const char* f : {"realism_vs_time.svg", "realism_vs_time.png", "pathtrace.exr", "pathtrace.png"}) out.push_back(dir / f);
         for (const DeferredVariant& v : r.whole.deferred) {
-            io::write_png(dir / v.image, to_rgba8(v.display));
-            io::write_png(dir / v.error_map, error_map(v.display, r.whole.path_display));
+            io::write_png(dir / v.image, io::view_display(v.display));
+            io::write_png(dir / v.error_map, io::view_error(v.display, r.whole.path_display));
             out.push_back(dir / v.image);
             out.push_back(dir / v.error_map);
         }

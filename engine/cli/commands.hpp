@@ -14,6 +14,7 @@ Command add_compare_command(CLI::App& app);
 Command add_reference_ao_command(CLI::App& app);
 Command add_pathtrace_command(CLI::App& app);
 Command add_sweep_command(CLI::App& app);
+Command add_filter_sweep_command(CLI::App& app);
 Command add_trace_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_view_command(CLI::App& app);

@@ -19,6 +19,8 @@ const std::vector<ChoiceOption>& choice_options() {
         {"--blur", "Blur", &RenderOptions::blur, {"box4", "bilateral", "none"}, "AO blur: 4x4 box, depth-aware 4x4, or none"},
         {"--depth", "Depth", &RenderOptions::depth, {"standard", "reversed"},
          "depth buffer: standard (GL) or reversed (float reversed-Z)"},
+        {"--texture-filter", "Texture filter", &RenderOptions::texture_filter, {"sampler", "nearest", "bilinear", "trilinear"},
+         "how textures are filtered: as each texture's glTF sampler says, or one filter for all"},
         {"--ao-apply", "AO applies to", &RenderOptions::ao_apply, {"ambient", "all"},
          "what the AO darkens: the ambient term, or all of the lighting (the lecture's last step)"},
     };
@@ -35,6 +37,8 @@ const std::vector<NumberOption>& number_options() {
          "SSAO depth bias in scene units"},
         {"--ssao-center-offset", "Centre offset", [](RenderSettings& s) -> float& { return s.ssao.center_offset; }, nullptr, 0.0f,
          0.05f, false, "move P toward the camera by this fraction before sampling (grazing-angle fix)"},
+        {"--anisotropy", "Anisotropy", nullptr, [](RenderSettings& s) -> int& { return s.anisotropy; }, 1, 16, false,
+         "anisotropic filtering: at most this many probes per texture lookup (1 = off)"},
         {"--exposure", "Exposure", [](RenderSettings& s) -> float& { return s.exposure; }, nullptr, 0.05f, 20.0f, true,
          "exposure multiplier before tone mapping"},
         {"--ambient", "Ambient", [](RenderSettings& s) -> float& { return s.ambient; }, nullptr, 0.0f, 2.0f, false, "ambient term k_a"},
@@ -87,6 +91,10 @@ RenderSettings resolve_render_settings(RenderOptions& o) {
     s.ssao.half_resolution = o.resolution == "half";
     s.blur = o.blur == "none" ? BlurMode::None : (o.blur == "bilateral" ? BlurMode::Bilateral : BlurMode::Box4);
     s.depth = o.depth == "reversed" ? DepthMode::Reversed : DepthMode::Standard;
+    s.texture_filter = o.texture_filter == "nearest"     ? TextureFilter::Nearest
+                       : o.texture_filter == "bilinear"  ? TextureFilter::Bilinear
+                       : o.texture_filter == "trilinear" ? TextureFilter::Trilinear
+                                                         : TextureFilter::Sampler;
     s.ao_apply = o.ao_apply == "all" ? shaders::AoApply::All : shaders::AoApply::Ambient;
     validate(s);
     return s;

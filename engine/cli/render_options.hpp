@@ -26,6 +26,7 @@ struct RenderOptions {
     std::string blur = "box4";
     std::string depth = "standard";
     std::string ao_apply = "ambient";
+    std::string texture_filter = "sampler";
     bool no_ssao = false;
 };
 

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "analysis/filter_sweep.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_options.hpp"
@@ -72,7 +73,42 @@ int run_sweep(SweepOptions& o) {
     return 0;
 }
 
+struct FilterSweepOptions {
+    std::shared_ptr<RenderOptions> render = std::make_shared<RenderOptions>();
+    analysis::FilterSweepSettings sweep;
+    std::string out = "out/filters";
+};
+
+int run_filter_sweep(FilterSweepOptions& o) {
+    analysis::FilterSweepSettings& s = o.sweep;
+    s.base = resolve_render_settings(*o.render);
+    if (s.rays_per_axis < 1 || s.rays_per_axis > 64) throw InputError("--rays-per-axis: must be in [1, 64]");
+    if (s.runs < 1 || s.runs > 1000) throw InputError("--runs: must be in [1, 1000]");
+    const Scene scene = load_scene(o.render->scene);
+    if (!scene.uses_textures()) throw InputError(scene.source + ": no textured material with TEXCOORD_0: nothing to filter");
+    ProgressBar bar;
+    const analysis::FilterSweepResult result = analysis::run_filter_sweep(scene, s, std::ref(bar));
+    const auto written = analysis::write_filter_sweep(o.out, result, s);
+    std::printf("filter-sweep: %s, %dx%d, truth %d rays/pixel\n", scene.source.c_str(), s.base.width, s.base.height,
+                s.rays_per_axis * s.rays_per_axis);
+    for (const analysis::FilterRow& row : result.rows)
+        std::printf("  %-28s %8.2f ms  RMSE %.4f%s\n", row.config.name().c_str(), row.time.median_ms, row.error.rmse,
+                    row.pareto ? "  (Pareto)" : "");
+    std::printf("wrote %zu files to %s/\n", written.size(), o.out.c_str());
+    return 0;
+}
+
 }  // namespace
+
+Command add_filter_sweep_command(CLI::App& app) {
+    auto o = std::make_shared<FilterSweepOptions>();
+    CLI::App* cmd = app.add_subcommand("filter-sweep", "Error of every texture filter against a supersampled albedo, next to its run time");
+    add_render_options(cmd, o->render);
+    cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+    cmd->add_option("--rays-per-axis", o->sweep.rays_per_axis, "the truth's rays per pixel, per axis (16: 256 rays)")->capture_default_str();
+    cmd->add_option("--runs", o->sweep.runs, "timed runs per filter (median reported)")->capture_default_str();
+    return [o] { return run_filter_sweep(*o); };
+}
 
 Command add_sweep_command(CLI::App& app) {
     auto o = std::make_shared<SweepOptions>();

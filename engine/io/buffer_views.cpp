@@ -81,6 +81,26 @@ ImageRGBA8 view_linear(const ImageRGB32F& radiance) {
     return out;
 }
 
+ImageRGBA8 view_display(const ImageRGB32F& display) {
+    ImageRGBA8 out(display.width(), display.height());
+    for (int y = 0; y < display.height(); ++y)
+        for (int x = 0; x < display.width(); ++x)
+            out.at(x, y) = glm::u8vec4(glm::vec3(glm::clamp(display.at(x, y), 0.0f, 1.0f) * 255.0f + 0.5f), 255);
+    return out;
+}
+
+ImageRGBA8 view_error(const ImageRGB32F& a, const ImageRGB32F& b) {
+    ImageRGBA8 out(a.width(), a.height(), glm::u8vec4(0, 0, 0, 255));
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const glm::vec3 d = glm::abs(a.at(x, y) - b.at(x, y));
+            const float t = std::fmin(std::fmax(std::fmax(d.x, d.y), d.z) * 8.0f, 3.0f);
+            const glm::vec3 c(std::fmin(t, 1.0f), std::fmin(std::fmax(t - 1.0f, 0.0f), 1.0f), std::fmax(t - 2.0f, 0.0f));
+            out.at(x, y) = glm::u8vec4(glm::vec3(c * 255.0f + 0.5f), 255);
+        }
+    return out;
+}
+
 ImageRGBA8 tone_mapped(const ImageRGB32F& radiance, float exposure) {
     ImageRGBA8 out(radiance.width(), radiance.height());
     const shaders::CompositeUniforms u{exposure};

@@ -6,6 +6,18 @@
 
 namespace tessera {
 
+shaders::TextureBinding texture_binding(const Texture& tex, const RenderSettings& settings) {
+    Sampler s = tex.sampler;
+    switch (settings.texture_filter) {
+        case TextureFilter::Nearest: s.mag_filter = s.min_filter = Filter::Nearest, s.mipmap = MipmapMode::None; break;
+        case TextureFilter::Bilinear: s.mag_filter = s.min_filter = Filter::Linear, s.mipmap = MipmapMode::None; break;
+        case TextureFilter::Trilinear: s.mag_filter = s.min_filter = Filter::Linear, s.mipmap = MipmapMode::Linear; break;
+        case TextureFilter::Sampler: break;
+    }
+    s.max_anisotropy = settings.anisotropy;
+    return {&tex, s};
+}
+
 shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
                                                const MeshInstance& inst) {
     const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
@@ -18,9 +30,10 @@ shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderS
     u.projection = camera.projection;
     u.base_color = mat.base_color;
     if (mat.base_color_texture >= 0 && !mesh.uv0.empty())
-        u.base_color_texture = &scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
+        u.base_color_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.base_color_texture)], settings);
     u.emissive = mat.emissive;
-    if (mat.emissive_texture >= 0 && !mesh.uv0.empty()) u.emissive_texture = &scene.textures[static_cast<std::size_t>(mat.emissive_texture)];
+    if (mat.emissive_texture >= 0 && !mesh.uv0.empty())
+        u.emissive_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.emissive_texture)], settings);
     u.double_sided = mat.double_sided;
     return u;
 }

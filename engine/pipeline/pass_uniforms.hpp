@@ -9,6 +9,10 @@
 
 namespace tessera {
 
+// A texture bound with the sampler the frame reads it through: its own, or --texture-filter's
+// in its place, with --anisotropy.
+shaders::TextureBinding texture_binding(const Texture& tex, const RenderSettings& settings);
+
 shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
                                                const MeshInstance& instance);
 

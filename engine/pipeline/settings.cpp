@@ -51,6 +51,7 @@ void validate(const RenderSettings& s) {
     if (!std::isfinite(s.ssao.bias)) bad("--ssao-bias: must be finite");
     if (!(s.ssao.center_offset >= 0.0f && s.ssao.center_offset < 0.5f))
         bad("--ssao-center-offset: must be in [0, 0.5)");
+    if (s.anisotropy < 1 || s.anisotropy > 16) bad("--anisotropy " + std::to_string(s.anisotropy) + ": must be in [1, 16]");
     if (!(s.exposure > 0.0f) || !std::isfinite(s.exposure)) bad("--exposure: must be a finite number > 0");
     if (s.break_x >= 0) {
         if (s.break_x >= s.width || s.break_y < 0 || s.break_y >= s.height)

@@ -20,6 +20,11 @@ enum class DepthMode { Standard, Reversed };
 // Indirect Occlusion", as the state-of-the-art comparison.
 enum class AoMethod { Kernel, Gtao };
 
+// What textures are read with: each texture's own sampler (the file's minFilter and
+// magFilter), or one filter for every texture, to compare them (docs/error-vs-runtime.md,
+// "Texture filtering"). Trilinear is LINEAR_MIPMAP_LINEAR, bilinear LINEAR without mipmaps.
+enum class TextureFilter { Sampler, Nearest, Bilinear, Trilinear };
+
 struct SsaoSettings {
     bool enabled = true;
     AoMethod method = AoMethod::Kernel;
@@ -50,6 +55,10 @@ struct RenderSettings {
     bool camera_relative = true;
     SsaoSettings ssao;
     BlurMode blur = BlurMode::Box4;
+    TextureFilter texture_filter = TextureFilter::Sampler;
+    // Anisotropic filtering: up to this many probes along a pixel's footprint in the texture
+    // (EXT_texture_filter_anisotropic); 1 = isotropic, as glTF's samplers are.
+    int anisotropy = 1;
     float exposure = 1.0f;
     float ambient = 0.5f;
     // What the blurred AO darkens: the ambient term (physically right), or the whole lighting

@@ -27,6 +27,7 @@ struct Fragment {
     // barycentric[0] * c[k] + barycentric[1] * c[count + k] + barycentric[2] * c[2 count + k].
     // A sink may interpolate just the varyings it reads, straight into registers.
     const float* corners = nullptr;
+    const SetupTriangle* triangle = nullptr;  // for the varyings' derivatives (triangle_gradients)
     std::uint32_t draw = 0;
     std::uint32_t primitive = 0;
     bool front_facing = true;
@@ -47,6 +48,22 @@ inline float interpolate_varying(float w0, float w1, float w2, const float* v, s
     return shaders::interpolate(w0, w1, w2, v[k], v[nv + k], v[2 * nv + k]);
 }
 
+// The triangle's constants for exact varying derivatives (shaders::interpolate_derivative):
+// the screen-space gradients of lambda_i / w_i. lambda_i is edge function i over the doubled
+// area, and edge i grows by -(y_b - y_a) per sub-pixel step right and by (x_b - x_a) per step
+// down (setup.hpp's edge_value), so per pixel by those times kSubpixelScale.
+inline shaders::TriangleGradients triangle_gradients(const SetupTriangle& t) {
+    shaders::TriangleGradients g;
+    const double per_pixel = static_cast<double>(kSubpixelScale) / static_cast<double>(t.area);
+    for (int i = 0; i < 3; ++i) {
+        const int a = (i + 1) % 3, b = (i + 2) % 3;
+        g.dq_dx[i] = static_cast<float>(-static_cast<double>(t.y[b] - t.y[a]) * per_pixel * t.inv_w[i]);
+        g.dq_dy[i] = static_cast<float>(static_cast<double>(t.x[b] - t.x[a]) * per_pixel * t.inv_w[i]);
+        g.clip_w[i] = static_cast<float>(1.0 / static_cast<double>(t.inv_w[i]));
+    }
+    return g;
+}
+
 inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth, float w0, float w1, float w2, const float* v,
                               std::size_t nv, float* interpolated) {
     for (std::size_t k = 0; k < nv; ++k) interpolated[k] = interpolate_varying(w0, w1, w2, v, nv, k);
@@ -59,6 +76,7 @@ inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth,
     f.barycentric[2] = w2;
     f.varyings = interpolated;
     f.corners = v;
+    f.triangle = &t;
     f.draw = t.draw;
     f.primitive = t.primitive;
     f.front_facing = t.front_facing;

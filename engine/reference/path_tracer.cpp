@@ -9,7 +9,9 @@
 
 #include "pipeline/view_lights.hpp"
 #include "reference/ao_estimator.hpp"
+#include "reference/camera_ray.hpp"
 #include "reference/sampling.hpp"
+#include "reference/surface.hpp"
 #include "shaders_cpp/lighting.hpp"
 #include "shaders_cpp/texture.hpp"
 
@@ -56,30 +58,6 @@ struct EmitterSampler {
         return emitters[i];
     }
 };
-
-struct Surface {
-    glm::vec3 albedo{1.0f}, emission{0.0f};
-    bool double_sided = false;
-};
-
-Surface surface_at(const Scene& scene, const RayHit& hit) {
-    Surface s;
-    static const Material kDefault{};  // glTF 3.9.6's default material, as Scene::material_of
-    const Material& m = hit.material < 0 ? kDefault : scene.materials[static_cast<std::size_t>(hit.material)];
-    // A texture applies only where the mesh has texture coordinates (as in the G-buffer pass).
-    auto texture = [&](int index) -> const Texture* {
-        return hit.has_uv && index >= 0 && static_cast<std::size_t>(index) < scene.textures.size()
-                   ? &scene.textures[static_cast<std::size_t>(index)]
-                   : nullptr;
-    };
-    glm::vec4 base = m.base_color;
-    if (const Texture* t = texture(m.base_color_texture)) base *= shaders::texture(*t, hit.uv);
-    s.albedo = glm::clamp(glm::vec3(base), glm::vec3(0.0f), glm::vec3(1.0f));
-    s.emission = m.emissive;
-    if (const Texture* t = texture(m.emissive_texture)) s.emission *= glm::vec3(shaders::texture(*t, hit.uv));
-    s.double_sided = m.double_sided;
-    return s;
-}
 
 // The deferred pass's lights (pipeline/view_lights.hpp), in world space.
 std::vector<shaders::ViewLight> punctual_lights(const Scene& scene, const FrameCamera& camera) {
@@ -220,29 +198,13 @@ ImageRGB32F path_trace(const RayScene& rays, const FrameCamera& camera, int widt
                        const PathTraceSettings& s, ThreadPool& pool) {
     ImageRGB32F out(width, height, glm::vec3(0.0f));
     const Tracer tracer(rays, camera, s);
-    const glm::dmat4 to_world = glm::inverse(camera.view_d);
-    const bool ortho = camera.projection[2][3] == 0.0f;
-    const glm::vec3 eye(to_world * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    const CameraRays rays_of(camera, width, height);
     for_each_pixel(pool, width, height, [&](int x, int y) {
-        // The ray through the pixel centre, as the rasterizer samples: NDC, then view space by
-        // the projection's x and y scales.
-        const float ndc_x = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(width) - 1.0f;
-        const float ndc_y = 1.0f - 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(height);
-        const float vx = ndc_x / camera.projection[0][0], vy = ndc_y / camera.projection[1][1];
-        glm::vec3 origin = eye, dir;
-        float tnear;
-        if (ortho) {
-            origin = glm::vec3(to_world * glm::dvec4(vx, vy, 0.0, 1.0));
-            dir = glm::normalize(glm::vec3(glm::dmat3(to_world) * glm::dvec3(0.0, 0.0, -1.0)));
-            tnear = camera.znear;
-        } else {
-            const glm::vec3 v(vx, vy, -1.0f);
-            dir = glm::normalize(glm::vec3(glm::dmat3(to_world) * glm::dvec3(v)));
-            tnear = camera.znear * glm::length(v);  // the near plane, where the rasterizer clips
-        }
+        // Every path through the pixel centre, as the rasterizer samples.
+        const CameraRay ray = rays_of.at(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
         Pcg32 rng = pixel_rng(s.seed, x, y, width);
         glm::vec3 sum(0.0f);
-        for (int i = 0; i < s.spp; ++i) sum += tracer.radiance(origin, dir, tnear, rng);
+        for (int i = 0; i < s.spp; ++i) sum += tracer.radiance(ray.origin, ray.direction, ray.tnear, rng);
         out.at(x, y) = sum / static_cast<float>(s.spp);
     });
     return out;

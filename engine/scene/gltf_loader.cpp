@@ -17,6 +17,7 @@
 #include "scene/gltf_accessor.hpp"
 #include "scene/gltf_document.hpp"
 #include "scene/gltf_images.hpp"
+#include "scene/mip_chain.hpp"
 
 namespace tessera {
 namespace {
@@ -62,14 +63,23 @@ Wrap to_wrap(int mode) {
     }
 }
 
-Filter to_filter(int mode, Filter fallback) {
-    switch (mode) {
-        case TINYGLTF_TEXTURE_FILTER_NEAREST:
-        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return Filter::Nearest;
-        case -1: return fallback;
-        default: return Filter::Linear;
+// glTF's magFilter and minFilter (the OpenGL enums, glTF 2.0 3.8.4.3). A minFilter names the
+// filter within a level and, after _MIPMAP_, the one between levels. Undefined: trilinear,
+// the "auto filtering" the spec leaves to the renderer.
+Sampler to_sampler(const tinygltf::Sampler& s) {
+    Sampler out;
+    out.wrap_s = to_wrap(s.wrapS);
+    out.wrap_t = to_wrap(s.wrapT);
+    out.mag_filter = s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::Nearest : Filter::Linear;
+    switch (s.minFilter) {
+        case TINYGLTF_TEXTURE_FILTER_NEAREST: out.min_filter = Filter::Nearest, out.mipmap = MipmapMode::None; break;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR: out.min_filter = Filter::Linear, out.mipmap = MipmapMode::None; break;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: out.min_filter = Filter::Nearest, out.mipmap = MipmapMode::Nearest; break;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: out.min_filter = Filter::Linear, out.mipmap = MipmapMode::Nearest; break;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: out.min_filter = Filter::Nearest, out.mipmap = MipmapMode::Linear; break;
+        default: out.min_filter = Filter::Linear, out.mipmap = MipmapMode::Linear; break;
     }
+    return out;
 }
 
 // Extensions that give a texture another image in place of (or as well as) `source`, tried
@@ -109,12 +119,11 @@ void Loader::load_textures() {
         if (tex.sampler >= 0) {
             if (tex.sampler >= static_cast<int>(model.samplers.size()))
                 fail(path + ".sampler", "index " + std::to_string(tex.sampler) + " is out of range");
-            const auto& s = model.samplers[static_cast<std::size_t>(tex.sampler)];
-            out.wrap_s = to_wrap(s.wrapS);
-            out.wrap_t = to_wrap(s.wrapT);
-            out.mag_filter = to_filter(s.magFilter, Filter::Linear);
-            out.min_filter = to_filter(s.minFilter, Filter::Linear);
+            out.sampler = to_sampler(model.samplers[static_cast<std::size_t>(tex.sampler)]);
         }
+        // Every texture gets its chain, whatever its sampler says, so that --texture-filter
+        // can ask any texture for trilinear filtering.
+        build_mip_chain(out);
         texture_index.push_back(static_cast<int>(scene.textures.size()));
         scene.textures.push_back(std::move(out));
     }

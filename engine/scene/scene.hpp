@@ -29,16 +29,40 @@ struct Mesh {
 
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
 enum class Filter { Nearest, Linear };
+// Between mip levels (the _MIPMAP_ part of a glTF minFilter): none (level 0 only), the nearest
+// level, or a blend of the two nearest levels (trilinear with Filter::Linear).
+enum class MipmapMode { None, Nearest, Linear };
+
+// How a texture is read (glTF 2.0, 3.8.4.3 "Samplers"). A sampler with no minFilter lets the
+// renderer choose ("auto filtering"): LINEAR_MIPMAP_LINEAR, trilinear.
+struct Sampler {
+    Wrap wrap_s = Wrap::Repeat;
+    Wrap wrap_t = Wrap::Repeat;
+    Filter mag_filter = Filter::Linear;
+    Filter min_filter = Filter::Linear;
+    MipmapMode mipmap = MipmapMode::Linear;
+    // Probes along the footprint's major axis, at most (EXT_texture_filter_anisotropic's
+    // maxAnisotropy). glTF has no field for it: it is the render's --anisotropy.
+    int max_anisotropy = 1;
+};
+
+// One level of a texture's mip chain: level k is max(1, floor(size / 2^k)) texels on a side
+// (OpenGL 4.6, 8.14.3), linear RGBA, row 0 = the image's first (top) row.
+struct TextureLevel {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::vec4> texels;
+};
 
 struct Texture {
     std::string name;
     int width = 0;
     int height = 0;
-    std::vector<glm::vec4> texels;  // linear RGBA, row 0 = the image's first (top) row
-    Wrap wrap_s = Wrap::Repeat;
-    Wrap wrap_t = Wrap::Repeat;
-    Filter mag_filter = Filter::Linear;
-    Filter min_filter = Filter::Linear;
+    std::vector<glm::vec4> texels;  // level 0, the image: linear RGBA, row 0 = the image's first (top) row
+    std::vector<TextureLevel> mips; // levels 1, 2, ... down to 1x1 (scene/mip_chain.hpp), built at load
+    Sampler sampler;
+
+    int levels() const { return 1 + static_cast<int>(mips.size()); }
 };
 
 struct Material {

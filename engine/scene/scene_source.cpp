@@ -2,11 +2,13 @@
 
 #include "scene/cornell.hpp"
 #include "scene/gltf_loader.hpp"
+#include "scene/textured_plane.hpp"
 
 namespace tessera {
 
 Scene load_scene(const std::string& name_or_path) {
     if (name_or_path == "cornell") return make_cornell_box();
+    if (name_or_path == "plane") return make_textured_plane();
     return load_gltf(name_or_path);
 }
 

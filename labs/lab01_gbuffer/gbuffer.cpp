@@ -47,7 +47,8 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
     out.view_normal = vec3<Float>(glm::vec3(0.0f, 0.0f, 1.0f));
     // TODO 7: glTF's base colour, and its emission, where the material has a texture for them
     // (glTF 2.0, 3.9.2 and 3.9.6: a factor and a texture combine; sample() in
-    // shaders_cpp/lib/texture.hpp reads a texture at the fragment's uv).
+    // shaders_cpp/lib/texture.hpp reads a texture at the fragment's uv, filtered over the
+    // footprint its derivatives uv_dx and uv_dy give).
     out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
     out.emissive = vec3<Float>(u.emissive);
     (void)in;

@@ -37,6 +37,26 @@ inline Float interpolate(Float w0, Float w1, Float w2, float c0, float c1, float
     return w0 * c0 + w1 * c1 + w2 * c2;
 }
 
+// A triangle's screen-space gradients for exact varying derivatives: with lambda_i the linear
+// (screen-space) barycentrics and w_i the corners' clip w, q_i = lambda_i / w_i is linear in
+// screen space, so dq_i/dx and dq_i/dy are constants of the triangle (pixels right, rows down).
+struct TriangleGradients {
+    float dq_dx[3] = {0, 0, 0}, dq_dy[3] = {0, 0, 0};
+    float clip_w[3] = {1, 1, 1};
+};
+
+// dv/dx (or dv/dy, given dq_dy) of a perspective-correct varying v = sum q_i c_i / Q, Q = sum
+// q_i, at a fragment with perspective-correct weights b_i = q_i / Q:
+//     dv/dx = sum_i dq_i/dx (c_i - v) / Q,   with 1/Q = sum_i b_i w_i.
+// This is GLSL's dFdx(v), exact at the pixel, where a GPU takes differences across a 2x2 quad
+// (docs/pipeline.md, "Texture filtering", says why Tessera does not).
+template <class Float>
+inline Float interpolate_derivative(Float w0, Float w1, Float w2, const float (&dq)[3], const float (&clip_w)[3], float c0,
+                                    float c1, float c2, Float v) {
+    const Float inv_q = w0 * clip_w[0] + w1 * clip_w[1] + w2 * clip_w[2];
+    return inv_q * (((Float{} + c0) - v) * dq[0] + ((Float{} + c1) - v) * dq[1] + ((Float{} + c2) - v) * dq[2]);
+}
+
 // Every invocation of a block, row by row, left to right.
 template <class Float, class Fn>
 inline void for_each_invocation(const Block& b, Fn&& fn) {

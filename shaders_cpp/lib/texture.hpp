@@ -139,17 +139,19 @@ inline void store(ImageRGBA32F& out, const Invocation<Float>& inv, const vec4<Fl
     }
 }
 
-// GLSL's texture(sampler, uv) for each lane: the sampler (shaders_cpp/texture.cpp: wrap modes,
-// filtering) is the texture unit, run for one lane's coordinates at a time.
+// GLSL's textureGrad(sampler, uv, dFdx(uv), dFdy(uv)) for each lane: the texture unit
+// (shaders_cpp/texture.cpp: wrap modes, level of detail, filtering), run for one lane's
+// coordinates at a time, as a GPU's texture unit serves each lane of a warp.
 template <class Float>
-inline vec4<Float> sample(const Texture& tex, const vec2<Float>& uv) {
+inline vec4<Float> sample(const TextureBinding& tex, const vec2<Float>& uv, const vec2<Float>& duv_dx, const vec2<Float>& duv_dy) {
     if constexpr (kScalar<Float>) {
-        const glm::vec4 t = texture(tex, glm::vec2(uv.x, uv.y));
+        const glm::vec4 t = texture_grad(tex, glm::vec2(uv.x, uv.y), glm::vec2(duv_dx.x, duv_dx.y), glm::vec2(duv_dy.x, duv_dy.y));
         return {t.r, t.g, t.b, t.a};
     } else {
         vec4<Float> r{};
         for (int l = 0; l < kWidth<Float>; ++l) {
-            const glm::vec4 t = texture(tex, glm::vec2(uv.x[l], uv.y[l]));
+            const glm::vec4 t = texture_grad(tex, glm::vec2(uv.x[l], uv.y[l]), glm::vec2(duv_dx.x[l], duv_dx.y[l]),
+                                             glm::vec2(duv_dy.x[l], duv_dy.y[l]));
             r.x[l] = t.r, r.y[l] = t.g, r.z[l] = t.b, r.w[l] = t.a;
         }
         return r;

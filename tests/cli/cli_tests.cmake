@@ -75,6 +75,15 @@ tessera_cli_test(sweep_tiny 0 "Pareto:" - sweep cornell --width 40 --height 30 -
                  --reference-rays 16 --converged-samples 64 --path-spp 1,4 --path-reference-spp 16 --out ${cli_out}/sweep)
 add_test(NAME cli.sweep_tiny_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep.sh ${cli_out}/sweep 12)
 set_tests_properties(cli.sweep_tiny_outputs PROPERTIES DEPENDS cli.sweep_tiny LABELS cli)
+# tessera filter-sweep: the texture-filtering table, small; an untextured scene is refused by name.
+tessera_cli_test(filter_sweep_tiny 0 "anisotropic 16x" - filter-sweep plane --width 64 --height 36 --threads 2 --rays-per-axis 4 --runs 1
+                 --out ${cli_out}/filters)
+add_test(NAME cli.filter_sweep_tiny_outputs COMMAND sh -c
+  "for f in filters.csv error_vs_time.svg error_vs_time.png truth.png horizon_strip.png report.md nearest.png trilinear_aniso16_error.png; do test -s ${cli_out}/filters/$f || { echo missing $f; exit 1; }; done; test $(wc -l < ${cli_out}/filters/filters.csv) -eq 8 || { echo 'filters.csv: not 7 rows'; exit 1; }")
+set_tests_properties(cli.filter_sweep_tiny_outputs PROPERTIES DEPENDS cli.filter_sweep_tiny LABELS cli)
+tessera_cli_test(filter_sweep_untextured 2 "cornell: no textured material" ${cli_out}/filters_bad filter-sweep cornell --out ${cli_out}/filters_bad)
+tessera_cli_test(bad_anisotropy 2 "--anisotropy 32" ${cli_out}/aniso render plane --anisotropy 32 --out ${cli_out}/aniso)
+tessera_cli_test(bad_texture_filter 2 "--texture-filter" ${cli_out}/tf render plane --texture-filter cubic --out ${cli_out}/tf)
 
 # tessera trace: every SSAO sample of the pixel, in text and in JSON.
 tessera_cli_test(trace_ok 0 "sample 15:" - trace cornell --width 64 --height 48 --pixel 20,40 --json ${cli_out}/trace.json)

@@ -166,7 +166,7 @@ TEST(Extreme, C17_HugeTextureCoordinates) {
         t.width = 2;
         t.height = 2;
         t.texels = {glm::vec4(1), glm::vec4(0, 0, 0, 1), glm::vec4(0, 0, 0, 1), glm::vec4(1)};
-        t.mag_filter = Filter::Nearest;
+        t.sampler.mag_filter = Filter::Nearest;
         s.textures.push_back(t);
         Material m;
         m.base_color_texture = 0;

@@ -17,6 +17,7 @@
 #include "raster/tile_raster.hpp"
 #include "scene/analytic_scenes.hpp"
 #include "scene/cornell.hpp"
+#include "scene/mip_chain.hpp"
 #include "shaders_cpp/gbuffer.hpp"
 #include "simd/dispatch.hpp"
 
@@ -49,7 +50,7 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
     shaders::GBufferUniforms u;
     u.double_sided = flip;
     u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
-    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1};
+    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1, {}};
     const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
     simd::with_lane_type(isa, [&]<class Float>() { shaders::gbuffer_run<Float>(run, u, targets); });
 
@@ -113,12 +114,20 @@ Scene mixed_scene() {
     glowing.emissive = {2.0f, 1.0f, 0.5f};
     Material textured;
     textured.base_color_texture = 0;
-    s.materials = {two_sided, glowing, textured};
+    Material noisy;  // minified, seen at a grazing angle: trilinear and anisotropic lookups
+    noisy.base_color_texture = 1;
+    s.materials = {two_sided, glowing, textured, noisy};
     Texture checker;
     checker.width = checker.height = 2;
     checker.texels = {glm::vec4(1, 0, 0, 1), glm::vec4(0, 1, 0, 1), glm::vec4(0, 0, 1, 1), glm::vec4(1, 1, 1, 1)};
-    checker.mag_filter = checker.min_filter = Filter::Nearest;
+    checker.sampler.mag_filter = checker.sampler.min_filter = Filter::Nearest;
     s.textures.push_back(checker);
+    Texture noise;
+    noise.width = noise.height = 64;
+    Pcg32 rng(3);
+    for (int i = 0; i < 64 * 64; ++i) noise.texels.emplace_back(rng.next_float(), rng.next_float(), rng.next_float(), 1.0f);
+    build_mip_chain(noise);
+    s.textures.push_back(noise);
     test::add_quad(s, {-1, -1, 0}, {0, 2, 0}, {2, 0, 0}, 0);  // faces -z, away from the camera
     test::add_quad(s, {-0.5f, -0.5f, 0.3f}, {1.2f, 0, 0}, {0, 0.8f, 0}, 1);
     Mesh odd;
@@ -131,6 +140,8 @@ Scene mixed_scene() {
     s.instances.push_back({static_cast<int>(s.meshes.size()) - 1, glm::mat4(1.0f), odd.name});
     test::add_quad(s, {0.2f, -0.9f, 0.1f}, {0.7f, 0, 0}, {0, 0.6f, 0}, 2);
     s.meshes.back().uv0 = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
+    test::add_quad(s, {-3.0f, -1.2f, 2.0f}, {6.0f, 0, 0}, {0, 0.4f, -40.0f}, 3);
+    s.meshes.back().uv0 = {{0, 0}, {8, 0}, {8, 90}, {0, 90}};
     s.cameras.push_back(test::look_at({0.1f, 0.05f, 3.0f}, {0, 0, 0}, 50.0f));
     return s;
 }
@@ -144,8 +155,10 @@ void expect_same(const std::optional<Image<Texel>>& a, const std::optional<Image
 }
 
 TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
-    for (const Scene& scene : {mixed_scene(), make_cornell_box()}) {
+    const std::pair<Scene, int> cases[] = {{mixed_scene(), 1}, {mixed_scene(), 8}, {make_cornell_box(), 1}};  // (scene, anisotropy)
+    for (const auto& [scene, anisotropy] : cases) {
         RenderSettings s;
+        s.anisotropy = anisotropy;
         s.width = 157;
         s.height = 93;
         s.threads = 2;

@@ -210,6 +210,36 @@ TEST(GltfLoader, MaterialsAndTextureSampler) {
     EXPECT_FALSE(s.uses_textures());
 }
 
+TEST(GltfLoader, MinFilterNamesTheFilterWithinAndBetweenMipLevels) {
+    struct Case {
+        int min_filter;
+        Filter within;
+        MipmapMode between;
+    };
+    const Case cases[] = {{9728, Filter::Nearest, MipmapMode::None},    {9729, Filter::Linear, MipmapMode::None},
+                          {9984, Filter::Nearest, MipmapMode::Nearest}, {9985, Filter::Linear, MipmapMode::Nearest},
+                          {9986, Filter::Nearest, MipmapMode::Linear},  {9987, Filter::Linear, MipmapMode::Linear}};
+    std::vector<std::uint8_t> pixels;
+    test::append(pixels, {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255});
+    test::write_bytes("min_filter.png", test::png_rgb(2, 2, pixels));
+    for (const Case& c : cases) {
+        GltfBuilder b;
+        const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+        const int uv = b.accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
+        b.doc["images"] = json::array({{{"uri", "min_filter.png"}}});
+        b.doc["samplers"] = json::array({{{"minFilter", c.min_filter}}});
+        b.doc["textures"] = json::array({{{"source", 0}, {"sampler", 0}}});
+        b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+        b.node({{"mesh", b.mesh({{"attributes", {{"POSITION", p}, {"TEXCOORD_0", uv}}}, {"material", 0}})}});
+        const Scene s = load_gltf(b.write("min_filter.gltf"));
+        ASSERT_EQ(s.textures.size(), 1u);
+        EXPECT_EQ(s.textures[0].sampler.min_filter, c.within) << c.min_filter;
+        EXPECT_EQ(s.textures[0].sampler.mipmap, c.between) << c.min_filter;
+        EXPECT_EQ(s.textures[0].sampler.mag_filter, Filter::Linear) << "no magFilter: LINEAR";
+        EXPECT_EQ(s.textures[0].levels(), 2) << "2x2, then 1x1";
+    }
+}
+
 TEST(GltfLoader, ExternalBufferAndImageFiles) {
     GltfBuilder b;
     const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
@@ -232,9 +262,14 @@ TEST(GltfLoader, ExternalBufferAndImageFiles) {
     ASSERT_EQ(t.width, 2);
     EXPECT_FLOAT_EQ(t.texels[0].r, 1.0f);
     EXPECT_NEAR(t.texels[1].g, 0.5f, 0.01f) << "textures are decoded from sRGB to linear";
-    EXPECT_EQ(t.mag_filter, Filter::Nearest);
-    EXPECT_EQ(t.wrap_s, Wrap::ClampToEdge);
-    EXPECT_EQ(t.wrap_t, Wrap::Repeat);
+    EXPECT_EQ(t.sampler.mag_filter, Filter::Nearest);
+    EXPECT_EQ(t.sampler.wrap_s, Wrap::ClampToEdge);
+    EXPECT_EQ(t.sampler.wrap_t, Wrap::Repeat);
+    // No minFilter: the renderer's choice, trilinear; the chain is built at load (2x1 -> 1x1).
+    EXPECT_EQ(t.sampler.min_filter, Filter::Linear);
+    EXPECT_EQ(t.sampler.mipmap, MipmapMode::Linear);
+    ASSERT_EQ(t.mips.size(), 1u);
+    EXPECT_NEAR(t.mips[0].texels[0].r, 0.5f * (t.texels[0].r + t.texels[1].r), 1e-6f);
     EXPECT_TRUE(s.uses_textures());
     EXPECT_EQ(s.meshes[0].uv0[1], glm::vec2(1, 0));
 }

@@ -44,7 +44,17 @@ struct VaryingLayout {
         shaders::GBufferFragmentIn<float> in{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}, f.front_facing};
         if (position >= 0) in.view_position = {at(position), at(position + 1), at(position + 2)};
         if (normal >= 0) in.view_normal = {at(normal), at(normal + 1), at(normal + 2)};
-        if (uv >= 0) in.uv = {at(uv), at(uv + 1)};
+        if (uv >= 0) {
+            in.uv = {at(uv), at(uv + 1)};
+            const shaders::TriangleGradients g = raster::triangle_gradients(*f.triangle);
+            const float* c = f.corners;
+            auto d = [&](int k, const float (&dq)[3], float v) {
+                return shaders::interpolate_derivative(f.barycentric[0], f.barycentric[1], f.barycentric[2], dq, g.clip_w, c[k],
+                                                       c[count + k], c[2 * count + k], v);
+            };
+            in.uv_dx = {d(uv, g.dq_dx, in.uv.x), d(uv + 1, g.dq_dx, in.uv.y)};
+            in.uv_dy = {d(uv, g.dq_dy, in.uv.x), d(uv + 1, g.dq_dy, in.uv.y)};
+        }
         return in;
     }
 };
@@ -69,8 +79,9 @@ struct GBufferRunSink {
 
     void operator()(const raster::Fragment& f) const { fragment(f); }
     bool shade_run(const raster::FragmentRun& r) const {
-        const shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count,
-                                      layout.position, layout.normal, layout.uv};
+        shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count,
+                                layout.position, layout.normal, layout.uv, {}};
+        if (layout.uv >= 0) run.gradients = raster::triangle_gradients(*r.triangle);
         shaders::gbuffer_run<Float>(run, uniforms[r.triangle->draw], targets);
         return true;
     }
@@ -169,9 +180,9 @@ private:
         if (layout.uv < 0) return out;
         for (int axis = 0; axis < 2; ++axis) {
             float period = 1.0f;
-            for (const Texture* t : {u.base_color_texture, u.emissive_texture}) {
-                if (t == nullptr) continue;
-                const Wrap wrap = axis == 0 ? t->wrap_s : t->wrap_t;
+            for (const shaders::TextureBinding* t : {&u.base_color_texture, &u.emissive_texture}) {
+                if (!*t) continue;
+                const Wrap wrap = axis == 0 ? t->sampler.wrap_s : t->sampler.wrap_t;
                 period = wrap == Wrap::ClampToEdge ? 0.0f : (wrap == Wrap::MirroredRepeat && period > 0.0f ? 2.0f : period);
                 if (period == 0.0f) break;
             }
