@@ -21,6 +21,8 @@ std::string frame_report_json(const FrameReport& r) {
     for (const auto& p : r.passes) j["passes"].push_back({{"name", p.name}, {"ms", p.ms}});
     j["skipped_passes"] = nlohmann::ordered_json::array();
     for (const auto& s : r.skipped) j["skipped_passes"].push_back({{"pass", s.name}, {"reason", s.reason}});
+    j["left_out"] = nlohmann::ordered_json::array();
+    for (const auto& l : r.left_out) j["left_out"].push_back({{"what", l.what}, {"reason", l.reason}});
     j["buffers"] = nlohmann::ordered_json::array();
     std::uint64_t total = 0;
     for (const auto& b : r.buffers) {

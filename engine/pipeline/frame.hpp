@@ -52,6 +52,13 @@ struct SkippedPass {
     std::string reason;
 };
 
+// Work or memory a pass that did run left out, because the scene or the requested outputs do
+// not need it: a varying not interpolated, a buffer not allocated.
+struct LeftOut {
+    std::string what;    // "varying uv0", "buffer emissive"
+    std::string reason;  // "no material has a texture"
+};
+
 struct TriangleCounts {
     std::uint64_t submitted = 0, culled = 0, clipped = 0, binned = 0, nonfinite = 0;
 };
@@ -59,6 +66,7 @@ struct TriangleCounts {
 struct FrameReport {
     std::vector<PassTiming> passes;
     std::vector<SkippedPass> skipped;
+    std::vector<LeftOut> left_out;
     std::vector<BufferInfo> buffers;
     std::vector<std::string> varyings;
     // Per stage with more than one implementation, the one that ran ("scalar", "avx512x16").

@@ -103,7 +103,7 @@ glm::vec4 texture_grad(const TextureBinding& t, glm::vec2 uv, glm::vec2 duv_dx, 
     // TODO 5: minification without mipmaps (s.mipmap == MipmapMode::None): level 0 through
     // s.min_filter, each of the footprint's probes averaged (average_probes).
     // TODO 6: MipmapMode::Nearest: the level nearest lambda (OpenGL 4.6, equation 8.10), never
-    // past the chain's last level (tex.levels() - 1).
+    // past the chain's last level (the chain has tex.levels() levels, level 0 included).
     // TODO 7: MipmapMode::Linear, trilinear: the two levels around lambda, blended by lambda's
     // fraction (equation 8.11).
     (void)f, (void)duv_dx, (void)duv_dy;

@@ -246,6 +246,29 @@ TEST(FrameGraph, EmissiveBufferOnlyForEmissiveScenes) {
     EXPECT_FALSE(render_frame(load_gltf(kScenes + "/blocks.gltf"), small()).buffers.emissive);
 }
 
+// frame.json's left_out says what the geometry pass did not do, and why.
+TEST(FrameGraph, TheReportListsWhatTheGeometryPassLeftOutAndWhy) {
+    auto reason = [](const FrameResult& f, const std::string& what) {
+        for (const LeftOut& l : f.report.left_out)
+            if (l.what == what) return l.reason;
+        return std::string("(not left out)");
+    };
+    const FrameResult cornell = render_frame(make_cornell_box(), small());
+    EXPECT_EQ(reason(cornell, "varying uv0 and texture filtering"), "no material has a texture (with TEXCOORD_0)");
+    EXPECT_EQ(reason(cornell, "buffer emissive"), "(not left out)");
+    EXPECT_EQ(reason(cornell, "varying view_normal"), "(not left out)");
+    const FrameResult blocks = render_frame(load_gltf(kScenes + "/blocks.gltf"), small());
+    EXPECT_EQ(reason(blocks, "buffer emissive"), "no material emits");
+    const FrameResult textured = render_frame(load_gltf(kScenes + "/textured_ortho.gltf"), small());
+    EXPECT_EQ(reason(textured, "varying uv0 and texture filtering"), "(not left out)");
+    RenderSettings s = small();
+    s.outputs = {"normal"};
+    const FrameResult normals = render_frame(load_gltf(kScenes + "/textured_ortho.gltf"), s);
+    EXPECT_EQ(reason(normals, "varying uv0 and texture filtering"), "no requested output reads a texture");
+    EXPECT_EQ(reason(normals, "varying view_position"), "no requested output needs it");
+    EXPECT_EQ(normals.report.varyings, std::vector<std::string>{"view_normal"});
+}
+
 // The frame's pictures (what tessera render writes, tessera view shows and the stage viewer
 // embeds) list every buffer the frame holds, emissive included where the scene emits, in
 // pipeline order, each with its values whole.

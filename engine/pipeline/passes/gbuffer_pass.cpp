@@ -111,9 +111,16 @@ public:
         auto background = [&](int x, int y, int count) { clear_targets(targets, x, y, count); };
 
         VaryingLayout layout;
+        auto left_out = [&](const char* what, const char* reason) { frame.report.left_out.push_back({what, reason}); };
         if (targets.position) layout.add(layout.position, 3, "view_position");
+        else left_out("varying view_position", "no requested output needs it");
         if (targets.normal) layout.add(layout.normal, 3, "view_normal");
-        if ((targets.albedo || targets.emissive) && frame.scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
+        else left_out("varying view_normal", "no requested output needs it");
+        // UVs, their derivatives and the texture lookups exist only for textured materials.
+        if (!frame.scene.uses_textures()) left_out("varying uv0 and texture filtering", "no material has a texture (with TEXCOORD_0)");
+        else if (!targets.albedo && !targets.emissive) left_out("varying uv0 and texture filtering", "no requested output reads a texture");
+        else layout.add(layout.uv, 2, "uv0");
+        if (!frame.scene.uses_emission()) left_out("buffer emissive", "no material emits");
         frame.report.varyings = layout.names;
         const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive;
 
