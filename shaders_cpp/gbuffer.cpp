@@ -21,6 +21,7 @@ GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUn
     // Normals transform with the inverse transpose, so non-uniform scale keeps them normal.
     out.varyings.view_normal = u.normal_matrix * in.normal;
     out.varyings.uv = in.uv;
+    out.varyings.color0 = in.color0;
     return out;
 }
 #endif
@@ -40,8 +41,12 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
     out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
     // glTF 3.9.2: the base colour is the factor times the texture, filtered over the pixel's footprint.
     if (u.base_color_texture) out.albedo = out.albedo * sample(u.base_color_texture, in.uv, in.uv_dx, in.uv_dy);
+    out.albedo = out.albedo * in.color0;  // and times COLOR_0, where the mesh has it
     out.emissive = vec3<Float>(u.emissive);
     if (u.emissive_texture) out.emissive = out.emissive * sample(u.emissive_texture, in.uv, in.uv_dx, in.uv_dy).xyz();
+    // Baked AO (glTF 3.9.4): 1 + strength (R - 1), so strength 0 leaves the surface unoccluded.
+    if (u.occlusion_texture)
+        out.occlusion = 1.0f + (sample(u.occlusion_texture, in.uv, in.uv_dx, in.uv_dy).x - 1.0f) * u.occlusion_strength;
     return out;
 }
 TESSERA_SCALAR_ONLY(template GBufferFragmentOut<float> gbuffer_fragment<float>(const GBufferFragmentIn<float>&, const GBufferUniforms&);)

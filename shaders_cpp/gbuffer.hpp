@@ -24,6 +24,8 @@ struct GBufferUniforms {
     TextureBinding base_color_texture;  // none: untextured
     glm::vec3 emissive{0.0f};
     TextureBinding emissive_texture;
+    TextureBinding occlusion_texture;  // baked AO, its red channel (glTF 3.9.4)
+    float occlusion_strength = 1.0f;
     bool double_sided = false;
 };
 
@@ -31,6 +33,7 @@ struct GBufferVertexInput {
     glm::vec3 position;  // object space
     glm::vec3 normal;
     glm::vec2 uv;        // (0, 0) when the mesh has no TEXCOORD_0
+    glm::vec4 color0{1.0f};  // COLOR_0, white when the mesh has none
 };
 
 // What the rasterizer interpolates (perspective-correct) between the vertices.
@@ -38,6 +41,7 @@ struct GBufferVaryings {
     glm::vec3 view_position;
     glm::vec3 view_normal;
     glm::vec2 uv;
+    glm::vec4 color0{1.0f};
 };
 
 struct GBufferVertexOutput {
@@ -58,6 +62,7 @@ struct GBufferFragmentIn {
     vec2<Float> uv;
     bool front_facing = true;
     vec2<Float> uv_dx{Float{} + 0.0f, Float{} + 0.0f}, uv_dy{Float{} + 0.0f, Float{} + 0.0f};
+    vec4<Float> color0{Float{} + 1.0f, Float{} + 1.0f, Float{} + 1.0f, Float{} + 1.0f};
 };
 
 template <class Float>
@@ -66,6 +71,7 @@ struct GBufferFragmentOut {
     vec3<Float> view_normal;  // unit length
     vec4<Float> albedo;       // linear
     vec3<Float> emissive;
+    Float occlusion = Float{} + 1.0f;  // baked AO, 1 = unoccluded
 };
 
 template <class Float>
@@ -78,6 +84,7 @@ struct GBufferTargets {
     ImageRGB32F* normal = nullptr;
     ImageRGBA8* albedo = nullptr;
     ImageRGB32F* emissive = nullptr;
+    ImageR32F* occlusion = nullptr;
 };
 
 // A run of pixels x .. x + count - 1 of row y that one triangle covers: its perspective-correct
@@ -89,7 +96,7 @@ struct GBufferRun {
     const float* w[3] = {};           // `count` weights each
     const float* corners = nullptr;
     int stride = 0;
-    int position = -1, normal = -1, uv = -1;
+    int position = -1, normal = -1, uv = -1, color0 = -1;
     TriangleGradients gradients;  // for the UV's derivatives, where uv >= 0
 };
 
@@ -112,14 +119,15 @@ struct GBufferFragmentOutput {
     glm::vec3 view_normal;  // unit length
     glm::vec4 albedo;       // linear
     glm::vec3 emissive;
+    float occlusion;
 };
 
 inline GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBufferUniforms& u) {
     const GBufferVaryings& v = in.varyings;
     const GBufferFragmentOut<float> o =
         gbuffer_fragment<float>({vec3<float>(v.view_position), vec3<float>(v.view_normal), {v.uv.x, v.uv.y}, in.front_facing,
-                                 {in.uv_dx.x, in.uv_dx.y}, {in.uv_dy.x, in.uv_dy.y}}, u);
-    return {o.view_position, o.view_normal, {o.albedo.x, o.albedo.y, o.albedo.z, o.albedo.w}, o.emissive};
+                                 {in.uv_dx.x, in.uv_dx.y}, {in.uv_dy.x, in.uv_dy.y}, {v.color0.x, v.color0.y, v.color0.z, v.color0.w}}, u);
+    return {o.view_position, o.view_normal, {o.albedo.x, o.albedo.y, o.albedo.z, o.albedo.w}, o.emissive, o.occlusion};
 }
 
 }  // namespace tessera::shaders

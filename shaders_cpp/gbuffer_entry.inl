@@ -19,6 +19,7 @@ void store_fragment(const GBufferTargets& t, const Invocation<Float>& inv, const
     if (t.normal) store(*t.normal, inv, o.view_normal);
     if (t.albedo) store(*t.albedo, inv, albedo_codes ? *albedo_codes : encode_albedo(o.albedo));
     if (t.emissive) store(*t.emissive, inv, o.emissive);
+    if (t.occlusion) store(*t.occlusion, inv, o.occlusion);
 }
 
 // Varying `slot` + c of the run's pixels, interpolated from the corners with the pixels'
@@ -45,13 +46,14 @@ TESSERA_SCALAR_ONLY(void gbuffer_store(const GBufferTargets& out, int x, int y, 
 template <class Float>
 void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
     constexpr int W = kWidth<Float>;
-    // Without a texture the albedo is the material's base colour in every lane: its codes are
+    // Without a texture or vertex colours the albedo is the material's base colour in every lane: its codes are
     // encoded once (the same function on the same value, so the same bits), and kept while
     // the runs are of the same colour.
     thread_local glm::vec4 encoded_colour{-1.0f};
     thread_local vec4<std::int32_t> codes{};
     vec4<IntOf<Float>> flat{};
-    if (!u.base_color_texture) {
+    const bool flat_albedo = !u.base_color_texture && r.color0 < 0;
+    if (flat_albedo) {
         if (u.base_color != encoded_colour)
             encoded_colour = u.base_color, codes = encode_albedo(vec4<float>{u.base_color.r, u.base_color.g, u.base_color.b, u.base_color.a});
         flat = {IntOf<Float>{} + codes.x, IntOf<Float>{} + codes.y, IntOf<Float>{} + codes.z, IntOf<Float>{} + codes.w};
@@ -75,10 +77,12 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
             in.uv_dx = {derivative(r, r.uv, 0, w, r.gradients.dq_dx, in.uv.x), derivative(r, r.uv, 1, w, r.gradients.dq_dx, in.uv.y)};
             in.uv_dy = {derivative(r, r.uv, 0, w, r.gradients.dq_dy, in.uv.x), derivative(r, r.uv, 1, w, r.gradients.dq_dy, in.uv.y)};
         }
+        if (r.color0 >= 0)
+            in.color0 = {varying(r, r.color0, 0, w), varying(r, r.color0, 1, w), varying(r, r.color0, 2, w), varying(r, r.color0, 3, w)};
         in.front_facing = r.front_facing;
         Invocation<Float> inv;
         inv.i0 = r.x + i, inv.j = r.y, inv.count = n;
-        store_fragment(out, inv, gbuffer_fragment(in, u), !u.base_color_texture ? &flat : nullptr);
+        store_fragment(out, inv, gbuffer_fragment(in, u), flat_albedo ? &flat : nullptr);
     }
 }
 TESSERA_SHADER_ENTRY(gbuffer_run, const GBufferRun&, const GBufferUniforms&, const GBufferTargets&)

@@ -47,7 +47,7 @@ struct SurfaceInputs {
     vec3<Float> view_normal;
     vec3<Float> albedo;    // linear
     vec3<Float> emissive;
-    Float ambient_occlusion;  // blurred SSAO, 1 = unoccluded
+    Float ambient_occlusion;  // blurred SSAO and baked AO, combined (lighting_inputs); 1 = unoccluded
 };
 
 // Each light's terms for one pixel, as the shader computed them (tessera trace).
@@ -73,6 +73,7 @@ struct LightingImages {
     const ImageRGBA8& albedo;         // 8-bit sRGB
     const ImageRGB32F* emissive;      // none: no emission in the scene
     const ImageR32F* ambient_occlusion;  // none: no SSAO
+    const ImageR32F* occlusion;          // baked AO (occlusion textures); none: the scene has none
 };
 
 // The surface at one invocation's pixels, and whether each is covered.

@@ -7,8 +7,13 @@ template <class Float>
 SurfaceInputs<Float> lighting_inputs(const LightingImages& g, const Invocation<Float>& inv, MaskOf<Float>& covered) {
     const vec4<Float> p = texel(g.position, inv);
     covered = p.w != 0.0f;
-    return {p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv), g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)),
-            g.ambient_occlusion ? texel(*g.ambient_occlusion, inv) : Float{} + 1.0f};
+    // SSAO and the material's baked AO estimate the same thing, how much of the ambient light
+    // reaches the point, from different evidence (the depth buffer; the artist's bake, which
+    // also sees what the screen does not). Their minimum darkens a crease that both see once,
+    // where their product would darken it twice.
+    Float ao = g.ambient_occlusion ? texel(*g.ambient_occlusion, inv) : Float{} + 1.0f;
+    if (g.occlusion) ao = min(ao, texel(*g.occlusion, inv));
+    return {p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv), g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)), ao};
 }
 TESSERA_SCALAR_ONLY(template SurfaceInputs<float> lighting_inputs<float>(const LightingImages&, const Invocation<float>&, bool&);)
 

@@ -73,8 +73,9 @@ Command add_render_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("render", "Render SCENE through G-buffer, SSAO, blur, lighting and composite");
     add_render_options(cmd, o->render);
     cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-    cmd->add_option("--outputs", o->outputs, "comma-separated outputs: depth,position,normal,albedo,emissive,ssao,ssao_blur,lighting,final")
-        ->delimiter(',');
+    std::string names;
+    for (const std::string& n : all_output_names()) names.append(names.empty() ? "" : ",").append(n);
+    cmd->add_option("--outputs", o->outputs, "comma-separated outputs: " + names)->delimiter(',');
     cmd->add_option("--break-pixel", o->break_pixel,
                     "X,Y[:STAGE]: call tessera_debug_break() before that pixel's shader (STAGE: gbuffer, ssao, blur, lighting, composite)");
     cmd->add_flag("--viewer", o->viewer, "also write index.html: every stage, zoom, and every buffer's value at the pixel under the mouse");

@@ -69,7 +69,7 @@ void trace_lighting(const FrameResult& f, const Scene& scene, const FrameCamera&
     const FrameBuffers& b = f.buffers;
     t.lit_shader = b.lighting->at(t.x, t.y);
     if (!t.covered) return;
-    const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, s)};
+    const shaders::LightingImages g = lighting_images(b, s);
     const shaders::LightingUniforms u = lighting_uniforms(scene, cam, s);
     bool covered = false;
     const shaders::SurfaceInputs<float> in = shaders::lighting_inputs<float>(g, {t.x, t.y, 1, 1}, covered);

@@ -62,6 +62,8 @@ std::vector<FramePicture> frame_pictures(const FrameResult& frame) {
     if (b.albedo) out.push_back(entry("albedo", *b.albedo, [&] { return *b.albedo; }, false));
     // Only for scenes with emissive materials: the emitted radiance, seen as lighting is.
     if (b.emissive) out.push_back(entry("emissive", *b.emissive, [&] { return view_linear(*b.emissive); }, true));
+    // Only for scenes with occlusion textures: the baked AO, grey as the SSAO is.
+    if (b.occlusion) out.push_back(entry("occlusion", *b.occlusion, [&] { return view_scalar(*b.occlusion); }, true));
     if (b.normal) out.push_back(entry("normal", *b.normal, [&] { return view_normal(*b.normal, b.position ? &*b.position : nullptr); }, true));
     if (b.position) out.push_back(entry("position", *b.position, [&] { return view_position(*b.position); }, true));
     if (b.depth) {

@@ -34,6 +34,9 @@ shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderS
     u.emissive = mat.emissive;
     if (mat.emissive_texture >= 0 && !mesh.uv0.empty())
         u.emissive_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.emissive_texture)], settings);
+    if (mat.occlusion_texture >= 0 && !mesh.uv0.empty())
+        u.occlusion_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.occlusion_texture)], settings);
+    u.occlusion_strength = mat.occlusion_strength;
     u.double_sided = mat.double_sided;
     return u;
 }
@@ -60,6 +63,10 @@ const ImageR32F* lighting_ao(const FrameBuffers& b, const RenderSettings& s) {
     const char* name = lighting_ao_name(s);
     if (name == nullptr) return nullptr;
     return std::string_view(name) == "ssao" ? &*b.ssao : &*b.ssao_blur;
+}
+
+shaders::LightingImages lighting_images(const FrameBuffers& b, const RenderSettings& s) {
+    return {*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, s), b.occlusion ? &*b.occlusion : nullptr};
 }
 
 }  // namespace tessera

@@ -5,6 +5,7 @@
 #include "pipeline/frame.hpp"
 #include "shaders_cpp/blur.hpp"
 #include "shaders_cpp/gbuffer.hpp"
+#include "shaders_cpp/lighting.hpp"
 #include "shaders_cpp/ssao.hpp"
 
 namespace tessera {
@@ -26,5 +27,8 @@ shaders::BlurUniforms blur_uniforms(const RenderSettings& settings);
 // name ("ssao_blur", "ssao" or null, for the pass's declared inputs) and as the buffer.
 const char* lighting_ao_name(const RenderSettings& settings);
 const ImageR32F* lighting_ao(const FrameBuffers& buffers, const RenderSettings& settings);
+
+// The G-buffer images the lighting shader reads (the pass and `tessera trace` alike).
+shaders::LightingImages lighting_images(const FrameBuffers& buffers, const RenderSettings& settings);
 
 }  // namespace tessera

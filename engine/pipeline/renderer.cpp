@@ -45,6 +45,7 @@ std::vector<BufferInfo> allocated_buffers(const FrameBuffers& b) {
     add("normal", "rgb32f", b.normal);
     add("albedo", "rgba8_srgb", b.albedo);
     add("emissive", "rgb32f", b.emissive);
+    add("occlusion", "r32f", b.occlusion);
     if (b.ssao_kernel) out.push_back({"ssao_kernel", "rgb32f", b.ssao_kernel->size() * sizeof(glm::vec3)});
     if (b.ssao_noise) out.push_back({"ssao_noise", "rgb32f", sizeof(shaders::NoiseTexture)});
     add("ssao_view_z", "r32f", b.ssao_view_z);
@@ -56,6 +57,13 @@ std::vector<BufferInfo> allocated_buffers(const FrameBuffers& b) {
 }
 
 namespace {
+
+// The outputs only some scenes have: what the scene would need for `name`, "" if it has it.
+std::string scene_lacks(const Scene& scene, const std::string& name) {
+    if (name == "emissive" && !scene.uses_emission()) return "emissive material";
+    if (name == "occlusion" && !scene.uses_occlusion()) return "material with an occlusion texture";
+    return "";
+}
 
 std::uint64_t texel_bytes(const std::string& format) {
     if (format == "rgba32f") return 16;
@@ -111,11 +119,13 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
         for (const auto& name : all_output_names()) {
             if (!settings.ssao.enabled && (name == "ssao" || name == "ssao_blur")) continue;
             if (settings.blur == BlurMode::None && name == "ssao_blur") continue;
-            if (name == "emissive" && !scene.uses_emission()) continue;
+            if (!scene_lacks(scene, name).empty()) continue;
             requested.push_back(name);
         }
-    } else if (std::count(requested.begin(), requested.end(), "emissive") && !scene.uses_emission()) {
-        throw InputError("--outputs emissive: " + scene.source + " has no emissive material");
+    } else {
+        for (const auto& name : requested)
+            if (const std::string lacks = scene_lacks(scene, name); !lacks.empty())
+                throw InputError("--outputs " + name + ": " + scene.source + " has no " + lacks);
     }
     const auto passes = make_deferred_pipeline();
     const FramePlan plan = plan_frame(passes, frame, requested);

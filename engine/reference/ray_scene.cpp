@@ -30,6 +30,7 @@ WorldMesh to_world(const Mesh& mesh, const MeshInstance& inst, std::size_t mater
     w.material = mesh.material >= 0 && static_cast<std::size_t>(mesh.material) < material_count ? mesh.material : -1;
     w.indices = mesh.indices;
     w.uv0 = mesh.uv0;
+    w.colors0 = mesh.colors0;
     // Normals transform by the inverse transpose; a mirroring transform flips the winding,
     // which is undone below so the front face stays counter-clockwise (glTF 3.7.4).
     const glm::mat3 linear(glm::dmat3(inst.world));
@@ -121,6 +122,7 @@ RayHit RayScene::intersect(const glm::vec3& origin, const glm::vec3& dir, float 
     h.shading_normal = ns_len > 0.0f ? ns / ns_len : h.geometric_normal;
     h.has_uv = !m.uv0.empty();
     if (h.has_uv) h.uv = m.uv0[tri[0]] * b0 + m.uv0[tri[1]] * b1 + m.uv0[tri[2]] * b2;
+    if (!m.colors0.empty()) h.color0 = m.colors0[tri[0]] * b0 + m.colors0[tri[1]] * b1 + m.colors0[tri[2]] * b2;
     h.material = m.material;
     h.instance = rh.hit.geomID;
     h.triangle = rh.hit.primID;

@@ -8,6 +8,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "scene/scene.hpp"
 
@@ -21,6 +22,7 @@ struct RayHit {
     glm::vec3 shading_normal{0.0f};    // unit, interpolated vertex normal
     glm::vec2 uv{0.0f};
     bool has_uv = false;               // the mesh has TEXCOORD_0
+    glm::vec4 color0{1.0f};            // COLOR_0, white where the mesh has none
     int material = -1;                 // index into Scene::materials, -1 = default
     std::uint32_t instance = 0;
     std::uint32_t triangle = 0;
@@ -30,6 +32,7 @@ struct RayHit {
 struct WorldMesh {
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec2> uv0;
+    std::vector<glm::vec4> colors0;
     std::vector<std::uint32_t> indices;
     int material = -1;
 };

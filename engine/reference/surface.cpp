@@ -18,6 +18,7 @@ Surface surface_at(const Scene& scene, const RayHit& hit) {
     };
     glm::vec4 base = m.base_color;
     if (const Texture* t = texture(m.base_color_texture)) base *= shaders::texture(*t, hit.uv);
+    base *= hit.color0;  // COLOR_0 multiplies the base colour (glTF 3.9.2), as in the G-buffer
     s.albedo = glm::clamp(glm::vec3(base), glm::vec3(0.0f), glm::vec3(1.0f));
     s.emission = m.emissive;
     if (const Texture* t = texture(m.emissive_texture)) s.emission *= glm::vec3(shaders::texture(*t, hit.uv));

@@ -36,7 +36,9 @@ struct Loader {
     const gltf::Document& doc;
     std::string file, base_dir;
     Scene scene;
-    std::vector<int> texture_index;       // per glTF texture: its Scene::textures index, -1 if left out
+    // Per glTF texture: its Scene::textures index decoded from sRGB (base colour, emissive) and
+    // as linear data (occlusion), -1 if left out; -2 not decoded yet.
+    std::vector<int> texture_index, linear_index;
     std::vector<UvTransform> material_uv; // per glTF material
     std::vector<int> mesh_base;     // first Scene::meshes index of each glTF mesh's primitives
     std::vector<int> mesh_count;    // number of Scene meshes made from each glTF mesh
@@ -45,7 +47,10 @@ struct Loader {
         throw InputError(file + ": " + path + ": " + what);
     }
     AccessorContext ctx() const { return {model, file, &doc.absent_buffers}; }
-    int texture_of(const tinygltf::TextureInfo& t, const std::string& path);
+    // The scene texture for a material's texture slot, decoded in the slot's colour space.
+    template <class Info>
+    int texture_of(const Info& t, const std::string& path, bool srgb = true);
+    int decode_texture(std::size_t t, bool srgb);
     UvTransform uv_transform(const tinygltf::TextureInfo& t, const std::string& path) const;
 
     void load_textures();
@@ -86,50 +91,55 @@ Sampler to_sampler(const tinygltf::Sampler& s) {
 // first when present; `source` is then the fallback (EXT_texture_webp, KHR_texture_basisu).
 constexpr const char* kImageExtensions[] = {"EXT_texture_webp", "KHR_texture_basisu", "MSFT_texture_dds"};
 
-void Loader::load_textures() {
+// glTF texture t decoded into a scene texture: from sRGB where the slot holds colour (base
+// colour, emissive: glTF 2.0, 3.9.2 and 3.9.3), as linear data elsewhere (occlusion, 3.9.4).
+// Returns its index, or -1 (with one warning) when no image of it can be decoded.
+int Loader::decode_texture(std::size_t t, bool srgb) {
     const gltf::ImageSources images{doc.images, model, file, base_dir};
-    for (std::size_t t = 0; t < model.textures.size(); ++t) {
-        const auto& tex = model.textures[t];
-        const std::string path = "textures[" + std::to_string(t) + "]";
-        std::vector<std::pair<int, std::string>> candidates;  // image index, where it came from
-        for (const char* ext : kImageExtensions)
-            if (auto it = tex.extensions.find(ext); it != tex.extensions.end() && it->second.Has("source"))
-                candidates.emplace_back(it->second.Get("source").GetNumberAsInt(), path + ".extensions." + ext + ".source");
-        if (tex.source >= 0) candidates.emplace_back(tex.source, path + ".source");
-        Texture out;
-        out.name = tex.name;
-        std::string why;
-        bool decoded = false;
-        for (const auto& [image, from] : candidates) {
-            std::string reason;
-            // Base colour and emissive, the textures drawn, are sRGB-encoded (glTF 2.0 spec 3.9.2).
-            if (gltf::decode_image(images, image, true, out, reason)) {
-                decoded = true;
-                break;
-            }
-            why += (why.empty() ? "" : "; ") + from + " = images[" + std::to_string(image) + "]: " + reason;
+    const auto& tex = model.textures[t];
+    const std::string path = "textures[" + std::to_string(t) + "]";
+    std::vector<std::pair<int, std::string>> candidates;  // image index, where it came from
+    for (const char* ext : kImageExtensions)
+        if (auto it = tex.extensions.find(ext); it != tex.extensions.end() && it->second.Has("source"))
+            candidates.emplace_back(it->second.Get("source").GetNumberAsInt(), path + ".extensions." + ext + ".source");
+    if (tex.source >= 0) candidates.emplace_back(tex.source, path + ".source");
+    Texture out;
+    out.name = tex.name;
+    std::string why;
+    bool decoded = false;
+    for (const auto& [image, from] : candidates) {
+        std::string reason;
+        if (gltf::decode_image(images, image, srgb, out, reason)) {
+            decoded = true;
+            break;
         }
-        if (!decoded) {
-            if (candidates.empty()) why = "it has no source (valid glTF: an extension may supply the image)";
-            warn(file + ": " + path + ": no image Tessera can decode (" + why +
-                 "); the texture is left out and its materials use their factors alone");
-            texture_index.push_back(-1);
-            continue;
-        }
-        if (tex.sampler >= 0) {
-            if (tex.sampler >= static_cast<int>(model.samplers.size()))
-                fail(path + ".sampler", "index " + std::to_string(tex.sampler) + " is out of range");
-            out.sampler = to_sampler(model.samplers[static_cast<std::size_t>(tex.sampler)]);
-        }
-        // Every texture gets its chain, whatever its sampler says, so that --texture-filter
-        // can ask any texture for trilinear filtering.
-        build_mip_chain(out);
-        texture_index.push_back(static_cast<int>(scene.textures.size()));
-        scene.textures.push_back(std::move(out));
+        why += (why.empty() ? "" : "; ") + from + " = images[" + std::to_string(image) + "]: " + reason;
     }
+    if (!decoded) {
+        if (candidates.empty()) why = "it has no source (valid glTF: an extension may supply the image)";
+        warn(file + ": " + path + ": no image Tessera can decode (" + why +
+             "); the texture is left out and its materials use their factors alone");
+        return -1;
+    }
+    if (tex.sampler >= 0) {
+        if (tex.sampler >= static_cast<int>(model.samplers.size()))
+            fail(path + ".sampler", "index " + std::to_string(tex.sampler) + " is out of range");
+        out.sampler = to_sampler(model.samplers[static_cast<std::size_t>(tex.sampler)]);
+    }
+    // Every texture gets its chain, whatever its sampler says, so that --texture-filter
+    // can ask any texture for trilinear filtering.
+    build_mip_chain(out);
+    scene.textures.push_back(std::move(out));
+    return static_cast<int>(scene.textures.size()) - 1;
 }
 
-int Loader::texture_of(const tinygltf::TextureInfo& t, const std::string& path) {
+void Loader::load_textures() {
+    for (std::size_t t = 0; t < model.textures.size(); ++t) texture_index.push_back(decode_texture(t, true));
+    linear_index.assign(model.textures.size(), -2);
+}
+
+template <class Info>
+int Loader::texture_of(const Info& t, const std::string& path, bool srgb) {
     if (t.index < 0) return -1;
     if (t.index >= static_cast<int>(texture_index.size()))
         fail(path + ".index", "texture " + std::to_string(t.index) + " is out of range");
@@ -137,7 +147,10 @@ int Loader::texture_of(const tinygltf::TextureInfo& t, const std::string& path) 
     const int set = tc != t.extensions.end() && tc->second.Has("texCoord") ? tc->second.Get("texCoord").GetNumberAsInt() : t.texCoord;
     if (set != 0)
         warn(file + ": " + path + ".texCoord: only TEXCOORD_0 is supported; TEXCOORD_0 is used");
-    return texture_index[static_cast<std::size_t>(t.index)];
+    const auto i = static_cast<std::size_t>(t.index);
+    if (srgb || texture_index[i] < 0) return texture_index[i];  // what cannot be decoded once is not tried twice
+    if (linear_index[i] == -2) linear_index[i] = decode_texture(i, false);
+    return linear_index[i];
 }
 
 UvTransform Loader::uv_transform(const tinygltf::TextureInfo& t, const std::string& path) const {
@@ -183,6 +196,11 @@ void Loader::load_materials() {
             out.emissive *= static_cast<float>(k);
         }
         out.double_sided = m.doubleSided;
+        // glTF 2.0, 3.9.4: occlusion is the red channel, linear, scaled toward 1 by strength.
+        out.occlusion_texture = texture_of(m.occlusionTexture, path + ".occlusionTexture", false);
+        out.occlusion_strength = static_cast<float>(m.occlusionTexture.strength);
+        if (!(out.occlusion_strength >= 0.0f && out.occlusion_strength <= 1.0f))
+            fail(path + ".occlusionTexture.strength", "must be in [0, 1]");
         // One transform per mesh's uv0: the base colour's, else the emissive texture's.
         const UvTransform base_uv = uv_transform(m.pbrMetallicRoughness.baseColorTexture, base_path);
         const UvTransform emissive_uv = uv_transform(m.emissiveTexture, path + ".emissiveTexture");
@@ -223,6 +241,7 @@ void make_flat(Mesh& mesh) {
             flat.positions.push_back(mesh.positions[v]);
             flat.normals.push_back(n);
             if (!mesh.uv0.empty()) flat.uv0.push_back(mesh.uv0[v]);
+            if (!mesh.colors0.empty()) flat.colors0.push_back(mesh.colors0[v]);
             flat.indices.push_back(static_cast<std::uint32_t>(flat.indices.size()));
         }
     }
@@ -285,6 +304,19 @@ void Loader::add_primitive(int mesh_index, int prim_index) {
             const glm::mat3& t = material_uv[static_cast<std::size_t>(mesh.material)].m;
             for (glm::vec2& p : mesh.uv0) p = glm::vec2(t * glm::vec3(p, 1.0f));
         }
+    }
+    // COLOR_0: a linear RGB or RGBA multiplier of the base colour (glTF 2.0, 3.7.2.1), float or
+    // normalized unsigned integers.
+    if (auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
+        const int a = it->second;
+        if (a < 0 || a >= static_cast<int>(model.accessors.size())) fail(path + ".attributes.COLOR_0", "accessor index out of range");
+        const int type = model.accessors[static_cast<std::size_t>(a)].type;
+        if (type != TINYGLTF_TYPE_VEC3 && type != TINYGLTF_TYPE_VEC4) fail(path + ".attributes.COLOR_0", "must be VEC3 or VEC4");
+        const int n = type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+        const std::vector<float> c = gltf::read_floats(ctx(), a, n);
+        if (c.size() / static_cast<std::size_t>(n) != nverts) fail(path + ".attributes.COLOR_0", "count differs from POSITION's");
+        for (std::size_t i = 0; i < nverts; ++i)
+            mesh.colors0.emplace_back(c[n * i], c[n * i + 1], c[n * i + 2], n == 4 ? c[n * i + 3] : 1.0f);
     }
     std::vector<std::uint32_t> idx;
     if (prim.indices >= 0) {
@@ -478,7 +510,7 @@ Scene load_gltf_memory(const unsigned char* data, std::size_t size, const std::s
             warn(path + ": extensionsUsed[" + std::to_string(i) + "]: '" + model.extensionsUsed[i] +
                  "' is not supported; it is ignored and what the file gives without it is drawn");
 
-    Loader loader{model, doc, path, base_dir, {}, {}, {}, {}, {}};
+    Loader loader{model, doc, path, base_dir, {}, {}, {}, {}, {}, {}};
     loader.scene.source = path;
     loader.load_textures();
     loader.load_materials();

@@ -66,7 +66,21 @@ bool Scene::uses_textures() const {
     for (const auto& inst : instances) {
         const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];
         const Material& mat = material_of(m);
-        if ((mat.base_color_texture >= 0 || mat.emissive_texture >= 0) && !m.uv0.empty()) return true;
+        if ((mat.base_color_texture >= 0 || mat.emissive_texture >= 0 || mat.occlusion_texture >= 0) && !m.uv0.empty()) return true;
+    }
+    return false;
+}
+
+bool Scene::uses_vertex_colors() const {
+    for (const auto& inst : instances)
+        if (!meshes[static_cast<std::size_t>(inst.mesh)].colors0.empty()) return true;
+    return false;
+}
+
+bool Scene::uses_occlusion() const {
+    for (const auto& inst : instances) {
+        const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];
+        if (material_of(m).occlusion_texture >= 0 && !m.uv0.empty()) return true;
     }
     return false;
 }

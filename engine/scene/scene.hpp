@@ -17,12 +17,13 @@
 namespace tessera {
 
 // A triangle list. Normals are always present (the loader computes flat normals when a
-// file has none); uv0 is empty when the mesh has no TEXCOORD_0.
+// file has none); uv0 is empty when the mesh has no TEXCOORD_0, colors0 when it has no COLOR_0.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> uv0;
+    std::vector<glm::vec4> colors0;      // COLOR_0, linear RGBA; empty when the mesh has none
     std::vector<std::uint32_t> indices;  // 3 per triangle
     int material = -1;                   // -1: the default material
 };
@@ -71,6 +72,10 @@ struct Material {
     int base_color_texture = -1;    // index into Scene::textures
     glm::vec3 emissive{0.0f};       // linear radiance added by the lighting pass
     int emissive_texture = -1;      // multiplies `emissive` (sRGB-encoded, glTF 3.9.3)
+    // Baked ambient occlusion (glTF 3.9.4): its red channel, linear, as 1 + strength (R - 1).
+    // It and SSAO combine by their minimum (docs/pipeline.md, "Lighting").
+    int occlusion_texture = -1;
+    float occlusion_strength = 1.0f;
     bool double_sided = false;
 };
 
@@ -138,6 +143,8 @@ struct Scene {
     Bounds world_bounds() const;
     bool uses_textures() const;
     bool uses_emission() const;
+    bool uses_vertex_colors() const;   // a drawn mesh has COLOR_0
+    bool uses_occlusion() const;       // a drawn mesh's material has an occlusion texture (and the mesh UVs)
     const Material& material_of(const Mesh& mesh) const;
 };
 

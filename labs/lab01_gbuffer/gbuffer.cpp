@@ -27,7 +27,8 @@ GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUn
     // TODO 2: the view-space normal, by the matrix that keeps normals perpendicular to the
     // surface under non-uniform scale (the lecture's "normal matrix"; it is in the uniforms).
     out.varyings.view_normal = glm::vec3(0.0f, 0.0f, 1.0f);
-    // TODO 3: the texture coordinates, for the rasterizer to interpolate.
+    // TODO 3: the texture coordinates and the vertex colour (COLOR_0), for the rasterizer to
+    // interpolate.
     out.varyings.uv = glm::vec2(0.0f);
     return out;
 }
@@ -48,7 +49,10 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
     // TODO 7: glTF's base colour, and its emission, where the material has a texture for them
     // (glTF 2.0, 3.9.2 and 3.9.6: a factor and a texture combine; sample() in
     // shaders_cpp/lib/texture.hpp reads a texture at the fragment's uv, filtered over the
-    // footprint its derivatives uv_dx and uv_dy give).
+    // footprint its derivatives uv_dx and uv_dy give). The vertex colour in.color0 (white
+    // where the mesh has none) multiplies the base colour too.
+    // TODO 8: the baked ambient occlusion, where the material has an occlusion texture: its red
+    // channel, moved toward 1 (unoccluded) as u.occlusion_strength goes to 0 (glTF 2.0, 3.9.4).
     out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
     out.emissive = vec3<Float>(u.emissive);
     (void)in;

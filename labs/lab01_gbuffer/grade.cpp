@@ -154,6 +154,27 @@ int main(int argc, char** argv) {
         return "";
     });
 
+    g.check(1, "COLOR_0 passes through and multiplies the base colour; baked occlusion follows its strength", [&]() -> std::string {
+        auto u = uniforms(glm::mat4(1.0f));
+        const glm::vec4 colour(1.0f, 0.5f, 0.25f, 0.5f);
+        if (shaders::gbuffer_vertex({glm::vec3(0.0f), glm::vec3(0, 0, 1), glm::vec2(0.0f), colour}, u).varyings.color0 != colour)
+            return "the vertex shader does not pass COLOR_0 (in.color0) through";
+        Texture occ;
+        occ.width = occ.height = 1;
+        occ.texels = {glm::vec4(0.2f, 0.9f, 0.9f, 1.0f)};
+        u.base_color = glm::vec4(0.8f, 0.8f, 0.4f, 1.0f);
+        u.occlusion_texture = &occ;
+        u.occlusion_strength = 0.5f;
+        shaders::GBufferVaryings v{glm::vec3(0, 0, -1), glm::vec3(0, 0, 1), glm::vec2(0.5f), colour};
+        const auto out = shaders::gbuffer_fragment({v, true}, u);
+        if (glm::length(out.albedo - u.base_color * colour) > 1e-5f)
+            return format("albedo (%.3f, %.3f, %.3f, %.3f), expected base colour x COLOR_0 = (0.8, 0.4, 0.1, 0.5)", out.albedo.x, out.albedo.y,
+                          out.albedo.z, out.albedo.w);
+        if (std::fabs(out.occlusion - 0.6f) > 1e-5f)
+            return format("occlusion %.3f from a texel of 0.2 at strength 0.5, expected 0.6 (1 + strength (R - 1))", out.occlusion);
+        return "";
+    });
+
     // Golden images: the Cornell box's G-buffer through the student's shaders, on the fragments
     // the reference rasterized (expected/fragments.exr), so lab 6's rules play no part here.
     const lab::FloatImage fragments = g.input("fragments", [] { return lab::cornell_fragments(); });

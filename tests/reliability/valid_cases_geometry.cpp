@@ -104,7 +104,33 @@ const char* name_of(int component) {
     }
 }
 
+// The quad with COLOR_0 (1, 0.5, 0.25[, 1]) as `n` `component`s per vertex (float, or
+// normalized unsigned byte / short: glTF 2.0, 3.7.2.1): the albedo is the white base colour
+// times it, sRGB (255, 188, 137).
+Asset vertex_colours(int component, int n) {
+    Asset a = base();
+    const double unit = component == kFloat ? 1.0 : max_of(component);
+    std::vector<double> v;
+    for (int i = 0; i < 4; ++i) {
+        for (double c : {1.0, 0.5, 0.25}) v.push_back(component == kFloat ? c : std::round(c * unit));
+        if (n == 4) v.push_back(unit);
+    }
+    int stride = 0;
+    const Bytes b = pack(v, component, n, stride);
+    json acc = {{"bufferView", a.view(b, stride)}, {"componentType", component}, {"count", 4}, {"type", n == 4 ? "VEC4" : "VEC3"}};
+    if (component != kFloat) acc["normalized"] = true;
+    a.doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = a.accessor(acc);
+    a.expect.albedo = "255,188,137";
+    return a;
+}
+
 void component_cases(const Add& add) {
+    for (int c : {kFloat, kUByte, kUShort})
+        for (int n : {3, 4})
+            add(std::string("color0_") + name_of(c) + "_vec" + std::to_string(n),
+                std::string("COLOR_0 as VEC") + std::to_string(n) + " " + name_of(c) + (c == kFloat ? "" : " normalized") +
+                    " multiplies the base colour",
+                vertex_colours(c, n), false);
     for (int c : {kByte, kUByte, kShort, kUShort})
         for (bool norm : {false, true})
             for (bool required : {true, false}) {

@@ -50,7 +50,7 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
     shaders::GBufferUniforms u;
     u.double_sided = flip;
     u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
-    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1, {}};
+    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1, -1, {}};
     const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
     simd::with_lane_type(isa, [&]<class Float>() { shaders::gbuffer_run<Float>(run, u, targets); });
 
@@ -116,6 +116,8 @@ Scene mixed_scene() {
     textured.base_color_texture = 0;
     Material noisy;  // minified, seen at a grazing angle: trilinear and anisotropic lookups
     noisy.base_color_texture = 1;
+    noisy.occlusion_texture = 1;  // and its red channel as baked AO
+    noisy.occlusion_strength = 0.7f;
     s.materials = {two_sided, glowing, textured, noisy};
     Texture checker;
     checker.width = checker.height = 2;
@@ -135,6 +137,7 @@ Scene mixed_scene() {
     odd.positions = {{-0.9f, 0.2f, 0.5f}, {0.1f, 0.2f, 0.5f}, {-0.4f, 0.9f, 0.5f}, {0.6f, 0.9f, 0.5f}};
     odd.normals = {{1, 0, 0}, {-1, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     odd.indices = {0, 1, 2, 1, 3, 2};
+    odd.colors0 = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 0.5f}, {1, 1, 1, 1}};  // COLOR_0: a varying of its own
     odd.material = 1;
     s.meshes.push_back(odd);
     s.instances.push_back({static_cast<int>(s.meshes.size()) - 1, glm::mat4(1.0f), odd.name});
@@ -174,6 +177,8 @@ TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
         expect_same(wide.buffers.normal, scalar.buffers.normal, "normal");
         expect_same(wide.buffers.albedo, scalar.buffers.albedo, "albedo");
         expect_same(wide.buffers.emissive, scalar.buffers.emissive, "emissive");
+        expect_same(wide.buffers.occlusion, scalar.buffers.occlusion, "occlusion");
+        expect_same(wide.buffers.lighting, scalar.buffers.lighting, "lighting");
     }
 }
 

@@ -240,6 +240,30 @@ TEST(GltfLoader, MinFilterNamesTheFilterWithinAndBetweenMipLevels) {
     }
 }
 
+TEST(GltfLoader, OcclusionTexturesAreLinearAndBaseColourTexturesSrgb) {
+    // One image, 50 % sRGB grey (188), as both base colour and occlusion: two decodings.
+    std::vector<std::uint8_t> pixels;
+    test::append(pixels, {188, 188, 188});
+    test::write_bytes("grey.png", test::png_rgb(1, 1, pixels));
+    GltfBuilder b;
+    const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const int uv = b.accessor(std::vector<float>{0, 0, 1, 0, 0, 1}, 5126, "VEC2", 3);
+    b.doc["images"] = json::array({{{"uri", "grey.png"}}});
+    b.doc["textures"] = json::array({{{"source", 0}}});
+    b.doc["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                                       {"occlusionTexture", {{"index", 0}, {"strength", 0.5}}}}});
+    b.node({{"mesh", b.mesh({{"attributes", {{"POSITION", p}, {"TEXCOORD_0", uv}}}, {"material", 0}})}});
+    const Scene s = load_gltf(b.write("occlusion.gltf"));
+    const Material& m = s.materials.at(0);
+    ASSERT_GE(m.base_color_texture, 0);
+    ASSERT_GE(m.occlusion_texture, 0);
+    EXPECT_NE(m.base_color_texture, m.occlusion_texture);
+    EXPECT_NEAR(s.textures[static_cast<std::size_t>(m.base_color_texture)].texels[0].r, 0.5f, 0.01f) << "sRGB-decoded";
+    EXPECT_NEAR(s.textures[static_cast<std::size_t>(m.occlusion_texture)].texels[0].r, 188.0f / 255.0f, 1e-4f) << "linear";
+    EXPECT_FLOAT_EQ(m.occlusion_strength, 0.5f);
+    EXPECT_TRUE(s.uses_occlusion());
+}
+
 TEST(GltfLoader, ExternalBufferAndImageFiles) {
     GltfBuilder b;
     const int p = b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});

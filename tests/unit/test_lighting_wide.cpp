@@ -51,7 +51,7 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
     ImageRGBA32F position(w, h);
     ImageRGB32F normal(w, h), emissive(w, h), out(w, h, glm::vec3(-1.0f));
     ImageRGBA8 albedo(w, h);
-    ImageR32F ao(w, h);
+    ImageR32F ao(w, h), baked(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const bool background = rng.next_float() < 0.1f;
@@ -61,6 +61,7 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
             albedo.at(x, y) = glm::u8vec4(rng.next_u32() & 255, rng.next_u32() & 255, rng.next_u32() & 255, 255);
             emissive.at(x, y) = rng.next_float() < 0.2f ? glm::vec3(rng.next_float()) : glm::vec3(0.0f);
             ao.at(x, y) = rng.next_float();
+            baked.at(x, y) = rng.next_float();
         }
     if (w > 3) {
         position.at(1, 0) = glm::vec4(0.2f, 0.5f, -1.0f, 1.0f);  // exactly at the first light
@@ -69,7 +70,9 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
     }
     shaders::LightingUniforms u = lights_of_every_kind();
     u.ao_apply = ao_apply;
-    const shaders::LightingImages g{position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr};
+    // With AO, baked occlusion too: the lanes' minimum of the two must be the scalar one.
+    const shaders::LightingImages g{position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr,
+                                    with_ao ? &baked : nullptr};
     simd::with_lane_type(isa, [&]<class Float>() {
         shaders::lighting_block<Float>({0, w, 0, h / 2, 1}, g, u, out);
         shaders::lighting_block<Float>({0, w, h / 2, h, 1}, g, u, out);
@@ -83,7 +86,8 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
             if (position.at(x, y).w != 0.0f) {
                 const glm::u8vec4 a = albedo.at(x, y);
                 const shaders::LightingInputs in{glm::vec3(position.at(x, y)), normal.at(x, y), glm::vec3(srgb[a.r], srgb[a.g], srgb[a.b]),
-                                                 with_emissive ? emissive.at(x, y) : glm::vec3(0.0f), with_ao ? ao.at(x, y) : 1.0f};
+                                                 with_emissive ? emissive.at(x, y) : glm::vec3(0.0f),
+                                                 with_ao ? std::min(ao.at(x, y), baked.at(x, y)) : 1.0f};
                 scalar = shaders::lighting_fragment(in, u);
             }
             lit += scalar.r > 0.0f;

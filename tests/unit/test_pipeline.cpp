@@ -14,8 +14,10 @@
 #include "image_checks.hpp"
 #include "io/frame_pictures.hpp"
 #include "pipeline/renderer.hpp"
+#include "scene/analytic_scenes.hpp"
 #include "scene/cornell.hpp"
 #include "scene/gltf_loader.hpp"
+#include "shaders_cpp/lighting.hpp"
 #include "simd/isa.hpp"
 
 namespace tessera {
@@ -267,6 +269,63 @@ TEST(FrameGraph, TheReportListsWhatTheGeometryPassLeftOutAndWhy) {
     EXPECT_EQ(reason(normals, "varying uv0 and texture filtering"), "no requested output reads a texture");
     EXPECT_EQ(reason(normals, "varying view_position"), "no requested output needs it");
     EXPECT_EQ(normals.report.varyings, std::vector<std::string>{"view_normal"});
+}
+
+// COLOR_0 multiplies the base colour; an occlusion texture is written to its own buffer
+// (1 + strength (R - 1)) and darkens the ambient term like SSAO does.
+TEST(Materials, VertexColoursAndBakedOcclusion) {
+    Scene scene;
+    scene.source = "materials_test";
+    Texture occ;
+    occ.width = occ.height = 1;
+    occ.texels = {glm::vec4(0.25f, 0.9f, 0.9f, 1.0f)};
+    scene.textures.push_back(occ);
+    Material m;
+    m.base_color = {0.8f, 0.8f, 0.8f, 1.0f};
+    m.occlusion_texture = 0;
+    m.occlusion_strength = 1.0f;
+    scene.materials.push_back(m);
+    test::add_quad(scene, {-1, -1, 0}, {2, 0, 0}, {0, 2, 0}, 0);
+    scene.meshes.back().uv0 = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    scene.meshes.back().colors0 = std::vector<glm::vec4>(4, glm::vec4(1.0f, 0.5f, 0.25f, 1.0f));
+    scene.cameras.push_back(test::look_at({0, 0, 3}, {0, 0, 0}));
+    RenderSettings s = small();
+    s.ssao.enabled = false;
+    const FrameResult f = render_frame(scene, s);
+    ASSERT_TRUE(f.buffers.occlusion);
+    const int cx = s.width / 2, cy = s.height / 2;
+    EXPECT_FLOAT_EQ(f.buffers.occlusion->at(cx, cy), 0.25f);
+    const glm::u8vec4 a = f.buffers.albedo->at(cx, cy);
+    EXPECT_NEAR(srgb8_to_linear_table()[a.r], 0.8f, 0.01f);
+    EXPECT_NEAR(srgb8_to_linear_table()[a.g], 0.4f, 0.01f);
+    EXPECT_NEAR(srgb8_to_linear_table()[a.b], 0.2f, 0.01f);
+    // The same frame without the texture: the lighting differs by the ambient term's 3/4.
+    Scene bare = scene;
+    bare.materials[0].occlusion_texture = -1;
+    const FrameResult g = render_frame(bare, s);
+    EXPECT_FALSE(g.buffers.occlusion);
+    for (int c = 0; c < 3; ++c) {
+        const float albedo = srgb8_to_linear_table()[a[c]];
+        EXPECT_NEAR(g.buffers.lighting->at(cx, cy)[c] - f.buffers.lighting->at(cx, cy)[c], s.ambient * albedo * 0.75f, 1e-4f) << c;
+    }
+    // Strength scales the darkening toward 1.
+    scene.materials[0].occlusion_strength = 0.5f;
+    EXPECT_FLOAT_EQ(render_frame(scene, s).buffers.occlusion->at(cx, cy), 0.625f);
+}
+
+// SSAO and the baked AO combine by their minimum (lighting_inputs).
+TEST(Materials, SsaoAndBakedOcclusionCombineByTheirMinimum) {
+    ImageRGBA32F position(1, 1, glm::vec4(0, 0, -1, 1));
+    ImageRGB32F normal(1, 1, glm::vec3(0, 0, 1));
+    ImageRGBA8 albedo(1, 1, glm::u8vec4(255));
+    for (const auto& [ssao, baked] : {std::pair{0.6f, 0.3f}, {0.2f, 0.9f}, {1.0f, 1.0f}}) {
+        ImageR32F ao(1, 1, ssao), occ(1, 1, baked);
+        const shaders::LightingImages images{position, normal, albedo, nullptr, &ao, &occ};
+        bool covered = false;
+        EXPECT_EQ(shaders::lighting_inputs<float>(images, {0, 0, 1, 1}, covered).ambient_occlusion, std::min(ssao, baked));
+        const shaders::LightingImages no_baked{position, normal, albedo, nullptr, &ao, nullptr};
+        EXPECT_EQ(shaders::lighting_inputs<float>(no_baked, {0, 0, 1, 1}, covered).ambient_occlusion, ssao);
+    }
 }
 
 // The frame's pictures (what tessera render writes, tessera view shows and the stage viewer

@@ -19,7 +19,7 @@ namespace tessera {
 namespace {
 
 struct VaryingLayout {
-    int position = -1, normal = -1, uv = -1;  // float offsets, -1 = not interpolated
+    int position = -1, normal = -1, uv = -1, color0 = -1;  // float offsets, -1 = not interpolated
     int count = 0;
     std::vector<std::string> names;
 
@@ -32,6 +32,7 @@ struct VaryingLayout {
         if (position >= 0) for (int i = 0; i < 3; ++i) out[position + i] = v.view_position[i];
         if (normal >= 0) for (int i = 0; i < 3; ++i) out[normal + i] = v.view_normal[i];
         if (uv >= 0) for (int i = 0; i < 2; ++i) out[uv + i] = v.uv[i];
+        if (color0 >= 0) for (int i = 0; i < 4; ++i) out[color0 + i] = v.color0[i];
     }
     // The fragment shader's input, interpolated here from the corners with the rasterizer's
     // formula (the same bits as Fragment::varyings): reading back the rasterizer's freshly
@@ -55,6 +56,7 @@ struct VaryingLayout {
             in.uv_dx = {d(uv, g.dq_dx, in.uv.x), d(uv + 1, g.dq_dx, in.uv.y)};
             in.uv_dy = {d(uv, g.dq_dy, in.uv.x), d(uv + 1, g.dq_dy, in.uv.y)};
         }
+        if (color0 >= 0) in.color0 = {at(color0), at(color0 + 1), at(color0 + 2), at(color0 + 3)};
         return in;
     }
 };
@@ -65,6 +67,7 @@ void clear_targets(const shaders::GBufferTargets& t, int x, int y, int count) {
     if (t.normal) std::fill_n(&t.normal->at(x, y), count, glm::vec3(0.0f));
     if (t.albedo) std::fill_n(&t.albedo->at(x, y), count, glm::u8vec4(0));
     if (t.emissive) std::fill_n(&t.emissive->at(x, y), count, glm::vec3(0.0f));
+    if (t.occlusion) std::fill_n(&t.occlusion->at(x, y), count, 1.0f);
 }
 
 // The tile loop's sink on the fast path: each run of pixels one triangle owns goes to the
@@ -80,7 +83,7 @@ struct GBufferRunSink {
     void operator()(const raster::Fragment& f) const { fragment(f); }
     bool shade_run(const raster::FragmentRun& r) const {
         shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count,
-                                layout.position, layout.normal, layout.uv, {}};
+                                layout.position, layout.normal, layout.uv, layout.color0, {}};
         if (layout.uv >= 0) run.gradients = raster::triangle_gradients(*r.triangle);
         shaders::gbuffer_run<Float>(run, uniforms[r.triangle->draw], targets);
         return true;
@@ -92,6 +95,7 @@ public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"gbuffer", {}, {{"depth", "r32f"}, {"position", "rgba32f"}, {"normal", "rgb32f"}, {"albedo", "rgba8_srgb"}}, {"depth"}};
         if (frame.scene.uses_emission()) d.outputs.push_back({"emissive", "rgb32f"});
+        if (frame.scene.uses_occlusion()) d.outputs.push_back({"occlusion", "r32f"});
         return d;
     }
 
@@ -108,6 +112,7 @@ public:
         if (out.count("normal")) targets.normal = &b.normal.emplace(w, h, Uninitialized{});
         if (out.count("albedo")) targets.albedo = &b.albedo.emplace(w, h, Uninitialized{});
         if (out.count("emissive")) targets.emissive = &b.emissive.emplace(w, h, Uninitialized{});
+        if (out.count("occlusion")) targets.occlusion = &b.occlusion.emplace(w, h, Uninitialized{});
         auto background = [&](int x, int y, int count) { clear_targets(targets, x, y, count); };
 
         VaryingLayout layout;
@@ -118,11 +123,16 @@ public:
         else left_out("varying view_normal", "no requested output needs it");
         // UVs, their derivatives and the texture lookups exist only for textured materials.
         if (!frame.scene.uses_textures()) left_out("varying uv0 and texture filtering", "no material has a texture (with TEXCOORD_0)");
-        else if (!targets.albedo && !targets.emissive) left_out("varying uv0 and texture filtering", "no requested output reads a texture");
+        else if (!targets.albedo && !targets.emissive && !targets.occlusion)
+            left_out("varying uv0 and texture filtering", "no requested output reads a texture");
         else layout.add(layout.uv, 2, "uv0");
+        if (!frame.scene.uses_vertex_colors()) left_out("varying color0", "no mesh has COLOR_0");
+        else if (!targets.albedo) left_out("varying color0", "no requested output reads the albedo");
+        else layout.add(layout.color0, 4, "color0");
         if (!frame.scene.uses_emission()) left_out("buffer emissive", "no material emits");
+        if (!frame.scene.uses_occlusion()) left_out("buffer occlusion", "no material has an occlusion texture");
         frame.report.varyings = layout.names;
-        const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive;
+        const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive || targets.occlusion;
 
         raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool);
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
@@ -187,13 +197,13 @@ private:
         if (layout.uv < 0) return out;
         for (int axis = 0; axis < 2; ++axis) {
             float period = 1.0f;
-            for (const shaders::TextureBinding* t : {&u.base_color_texture, &u.emissive_texture}) {
+            for (const shaders::TextureBinding* t : {&u.base_color_texture, &u.emissive_texture, &u.occlusion_texture}) {
                 if (!*t) continue;
                 const Wrap wrap = axis == 0 ? t->sampler.wrap_s : t->sampler.wrap_t;
                 period = wrap == Wrap::ClampToEdge ? 0.0f : (wrap == Wrap::MirroredRepeat && period > 0.0f ? 2.0f : period);
                 if (period == 0.0f) break;
             }
-            if (period > 0.0f && (u.base_color_texture || u.emissive_texture)) out.push_back({layout.uv + axis, period});
+            if (period > 0.0f && (u.base_color_texture || u.emissive_texture || u.occlusion_texture)) out.push_back({layout.uv + axis, period});
         }
         return out;
     }
@@ -216,8 +226,8 @@ private:
             const auto [d, first] = items[k];
             const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
             for (std::size_t i = first; i < std::min(mesh.positions.size(), first + kChunk); ++i) {
-                const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i],
-                                                     mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[i]};
+                const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i], mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[i],
+                                                     mesh.colors0.empty() ? glm::vec4(1.0f) : mesh.colors0[i]};
                 const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, uniforms[d]);
                 clip[d][i] = o.clip_position;
                 layout.pack(o.varyings, varyings[d].data() + i * nv);

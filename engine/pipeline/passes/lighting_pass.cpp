@@ -18,6 +18,7 @@ public:
         PassDesc d{"lighting", {"position", "normal", "albedo"}, {{"lighting", "rgb32f"}}, {}};
         if (const char* ao = lighting_ao_name(frame.settings)) d.inputs.emplace_back(ao);
         if (frame.scene.uses_emission()) d.inputs.emplace_back("emissive");
+        if (frame.scene.uses_occlusion()) d.inputs.emplace_back("occlusion");
         return d;
     }
     void run(FrameContext& frame, const std::set<std::string>&) override {
@@ -25,7 +26,7 @@ public:
         const int w = frame.settings.width, h = frame.settings.height;
         b.lighting.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         const shaders::LightingUniforms u = lighting_uniforms(frame.scene, frame.camera, frame.settings);
-        const shaders::LightingImages g{*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, frame.settings)};
+        const shaders::LightingImages g = lighting_images(b, frame.settings);
         const std::optional<simd::Isa> isa = lighting_isa(frame.settings);
         frame.report.shader_paths.emplace_back("lighting", simd::path_name(isa));
         if (!isa) {
