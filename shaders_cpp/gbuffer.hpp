@@ -27,6 +27,9 @@ struct GBufferUniforms {
     TextureBinding occlusion_texture;  // baked AO, its red channel (glTF 3.9.4)
     float occlusion_strength = 1.0f;
     bool double_sided = false;
+
+    // Whether the draw reads any texture: only then are its UVs' derivatives computed.
+    bool textured() const { return base_color_texture || emissive_texture || occlusion_texture; }
 };
 
 struct GBufferVertexInput {

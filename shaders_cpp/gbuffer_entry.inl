@@ -72,7 +72,7 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
         in.view_position = v3(r.position, glm::vec3(0.0f));
         in.view_normal = v3(r.normal, glm::vec3(0.0f, 0.0f, 1.0f));
         in.uv = in.uv_dx = in.uv_dy = vec2<Float>{Float{} + 0.0f, Float{} + 0.0f};
-        if (r.uv >= 0) {
+        if (r.uv >= 0 && u.textured()) {
             in.uv = {varying(r, r.uv, 0, w), varying(r, r.uv, 1, w)};
             in.uv_dx = {derivative(r, r.uv, 0, w, r.gradients.dq_dx, in.uv.x), derivative(r, r.uv, 1, w, r.gradients.dq_dx, in.uv.y)};
             in.uv_dy = {derivative(r, r.uv, 0, w, r.gradients.dq_dy, in.uv.x), derivative(r, r.uv, 1, w, r.gradients.dq_dy, in.uv.y)};

@@ -14,11 +14,7 @@
 namespace tessera::analysis {
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+std::string fmt(const char* f, double v) { return format_number(f, v); }
 
 // Linear colour to the display values the albedo buffer holds (its sRGB encoding, [0, 1]).
 ImageRGB32F encoded(const ImageRGB32F& linear) {
@@ -39,11 +35,6 @@ ImageRGB32F display_of(const ImageRGBA8& albedo) {
     return out;
 }
 
-double gbuffer_ms(const FrameReport& r) {
-    for (const PassTiming& p : r.passes)
-        if (p.name == "gbuffer") return p.ms;
-    return 0.0;
-}
 
 // Crops of the same region from each picture, stacked top to bottom: a quarter of the width
 // around the centre and a sixth of the height from the horizon down (the first covered row),
@@ -64,22 +55,20 @@ ImageRGBA8 horizon_strip(const std::vector<const ImageRGB32F*>& pictures, const 
 
 }  // namespace
 
+namespace {
+const char* filter_word(TextureFilter f) {
+    return f == TextureFilter::Nearest ? "nearest" : f == TextureFilter::Bilinear ? "bilinear" : f == TextureFilter::Trilinear ? "trilinear" : "sampler";
+}
+}  // namespace
+
 std::string FilterConfig::name() const {
-    std::string s = filter == TextureFilter::Nearest     ? "nearest"
-                    : filter == TextureFilter::Bilinear  ? "bilinear"
-                    : filter == TextureFilter::Trilinear ? "trilinear"
-                                                         : "sampler";
-    if (anisotropy > 1) s = "anisotropic " + std::to_string(anisotropy) + "x (" + s + ")";
-    return s;
+    const std::string s = filter_word(filter);
+    return anisotropy > 1 ? "anisotropic " + std::to_string(anisotropy) + "x (" + s + ")" : s;
 }
 
 std::string FilterConfig::file() const {
-    std::string s = filter == TextureFilter::Nearest     ? "nearest"
-                    : filter == TextureFilter::Bilinear  ? "bilinear"
-                    : filter == TextureFilter::Trilinear ? "trilinear"
-                                                         : "sampler";
-    if (anisotropy > 1) s += "_aniso" + std::to_string(anisotropy);
-    return s;
+    const std::string s = filter_word(filter);
+    return anisotropy > 1 ? s + "_aniso" + std::to_string(anisotropy) : s;
 }
 
 std::vector<FilterConfig> standard_filters() {
@@ -121,7 +110,7 @@ FilterSweepResult run_filter_sweep(const Scene& scene, const FilterSweepSettings
         row.config = c;
         for (int run = 0; run < std::max(1, s.runs); ++run) {
             const FrameResult f = render_frame(scene, r, pool);
-            times.push_back(gbuffer_ms(f.report));
+            times.push_back(pass_ms(f.report, {"gbuffer"}));
             if (run == 0) row.display = display_of(*f.buffers.albedo);
         }
         row.time = time_stats(times);

@@ -28,13 +28,6 @@ const char* kernel_name(shaders::KernelShape k) {
 }
 const char* blur_name(BlurMode b) { return b == BlurMode::None ? "none" : (b == BlurMode::Bilateral ? "bilateral" : "box4"); }
 
-double pass_ms(const FrameReport& r, std::initializer_list<const char*> names) {
-    double ms = 0.0;
-    for (const auto& p : r.passes)
-        for (const char* n : names)
-            if (p.name == n) ms += p.ms;
-    return ms;
-}
 double frame_ms(const FrameReport& r) {
     double ms = 0.0;
     for (const auto& p : r.passes) ms += p.ms;
@@ -64,6 +57,20 @@ ImageR32F ao_of(const FrameResult& f) { return f.buffers.ssao_blur ? *f.buffers.
 double rmse(const ImageR32F& a, const ImageR32F& b, const Mask& m) { return compare(a, b, m).rmse; }
 
 }  // namespace
+
+double pass_ms(const FrameReport& r, std::initializer_list<const char*> names) {
+    double ms = 0.0;
+    for (const auto& p : r.passes)
+        for (const char* n : names)
+            if (p.name == n) ms += p.ms;
+    return ms;
+}
+
+std::string format_number(const char* format, double value) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, value);
+    return buf;
+}
 
 TimeStats time_stats(std::vector<double> ms) {
     TimeStats t;

@@ -5,6 +5,7 @@
 // against its converged estimator); and the whole image, deferred against path-traced.
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -112,5 +113,11 @@ std::vector<std::filesystem::path> write_sweep(const std::filesystem::path& dir,
                                                const SweepSettings& settings);
 
 TimeStats time_stats(std::vector<double> ms);
+
+// The summed time of the named passes of a frame (0 for those that did not run).
+double pass_ms(const FrameReport& report, std::initializer_list<const char*> names);
+
+// One number printf-formatted, for the reports' tables ("%.2f").
+std::string format_number(const char* format, double value);
 
 }  // namespace tessera::analysis

@@ -13,11 +13,7 @@
 namespace tessera::analysis {
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+std::string fmt(const char* f, double v) { return format_number(f, v); }
 
 std::string csv(const SweepResult& r) {
     std::string s =

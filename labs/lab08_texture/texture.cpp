@@ -2,7 +2,9 @@
 //
 // The texture unit: from a pixel's UV and its derivatives (how far the UV moves one pixel right,
 // uv_dx, and one row down, uv_dy) to a filtered colour. The types are in
-// shaders_cpp/texture.hpp; the mip chain is built for you (engine/scene/mip_chain.cpp).
+// shaders_cpp/texture.hpp; the mip chain is built for you (engine/scene/mip_chain.cpp), and
+// the given machinery (level_of, fetch with the wrap modes, floor_to_int, average_probes) is
+// in shaders_cpp/texture_fetch.hpp.
 #include "shaders_cpp/texture.hpp"
 
 #include <algorithm>
@@ -11,65 +13,12 @@
 #include <glm/geometric.hpp>
 
 #include "shaders_cpp/lib/math.hpp"
+#include "shaders_cpp/texture_fetch.hpp"
 
 namespace tessera::shaders {
-namespace {
-
-// Given: one level of the chain as the sampler reads it.
-struct Level {
-    int width, height;
-    const glm::vec4* texels;
-};
-
-Level level_of(const Texture& t, int level) {
-    if (level == 0) return {t.width, t.height, t.texels.data()};
-    const TextureLevel& l = t.mips[static_cast<std::size_t>(level - 1)];
-    return {l.width, l.height, l.texels.data()};
-}
-
-// Given: texel index for integer coordinate i under a wrap mode (OpenGL 4.6 spec, 8.14.2).
-int wrap(int i, int size, Wrap mode) {
-    switch (mode) {
-        case Wrap::ClampToEdge: return i < 0 ? 0 : (i >= size ? size - 1 : i);
-        case Wrap::MirroredRepeat: {
-            const int period = 2 * size;
-            int m = i % period;
-            if (m < 0) m += period;
-            return m < size ? m : period - 1 - m;
-        }
-        default: {
-            int m = i % size;
-            return m < 0 ? m + size : m;
-        }
-    }
-}
-
-// Given: the texel at integer coordinates (x, y) of a level, wrapped.
-glm::vec4 fetch(const Level& l, const Sampler& s, int x, int y) {
-    x = wrap(x, l.width, s.wrap_s);
-    y = wrap(y, l.height, s.wrap_t);
-    return l.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(l.width) + static_cast<std::size_t>(x)];
-}
-
-// Given: floor() of a texel coordinate as an int, safe for huge or NaN uv (they map to texel 0).
-int floor_to_int(float v) {
-    if (!(std::fabs(v) < 1.0e9f)) return 0;
-    return static_cast<int>(std::floor(v));
-}
-
-// Given: f.probes lookups spaced f.probe_step apart along the footprint, centred on uv, averaged.
-template <class Probe>
-glm::vec4 average_probes(const Footprint& f, glm::vec2 uv, Probe&& probe) {
-    if (f.probes == 1) return probe(uv);
-    glm::vec4 sum(0.0f);
-    for (int i = 0; i < f.probes; ++i) sum += probe(uv + (static_cast<float>(i) + 0.5f - 0.5f * static_cast<float>(f.probes)) * f.probe_step);
-    return sum / static_cast<float>(f.probes);
-}
-
-}  // namespace
 
 glm::vec4 sample_level(const Texture& tex, const Sampler& s, int level, glm::vec2 uv, Filter filter) {
-    const Level l = level_of(tex, level);
+    const TexelLevel l = level_of(tex, level);
     // glTF: uv (0, 0) is the first texel of the first row of the image, and a level of W x H
     // texels spans uv [0, 1] with texel i covering [i / W, (i + 1) / W).
     const float u = uv.x * static_cast<float>(l.width), v = uv.y * static_cast<float>(l.height);

@@ -37,7 +37,7 @@ struct VaryingLayout {
     // The fragment shader's input, interpolated here from the corners with the rasterizer's
     // formula (the same bits as Fragment::varyings): reading back the rasterizer's freshly
     // stored array stalls on store-to-load forwarding, and most frames need only some of them.
-    shaders::GBufferFragmentIn<float> interpolate(const raster::Fragment& f) const {
+    shaders::GBufferFragmentIn<float> interpolate(const raster::Fragment& f, bool textured) const {
         const auto n = static_cast<std::size_t>(count);
         auto at = [&](int k) {
             return raster::interpolate_varying(f.barycentric[0], f.barycentric[1], f.barycentric[2], f.corners, n, static_cast<std::size_t>(k));
@@ -45,7 +45,7 @@ struct VaryingLayout {
         shaders::GBufferFragmentIn<float> in{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}, f.front_facing};
         if (position >= 0) in.view_position = {at(position), at(position + 1), at(position + 2)};
         if (normal >= 0) in.view_normal = {at(normal), at(normal + 1), at(normal + 2)};
-        if (uv >= 0) {
+        if (uv >= 0 && textured) {
             in.uv = {at(uv), at(uv + 1)};
             const shaders::TriangleGradients g = raster::triangle_gradients(*f.triangle);
             const float* c = f.corners;
@@ -84,7 +84,7 @@ struct GBufferRunSink {
     bool shade_run(const raster::FragmentRun& r) const {
         shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count,
                                 layout.position, layout.normal, layout.uv, layout.color0, {}};
-        if (layout.uv >= 0) run.gradients = raster::triangle_gradients(*r.triangle);
+        if (layout.uv >= 0 && uniforms[r.triangle->draw].textured()) run.gradients = raster::triangle_gradients(*r.triangle);
         shaders::gbuffer_run<Float>(run, uniforms[r.triangle->draw], targets);
         return true;
     }
@@ -165,7 +165,7 @@ public:
         frame.report.shader_paths.emplace_back("gbuffer_visibility", isa ? simd::isa_name(*isa) : "scalar");
         auto fragment = [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
-            const shaders::GBufferFragmentIn<float> in = layout.interpolate(f);
+            const shaders::GBufferFragmentIn<float> in = layout.interpolate(f, u.textured());
             // One line: at --break-pixel, `finish` returns here and `step` enters the shader.
             const shaders::GBufferFragmentOut<float> o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment<float>(in, u));
             shaders::gbuffer_store(targets, f.x, f.y, o);
@@ -203,7 +203,7 @@ private:
                 period = wrap == Wrap::ClampToEdge ? 0.0f : (wrap == Wrap::MirroredRepeat && period > 0.0f ? 2.0f : period);
                 if (period == 0.0f) break;
             }
-            if (period > 0.0f && (u.base_color_texture || u.emissive_texture || u.occlusion_texture)) out.push_back({layout.uv + axis, period});
+            if (period > 0.0f && u.textured()) out.push_back({layout.uv + axis, period});
         }
         return out;
     }
