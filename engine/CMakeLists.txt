@@ -23,6 +23,7 @@ add_library(tessera_engine_objects OBJECT
   scene/gltf_document.cpp
   scene/gltf_images.cpp
   scene/mip_chain.cpp
+  scene/tangents.cpp
   scene/textured_plane.cpp
   scene/scene_source.cpp
   raster/clipper.cpp
@@ -35,6 +36,7 @@ add_library(tessera_engine_objects OBJECT
   pipeline/frame_checks.cpp
   pipeline/view_lights.cpp
   pipeline/pass_uniforms.cpp
+  pipeline/passes/geometry_stage.cpp
   pipeline/passes/gbuffer_pass.cpp
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp
@@ -44,6 +46,7 @@ add_library(tessera_engine_objects OBJECT
   simd/kernels_avx512.cpp
   pipeline/passes/blur_pass.cpp
   pipeline/passes/lighting_pass.cpp
+  pipeline/passes/blend_pass.cpp
   pipeline/passes/composite_pass.cpp
   io/atomic_file.cpp
   io/image_io.cpp

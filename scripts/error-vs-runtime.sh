@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Regenerates the charts and tables of docs/error-vs-runtime.md: `tessera sweep` on the Cornell
-# box, the procedural crevice scene, and a Khronos sample (Suzanne, from ../shared/ when it is
-# there, or the path given as the first argument), at 320x240, and the Cornell box again at
-# 1280x720; and `tessera filter-sweep` on the texture-filtering plane at 1280x720. Takes about
-# half an hour on 2 cores; --filters runs only the texture-filtering table (under a minute).
-#   scripts/error-vs-runtime.sh [--filters] [KHRONOS_SUZANNE_GLTF]
+# box, the procedural crevice scene, and two Khronos samples (Suzanne and DamagedHelmet, lit by
+# glTF's metallic-roughness BRDF, from ../shared/assets/khronos when it is there, or the folder
+# given as the last argument), at 320x240, and the Cornell box again at 1280x720; and `tessera
+# filter-sweep` on the texture-filtering plane at 1280x720. Takes about half an hour on 2 cores;
+# --filters runs only the texture-filtering table (under a minute), --khronos only the samples.
+#   scripts/error-vs-runtime.sh [--filters | --khronos] [KHRONOS_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -12,9 +13,12 @@ scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target tessera -j2 >/dev/null
 tessera=build/release/engine/tessera
-filters_only=0
+filters_only=0 khronos_only=0
 if [[ ${1:-} == --filters ]]; then filters_only=1; shift; fi
-suzanne=${1:-$root/../shared/assets/khronos/Suzanne/glTF/Suzanne.gltf}
+if [[ ${1:-} == --khronos ]]; then khronos_only=1; shift; fi
+khronos=${1:-$root/../shared/assets/khronos}
+suzanne=$khronos/Suzanne/glTF/Suzanne.gltf
+helmet=$khronos/DamagedHelmet/glTF/DamagedHelmet.gltf
 docs=docs/images/error-vs-runtime
 small=(--width 320 --height 240 --reference-rays 512 --path-spp 1,2,4,8,16,32,64 --path-reference-spp 1024)
 # At 1280x720, what a user renders by default: fewer rays (the ground truth's error is still
@@ -48,17 +52,34 @@ filters() {
     $0 == "<!-- /filters:plane -->" { skip = 0 }
     !skip' docs/error-vs-runtime.md >"$out/doc.md" && mv "$out/doc.md" docs/error-vs-runtime.md
 }
+# The tables in docs/error-vs-runtime.md, between <!-- sweep:NAME --> and <!-- /sweep:NAME -->.
+tables() {
+  mkdir -p out/sweep
+  for name in cornell crevices cornell_720p suzanne helmet; do
+    [[ -f "$docs/$name/report.md" ]] || continue
+    awk '/^\| configuration/{t=1} t&&/^$/{exit} t' "$docs/$name/report.md" >out/sweep/table.md
+    awk -v name="$name" -v table=out/sweep/table.md '
+      $0 == "<!-- sweep:" name " -->" { print; while ((getline line < table) > 0) print line; skip = 1; next }
+      $0 == "<!-- /sweep:" name " -->" { skip = 0 }
+      !skip' docs/error-vs-runtime.md >out/sweep/doc.md && mv out/sweep/doc.md docs/error-vs-runtime.md
+  done
+}
+khronos_samples() {
+  if [[ -f "$suzanne" && -f "$helmet" ]]; then
+    run suzanne "$suzanne" --ssao-radius 0.25 "${small[@]}"
+    run helmet "$helmet" --ssao-radius 0.1 "${small[@]}"
+  else
+    echo "error-vs-runtime: the Khronos samples are not in $khronos; skipping them" >&2
+  fi
+}
+if ((khronos_only)); then khronos_samples; tables; echo "wrote $docs/"; exit 0; fi
 filters
 if ((filters_only)); then echo "wrote $docs/texture_filtering/"; exit 0; fi
 
 run cornell cornell "${small[@]}"
 run crevices tests/scenes/crevices.gltf "${small[@]}"
 run cornell_720p cornell "${large[@]}"
-if [[ -f "$suzanne" ]]; then
-  run suzanne "$suzanne" --ssao-radius 0.25 "${small[@]}"
-else
-  echo "error-vs-runtime: $suzanne not found; skipping the Khronos sample" >&2
-fi
+khronos_samples
 # The path tracer's own convergence, with the Cornell light quad as the area light (as the Mitsuba
 # reference): RMS error of linear radiance against 4096 spp with another seed, per spp.
 pt=out/sweep/pathtrace
@@ -82,13 +103,5 @@ if [[ -f "$mitsuba" ]] && command -v oiiotool >/dev/null; then
   oiiotool "$pt/cbox.png" "$mitsuba" --resize 250x250 --mosaic 2x1 -o "$docs/mitsuba_side_by_side.png"
 fi
 
-# The tables in docs/error-vs-runtime.md, between <!-- sweep:NAME --> and <!-- /sweep:NAME -->.
-for name in cornell crevices cornell_720p suzanne; do
-  [[ -f "$docs/$name/report.md" ]] || continue
-  awk '/^\| configuration/{t=1} t&&/^$/{exit} t' "$docs/$name/report.md" >"$pt/table.md"
-  awk -v name="$name" -v table="$pt/table.md" '
-    $0 == "<!-- sweep:" name " -->" { print; while ((getline line < table) > 0) print line; skip = 1; next }
-    $0 == "<!-- /sweep:" name " -->" { skip = 0 }
-    !skip' docs/error-vs-runtime.md >"$pt/doc.md" && mv "$pt/doc.md" docs/error-vs-runtime.md
-done
+tables
 echo "wrote $docs/"

@@ -22,9 +22,30 @@ GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUn
     out.varyings.view_normal = u.normal_matrix * in.normal;
     out.varyings.uv = in.uv;
     out.varyings.color0 = in.color0;
+    // Tangents transform with the model-view itself (they lie in the surface, as edges do).
+    out.varyings.view_tangent = glm::vec4(glm::mat3(u.model_view) * glm::vec3(in.tangent), in.tangent.w * u.handedness);
     return out;
 }
 #endif
+
+// Normal mapping (glTF 3.9.3): the texture's tangent-space normal, 2 c - 1 with X and Y scaled,
+// taken to view space by the TBN frame: the tangent made orthogonal to the interpolated normal
+// n (Gram-Schmidt), the bitangent w cross(n, t). Where the tangent is parallel to n or zero
+// (degenerate input) there is no frame, and n stays.
+template <class Float>
+vec3<Float> perturb_normal(const vec3<Float>& n, const GBufferFragmentIn<Float>& in, const GBufferUniforms& u) {
+    const vec3<Float> t0 = in.view_tangent.xyz();
+    const vec3<Float> t_perp = t0 - n * dot(n, t0);
+    const Float t_len = length(t_perp);
+    const vec3<Float> t = t_perp / t_len;
+    const vec3<Float> b = cross(n, t) * in.view_tangent.w;
+    const vec4<Float> c = sample(u.normal_texture, in.uv, in.uv_dx, in.uv_dy);
+    const vec3<Float> tn{(c.x * 2.0f - 1.0f) * u.normal_scale, (c.y * 2.0f - 1.0f) * u.normal_scale, c.z * 2.0f - 1.0f};
+    const vec3<Float> p = t * tn.x + b * tn.y + n * tn.z;
+    const Float p_len = length(p);
+    const MaskOf<Float> framed = (t_len > 1e-6f) & simd::is_finite(t_len) & (p_len > 1e-20f) & simd::is_finite(p_len);
+    return select(framed, p / p_len, n);
+}
 
 template <class Float>
 GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, const GBufferUniforms& u) {
@@ -36,6 +57,7 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
     const Float len = length(n);
     const MaskOf<Float> usable = (len > 1e-20f) & simd::is_finite(len);
     out.view_normal = select(usable, n / len, vec3<Float>(glm::vec3(0.0f, 0.0f, 1.0f)));
+    if (u.normal_texture) out.view_normal = perturb_normal(out.view_normal, in, u);
     // A double-sided material seen from behind shows its back: flip the normal (glTF 3.9.5).
     if (u.double_sided && !in.front_facing) out.view_normal = -out.view_normal;
     out.albedo = vec4<Float>{Float{} + u.base_color.r, Float{} + u.base_color.g, Float{} + u.base_color.b, Float{} + u.base_color.a};
@@ -47,6 +69,12 @@ GBufferFragmentOut<Float> gbuffer_fragment(const GBufferFragmentIn<Float>& in, c
     // Baked AO (glTF 3.9.4): 1 + strength (R - 1), so strength 0 leaves the surface unoccluded.
     if (u.occlusion_texture)
         out.occlusion = 1.0f + (sample(u.occlusion_texture, in.uv, in.uv_dx, in.uv_dy).x - 1.0f) * u.occlusion_strength;
+    // Metallic and roughness (glTF 3.9.2): the factors times the texture's B and G channels.
+    out.material = {Float{} + u.metallic, Float{} + u.roughness};
+    if (u.metallic_roughness_texture) {
+        const vec4<Float> mr = sample(u.metallic_roughness_texture, in.uv, in.uv_dx, in.uv_dy);
+        out.material = {out.material.x * mr.z, out.material.y * mr.y};
+    }
     return out;
 }
 TESSERA_SCALAR_ONLY(template GBufferFragmentOut<float> gbuffer_fragment<float>(const GBufferFragmentIn<float>&, const GBufferUniforms&);)

@@ -1,7 +1,7 @@
 #pragma once
 // Stage 1, the geometry pass: a vertex shader that takes a mesh vertex to clip space and to
 // view space, and a fragment shader that writes the G-buffer (view-space position and
-// normal, albedo, emission). View space is glTF's: right-handed, the camera looks down -Z.
+// normal, albedo, emission, baked AO, metallic and roughness). View space is glTF's: right-handed, the camera looks down -Z.
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -26,10 +26,20 @@ struct GBufferUniforms {
     TextureBinding emissive_texture;
     TextureBinding occlusion_texture;  // baked AO, its red channel (glTF 3.9.4)
     float occlusion_strength = 1.0f;
+    float metallic = 0.0f, roughness = 1.0f;
+    TextureBinding metallic_roughness_texture;  // B: metallic, G: roughness (glTF 3.9.2)
+    TextureBinding normal_texture;  // tangent space (glTF 3.9.3); bound only where the mesh has tangents
+    float normal_scale = 1.0f;
+    // -1 where model_view mirrors (a negative determinant): the bitangent, w cross(N, T),
+    // turns with it, since a cross product of mirrored vectors is the mirrored one negated.
+    float handedness = 1.0f;
     bool double_sided = false;
+    // glTF 3.9.4, alpha mode MASK: the fragment exists only where its alpha >= alpha_cutoff.
+    bool alpha_mask = false;
+    float alpha_cutoff = 0.5f;
 
     // Whether the draw reads any texture: only then are its UVs' derivatives computed.
-    bool textured() const { return base_color_texture || emissive_texture || occlusion_texture; }
+    bool textured() const { return base_color_texture || emissive_texture || occlusion_texture || metallic_roughness_texture || normal_texture; }
 };
 
 struct GBufferVertexInput {
@@ -37,6 +47,7 @@ struct GBufferVertexInput {
     glm::vec3 normal;
     glm::vec2 uv;        // (0, 0) when the mesh has no TEXCOORD_0
     glm::vec4 color0{1.0f};  // COLOR_0, white when the mesh has none
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // TANGENT (w: the bitangent's sign), where a normal map needs it
 };
 
 // What the rasterizer interpolates (perspective-correct) between the vertices.
@@ -45,6 +56,7 @@ struct GBufferVaryings {
     glm::vec3 view_normal;
     glm::vec2 uv;
     glm::vec4 color0{1.0f};
+    glm::vec4 view_tangent{1.0f, 0.0f, 0.0f, 1.0f};
 };
 
 struct GBufferVertexOutput {
@@ -66,6 +78,7 @@ struct GBufferFragmentIn {
     bool front_facing = true;
     vec2<Float> uv_dx{Float{} + 0.0f, Float{} + 0.0f}, uv_dy{Float{} + 0.0f, Float{} + 0.0f};
     vec4<Float> color0{Float{} + 1.0f, Float{} + 1.0f, Float{} + 1.0f, Float{} + 1.0f};
+    vec4<Float> view_tangent{Float{} + 1.0f, Float{} + 0.0f, Float{} + 0.0f, Float{} + 1.0f};
 };
 
 template <class Float>
@@ -75,6 +88,7 @@ struct GBufferFragmentOut {
     vec4<Float> albedo;       // linear
     vec3<Float> emissive;
     Float occlusion = Float{} + 1.0f;  // baked AO, 1 = unoccluded
+    vec2<Float> material{Float{} + 0.0f, Float{} + 1.0f};  // metallic, roughness
 };
 
 template <class Float>
@@ -88,6 +102,7 @@ struct GBufferTargets {
     ImageRGBA8* albedo = nullptr;
     ImageRGB32F* emissive = nullptr;
     ImageR32F* occlusion = nullptr;
+    ImageRG32F* material = nullptr;
 };
 
 // A run of pixels x .. x + count - 1 of row y that one triangle covers: its perspective-correct
@@ -99,13 +114,18 @@ struct GBufferRun {
     const float* w[3] = {};           // `count` weights each
     const float* corners = nullptr;
     int stride = 0;
-    int position = -1, normal = -1, uv = -1, color0 = -1;
+    int position = -1, normal = -1, uv = -1, color0 = -1, tangent = -1;
     TriangleGradients gradients;  // for the UV's derivatives, where uv >= 0
 };
 
 // The fragment shader over a run, one pixel (Float = float) or W at a time, and the stores.
 template <class Float>
 void gbuffer_run(const GBufferRun& run, const GBufferUniforms& u, const GBufferTargets& out);
+
+// Alpha MASK's test (glTF 3.9.4): whether the fragment covers its pixel, its alpha (the
+// fragment shader's albedo.a) at least the cutoff. The visibility phase asks it of each
+// fragment of a masked draw that passes the depth test, before it writes depth.
+bool gbuffer_covers(const GBufferFragmentIn<float>& in, const GBufferUniforms& u);
 
 // Stores one pixel's fragment (the scalar instantiation's store, for the per-fragment path).
 void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmentOut<float>& o);
@@ -123,14 +143,17 @@ struct GBufferFragmentOutput {
     glm::vec4 albedo;       // linear
     glm::vec3 emissive;
     float occlusion;
+    glm::vec2 material;  // metallic, roughness
 };
 
 inline GBufferFragmentOutput gbuffer_fragment(const GBufferFragmentInput& in, const GBufferUniforms& u) {
     const GBufferVaryings& v = in.varyings;
     const GBufferFragmentOut<float> o =
         gbuffer_fragment<float>({vec3<float>(v.view_position), vec3<float>(v.view_normal), {v.uv.x, v.uv.y}, in.front_facing,
-                                 {in.uv_dx.x, in.uv_dx.y}, {in.uv_dy.x, in.uv_dy.y}, {v.color0.x, v.color0.y, v.color0.z, v.color0.w}}, u);
-    return {o.view_position, o.view_normal, {o.albedo.x, o.albedo.y, o.albedo.z, o.albedo.w}, o.emissive, o.occlusion};
+                                 {in.uv_dx.x, in.uv_dx.y}, {in.uv_dy.x, in.uv_dy.y}, {v.color0.x, v.color0.y, v.color0.z, v.color0.w},
+                                 {v.view_tangent.x, v.view_tangent.y, v.view_tangent.z, v.view_tangent.w}}, u);
+    return {o.view_position, o.view_normal, {o.albedo.x, o.albedo.y, o.albedo.z, o.albedo.w}, o.emissive, o.occlusion,
+            {o.material.x, o.material.y}};
 }
 
 }  // namespace tessera::shaders

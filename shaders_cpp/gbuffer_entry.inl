@@ -20,6 +20,7 @@ void store_fragment(const GBufferTargets& t, const Invocation<Float>& inv, const
     if (t.albedo) store(*t.albedo, inv, albedo_codes ? *albedo_codes : encode_albedo(o.albedo));
     if (t.emissive) store(*t.emissive, inv, o.emissive);
     if (t.occlusion) store(*t.occlusion, inv, o.occlusion);
+    if (t.material) store(*t.material, inv, o.material);
 }
 
 // Varying `slot` + c of the run's pixels, interpolated from the corners with the pixels'
@@ -38,6 +39,12 @@ Float derivative(const GBufferRun& r, int slot, int c, const Float (&w)[3], cons
 }
 
 }  // namespace
+
+// A GPU runs such a shader before the depth write (no early-Z); here it runs once more for
+// the pixel's final owner in the shading phase, as the visibility buffer shades every owner.
+TESSERA_SCALAR_ONLY(bool gbuffer_covers(const GBufferFragmentIn<float>& in, const GBufferUniforms& u) {
+    return gbuffer_fragment<float>(in, u).albedo.w >= u.alpha_cutoff;
+})
 
 TESSERA_SCALAR_ONLY(void gbuffer_store(const GBufferTargets& out, int x, int y, const GBufferFragmentOut<float>& o) {
     store_fragment<float>(out, Invocation<float>{x, y, 1, 1}, o);
@@ -79,6 +86,8 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
         }
         if (r.color0 >= 0)
             in.color0 = {varying(r, r.color0, 0, w), varying(r, r.color0, 1, w), varying(r, r.color0, 2, w), varying(r, r.color0, 3, w)};
+        if (r.tangent >= 0 && u.normal_texture)
+            in.view_tangent = {varying(r, r.tangent, 0, w), varying(r, r.tangent, 1, w), varying(r, r.tangent, 2, w), varying(r, r.tangent, 3, w)};
         in.front_facing = r.front_facing;
         Invocation<Float> inv;
         inv.i0 = r.x + i, inv.j = r.y, inv.count = n;

@@ -3,6 +3,8 @@
 // `if`; what differs between pixels (facing away, in or out of a cone) is a mask.
 #include "shaders_cpp/lighting.hpp"
 
+#include "shaders_cpp/brdf.hpp"
+
 #include <algorithm>
 
 #include "shaders_cpp/lib/math.hpp"
@@ -24,6 +26,24 @@ Float range_window(Float d, float range) {
     return w * w;
 }
 
+// The ambient term under glTF's BRDF: a sky of radiance k_a (1 + s/2), brighter above the
+// horizon than below (hemisphere lighting), whose mean over the sphere is the lecture's k_a.
+// Under a uniform sky every metal is a flat disc of its colour (the white furnace); a horizon
+// is what a metal mirrors. The diffuse lobe sees the sky's irradiance, s = n.up; the specular
+// lobe its radiance along the mirror direction r, blurred by roughness: s = r.up / alpha,
+// clamped to [-1, 1], a sharp horizon for a mirror and n.up's gradient when fully rough.
+template <class Float>
+vec3<Float> sky(const BrdfMaterial<Float>& m, const vec3<Float>& n, const vec3<Float>& v, const LightingUniforms& u) {
+    using vec3 = shaders::vec3<Float>;
+    const BrdfTerms<Float> albedo = ambient_reflectance(m, dot(n, v));
+    const vec3 up(u.up);
+    const vec3 r = n * (2.0f * dot(n, v)) - v;
+    const Float width = max(m.roughness * m.roughness, Float{} + 0.05f);
+    const Float diffuse_sky = dot(n, up) * 0.5f + 1.0f;
+    const Float specular_sky = clamp(dot(r, up) / width, Float{} - 1.0f, Float{} + 1.0f) * 0.5f + 1.0f;
+    return vec3(u.ambient) * (albedo.diffuse * diffuse_sky + albedo.specular * specular_sky);
+}
+
 }  // namespace
 
 template <class Float>
@@ -35,7 +55,9 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
     // The ambient term: a constant, darkened where SSAO finds occlusion (AoApply::Ambient), or
     // left whole here when the AO darkens the whole result below (AoApply::All).
     const bool ao_on_all = u.ao_apply == AoApply::All;
-    vec3 colour = vec3(u.ambient) * in.albedo * (ao_on_all ? Float{} + 1.0f : in.ambient_occlusion);
+    const bool gltf = u.brdf == BrdfModel::MetallicRoughness;
+    const BrdfMaterial<Float> material{in.albedo, in.metallic, in.roughness};
+    vec3 colour = (gltf ? sky(material, n, v, u) : vec3(u.ambient) * in.albedo) * (ao_on_all ? Float{} + 1.0f : in.ambient_occlusion);
     if constexpr (kScalar<Float>)
         if (trace) trace->v = v, trace->ambient = colour;
     for (const ViewLight& light : u.lights) {
@@ -58,17 +80,23 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
         const Float n_dot_l = dot(n, l);
         const MaskOf<Float> lit = n_dot_l > 0.0f;  // the light is in front of the surface
         const vec3 h = normalize(l + v);
-        const Float n_dot_h = max(dot(n, h), Float{} + 0.0f);
-        // Lambert (albedo / pi) plus energy-normalised Blinn-Phong, (s + 8) / (8 pi).
-        const vec3 diffuse = in.albedo / kPi;
-        const Float specular = u.specular * (u.shininess + 8.0f) / (8.0f * kPi) * pow(n_dot_h, Float{} + u.shininess);
-        const vec3 reflected = (diffuse + vec3(specular, specular, specular)) * irradiance * n_dot_l;
+        vec3 diffuse, specular;  // the BRDF's two lobes, per steradian
+        if (gltf) {
+            const BrdfTerms<Float> f = brdf_metallic_roughness(material, n, l, v);
+            diffuse = f.diffuse, specular = f.specular;
+        } else {
+            // Lambert (albedo / pi) plus energy-normalised Blinn-Phong, (s + 8) / (8 pi).
+            const Float n_dot_h = max(dot(n, h), Float{} + 0.0f);
+            const Float s = u.specular * (u.shininess + 8.0f) / (8.0f * kPi) * pow(n_dot_h, Float{} + u.shininess);
+            diffuse = in.albedo / kPi, specular = vec3(s, s, s);
+        }
+        const vec3 reflected = (diffuse + specular) * irradiance * n_dot_l;
         const vec3 none(glm::vec3(0.0f));
         colour += select(lit, reflected, none);
         if constexpr (kScalar<Float>)
             if (trace)
                 trace->lights.push_back({l, h, n_dot_l, falloff, irradiance, lit ? diffuse * irradiance * n_dot_l : none,
-                                         lit ? vec3(specular, specular, specular) * irradiance * n_dot_l : none});
+                                         lit ? specular * irradiance * n_dot_l : none});
     }
     colour += in.emissive;
     // The lecture's last step: multiply the final SSAO map into the final lighting result.

@@ -1,6 +1,7 @@
 #pragma once
-// Stage 4: deferred lighting. Blinn-Phong per light, in view space, with inverse-square
-// attenuation, plus an ambient term; the (blurred) AO darkens the ambient term or, as the
+// Stage 4: deferred lighting. Per light, in view space, with inverse-square attenuation, the
+// lecture's Blinn-Phong or glTF's metallic-roughness BRDF (shaders_cpp/brdf.hpp), plus an
+// ambient term; the (blurred) AO darkens the ambient term or, as the
 // lecture's last step does, the whole result (AoApply). Linear HDR out.
 #include <vector>
 
@@ -29,12 +30,19 @@ struct ViewLight {
     float cos_inner = 1.0f, cos_outer = 0.0f;  // spot cone
 };
 
+// What reflects the light: the lecture's Lambert + normalised Blinn-Phong, or glTF's
+// metallic-roughness BRDF (Appendix B) with each pixel's metallic and roughness. The frame
+// picks one for every pixel (docs/pipeline.md, "Lighting").
+enum class BrdfModel { BlinnPhong, MetallicRoughness };
+
 struct LightingUniforms {
     std::vector<ViewLight> lights;
     glm::vec3 ambient{0.3f};  // k_a: ambient radiance scale (the lecture's constant term)
+    glm::vec3 up{0.0f, 1.0f, 0.0f};  // world +Y in view space: where the glTF path's sky is brighter
     float shininess = 32.0f;  // Blinn-Phong exponent
     float specular = 0.04f;   // specular reflectance
     AoApply ao_apply = AoApply::Ambient;  // what the AO darkens
+    BrdfModel brdf = BrdfModel::BlinnPhong;
     // An orthographic camera looks along -Z from everywhere: its view vector is +Z, not the
     // direction to the view-space origin.
     bool orthographic = false;
@@ -48,6 +56,8 @@ struct SurfaceInputs {
     vec3<Float> albedo;    // linear
     vec3<Float> emissive;
     Float ambient_occlusion;  // blurred SSAO and baked AO, combined (lighting_inputs); 1 = unoccluded
+    Float metallic = Float{} + 0.0f;   // BrdfModel::MetallicRoughness only
+    Float roughness = Float{} + 1.0f;
 };
 
 // Each light's terms for one pixel, as the shader computed them (tessera trace).
@@ -74,6 +84,7 @@ struct LightingImages {
     const ImageRGB32F* emissive;      // none: no emission in the scene
     const ImageR32F* ambient_occlusion;  // none: no SSAO
     const ImageR32F* occlusion;          // baked AO (occlusion textures); none: the scene has none
+    const ImageRG32F* material;          // metallic, roughness; none: the frame lights with Blinn-Phong
 };
 
 // The surface at one invocation's pixels, and whether each is covered.
@@ -91,9 +102,11 @@ struct LightingInputs {
     glm::vec3 albedo;    // linear
     glm::vec3 emissive;
     float ambient_occlusion;
+    float metallic = 0.0f, roughness = 1.0f;
 };
 inline glm::vec3 lighting_fragment(const LightingInputs& in, const LightingUniforms& u) {
-    return lighting_fragment<float>({in.view_position, in.view_normal, in.albedo, in.emissive, in.ambient_occlusion}, u, nullptr);
+    return lighting_fragment<float>({in.view_position, in.view_normal, in.albedo, in.emissive, in.ambient_occlusion, in.metallic, in.roughness},
+                                    u, nullptr);
 }
 
 }  // namespace tessera::shaders

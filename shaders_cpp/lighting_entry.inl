@@ -13,7 +13,13 @@ SurfaceInputs<Float> lighting_inputs(const LightingImages& g, const Invocation<F
     // where their product would darken it twice.
     Float ao = g.ambient_occlusion ? texel(*g.ambient_occlusion, inv) : Float{} + 1.0f;
     if (g.occlusion) ao = min(ao, texel(*g.occlusion, inv));
-    return {p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv), g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)), ao};
+    SurfaceInputs<Float> in{p.xyz(), texel(g.normal, inv), texel_srgb8(g.albedo, inv),
+                            g.emissive ? texel(*g.emissive, inv) : vec3<Float>(glm::vec3(0.0f)), ao};
+    if (g.material) {
+        const vec2<Float> mr = texel(*g.material, inv);
+        in.metallic = mr.x, in.roughness = mr.y;
+    }
+    return in;
 }
 TESSERA_SCALAR_ONLY(template SurfaceInputs<float> lighting_inputs<float>(const LightingImages&, const Invocation<float>&, bool&);)
 

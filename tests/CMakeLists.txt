@@ -18,6 +18,7 @@ add_executable(tessera_unit_tests
   unit/test_pipeline.cpp
   unit/test_reference.cpp
   unit/test_texture_filtering.cpp
+  unit/test_materials_pbr.cpp
   unit/test_metrics.cpp
   unit/test_ao_methods.cpp
   unit/test_trace.cpp

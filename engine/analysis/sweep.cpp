@@ -207,6 +207,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
     // a sky whose radiance is the ambient term (what ambient x AO stands for).
     res.has_whole_image = true;
     WholeImage& w = res.whole;
+    w.gltf_brdf = scene.uses_metallic_roughness();  // the path tracer's rule (reference/path_tracer.hpp)
     w.deferred = deferred_variants();
     for (DeferredVariant& v : w.deferred) {
         RenderSettings d = s.base;

@@ -85,6 +85,7 @@ struct WholeImage {
     std::vector<PathPoint> path;
     double path_reference_ms = 0.0;
     double path_reference_noise = 0.0;  // RMSE of the reference's own noise (display values)
+    bool gltf_brdf = false;             // lit by glTF's BRDF (else Lambert, for rough dielectrics)
     ImageRGB32F path_display;           // tone-mapped, sRGB-encoded, [0, 1]
     ImageRGB32F path_radiance;
 };

@@ -121,8 +121,12 @@ std::string report(const SweepResult& r, const SweepSettings& s) {
     if (!r.has_whole_image) return m;
     const WholeImage& w = r.whole;
     m += "\n## The whole image\n\n";
-    m += "The deferred `final` against a path tracer (diffuse, next-event estimation to the scene's punctual lights, "
-         "a uniform sky of radiance " + fmt("%g", s.base.ambient) + " = the ambient term) at " + std::to_string(s.path_reference_spp) +
+    m += std::string("The deferred `final` against a path tracer (") +
+         (w.gltf_brdf ? "glTF's metallic-roughness BRDF" : "Lambertian: the scene's materials are rough dielectrics") +
+         ", next-event estimation to the scene's punctual lights, " +
+         (w.gltf_brdf ? "the deferred pass's sky, 1.5 x " + fmt("%g", s.base.ambient) + " above the horizon and 0.5 x below"
+                      : "a uniform sky of radiance " + fmt("%g", s.base.ambient) + " = the ambient term") +
+         ") at " + std::to_string(s.path_reference_spp) +
          " spp, " + fmt("%.0f", w.path_reference_ms) + " ms, tone-mapped by the same composite stage. "
          "RMSE over covered pixels, on display values in [0, 1]. The reference's own noise, from the difference of two "
          "independent halves, is RMSE " + fmt("%.4f", w.path_reference_noise) + ": errors near it are not resolved.\n\n";

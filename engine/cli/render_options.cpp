@@ -21,6 +21,8 @@ const std::vector<ChoiceOption>& choice_options() {
          "depth buffer: standard (GL) or reversed (float reversed-Z)"},
         {"--texture-filter", "Texture filter", &RenderOptions::texture_filter, {"sampler", "nearest", "bilinear", "trilinear"},
          "how textures are filtered: as each texture's glTF sampler says, or one filter for all"},
+        {"--brdf", "BRDF", &RenderOptions::brdf, {"auto", "blinn-phong", "metallic-roughness"},
+         "what reflects the light: glTF's metallic-roughness BRDF where a material is not a rough dielectric (auto), or one for all"},
         {"--ao-apply", "AO applies to", &RenderOptions::ao_apply, {"ambient", "all"},
          "what the AO darkens: the ambient term, or all of the lighting (the lecture's last step)"},
     };
@@ -95,6 +97,9 @@ RenderSettings resolve_render_settings(RenderOptions& o) {
                        : o.texture_filter == "bilinear"  ? TextureFilter::Bilinear
                        : o.texture_filter == "trilinear" ? TextureFilter::Trilinear
                                                          : TextureFilter::Sampler;
+    s.brdf = o.brdf == "blinn-phong"          ? BrdfChoice::BlinnPhong
+             : o.brdf == "metallic-roughness" ? BrdfChoice::MetallicRoughness
+                                              : BrdfChoice::Auto;
     s.ao_apply = o.ao_apply == "all" ? shaders::AoApply::All : shaders::AoApply::Ambient;
     validate(s);
     return s;

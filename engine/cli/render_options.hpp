@@ -27,6 +27,7 @@ struct RenderOptions {
     std::string depth = "standard";
     std::string ao_apply = "ambient";
     std::string texture_filter = "sampler";
+    std::string brdf = "auto";
     bool no_ssao = false;
 };
 

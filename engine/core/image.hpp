@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -78,6 +79,7 @@ private:
 };
 
 using ImageR32F = Image<float>;
+using ImageRG32F = Image<glm::vec2>;
 using ImageRGB32F = Image<glm::vec3>;
 using ImageRGBA32F = Image<glm::vec4>;
 using ImageRGBA8 = Image<glm::u8vec4>;

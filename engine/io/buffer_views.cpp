@@ -69,6 +69,13 @@ ImageRGBA8 view_scalar(const ImageR32F& value) {
     return out;
 }
 
+ImageRGBA8 view_material(const ImageRG32F& material) {
+    ImageRGBA8 out(material.width(), material.height());
+    for (int y = 0; y < material.height(); ++y)
+        for (int x = 0; x < material.width(); ++x) out.at(x, y) = {unorm8(material.at(x, y).x), unorm8(material.at(x, y).y), 0, 255};
+    return out;
+}
+
 ImageRGBA8 view_linear(const ImageRGB32F& radiance) {
     ImageRGBA8 out(radiance.width(), radiance.height());
     for (int y = 0; y < radiance.height(); ++y)

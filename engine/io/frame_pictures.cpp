@@ -16,6 +16,11 @@ std::string text(float v) {
     std::snprintf(s, sizeof s, "%.6g", static_cast<double>(v));
     return s;
 }
+std::string text(const glm::vec2& v) {
+    char s[64];
+    std::snprintf(s, sizeof s, "(%.6g, %.6g)", static_cast<double>(v.x), static_cast<double>(v.y));
+    return s;
+}
 std::string text(const glm::vec3& v) {
     char s[96];
     std::snprintf(s, sizeof s, "(%.6g, %.6g, %.6g)", static_cast<double>(v.x), static_cast<double>(v.y), static_cast<double>(v.z));
@@ -64,6 +69,8 @@ std::vector<FramePicture> frame_pictures(const FrameResult& frame) {
     if (b.emissive) out.push_back(entry("emissive", *b.emissive, [&] { return view_linear(*b.emissive); }, true));
     // Only for scenes with occlusion textures: the baked AO, grey as the SSAO is.
     if (b.occlusion) out.push_back(entry("occlusion", *b.occlusion, [&] { return view_scalar(*b.occlusion); }, true));
+    // Only for frames lit by glTF's BRDF: metallic as red, roughness as green.
+    if (b.material) out.push_back(entry("material", *b.material, [&] { return view_material(*b.material); }, true));
     if (b.normal) out.push_back(entry("normal", *b.normal, [&] { return view_normal(*b.normal, b.position ? &*b.position : nullptr); }, true));
     if (b.position) out.push_back(entry("position", *b.position, [&] { return view_position(*b.position); }, true));
     if (b.depth) {

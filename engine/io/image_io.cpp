@@ -50,6 +50,10 @@ void write_exr(const std::filesystem::path& path, const ImageR32F& image, const 
     write_exr(path, image.width(), image.height(), 1, image.data(), {channel});
 }
 
+void write_exr(const std::filesystem::path& path, const ImageRG32F& image) {
+    write_exr(path, image.width(), image.height(), 2, &image.data()->x, {"R", "G"});
+}
+
 void write_exr(const std::filesystem::path& path, const ImageRGB32F& image) {
     write_exr(path, image.width(), image.height(), 3, &image.data()->x, {"R", "G", "B"});
 }

@@ -21,6 +21,7 @@ void write_exr(const std::filesystem::path& path, int width, int height, int cha
 void write_png(const std::filesystem::path& path, int width, int height, int channels, const std::uint8_t* data);
 
 void write_exr(const std::filesystem::path& path, const ImageR32F& image, const std::string& channel = "Y");
+void write_exr(const std::filesystem::path& path, const ImageRG32F& image);
 void write_exr(const std::filesystem::path& path, const ImageRGB32F& image);
 void write_exr(const std::filesystem::path& path, const ImageRGBA32F& image);
 void write_png(const std::filesystem::path& path, const ImageRGBA8& image, bool with_alpha = false);

@@ -27,6 +27,7 @@ struct FrameBuffers {
     std::optional<ImageRGBA8> albedo;      // base colour, 8-bit sRGB (as GL_SRGB8_ALPHA8)
     std::optional<ImageRGB32F> emissive;   // only for scenes with emissive materials
     std::optional<ImageR32F> occlusion;    // baked AO, only for scenes with occlusion textures
+    std::optional<ImageRG32F> material;    // metallic, roughness: only for frames lit by glTF's BRDF
     std::optional<std::vector<glm::vec3>> ssao_kernel;
     std::optional<shaders::NoiseTexture> ssao_noise;
     // Scratch of the vectorised SSAO: view-space z, -infinity for background.

@@ -18,26 +18,44 @@ shaders::TextureBinding texture_binding(const Texture& tex, const RenderSettings
     return {&tex, s};
 }
 
+shaders::BrdfModel frame_brdf(const Scene& scene, const RenderSettings& settings) {
+    const bool gltf = settings.brdf == BrdfChoice::MetallicRoughness || (settings.brdf == BrdfChoice::Auto && scene.uses_metallic_roughness());
+    return gltf ? shaders::BrdfModel::MetallicRoughness : shaders::BrdfModel::BlinnPhong;
+}
+
+shaders::GBufferUniforms material_uniforms(const Scene& scene, const RenderSettings& settings, const Material& mat, bool has_uv,
+                                           bool has_tangents) {
+    shaders::GBufferUniforms u;
+    auto bind = [&](int texture) {
+        return texture >= 0 && has_uv ? texture_binding(scene.textures[static_cast<std::size_t>(texture)], settings) : shaders::TextureBinding{};
+    };
+    u.base_color = mat.base_color;
+    u.base_color_texture = bind(mat.base_color_texture);
+    u.emissive = mat.emissive;
+    u.emissive_texture = bind(mat.emissive_texture);
+    u.occlusion_texture = bind(mat.occlusion_texture);
+    u.occlusion_strength = mat.occlusion_strength;
+    u.metallic = mat.metallic;
+    u.roughness = mat.roughness;
+    if (frame_brdf(scene, settings) == shaders::BrdfModel::MetallicRoughness) u.metallic_roughness_texture = bind(mat.metallic_roughness_texture);
+    if (has_tangents) u.normal_texture = bind(mat.normal_texture);
+    u.normal_scale = mat.normal_scale;
+    u.double_sided = mat.double_sided;
+    u.alpha_mask = mat.alpha_mode == AlphaMode::Mask;
+    u.alpha_cutoff = mat.alpha_cutoff;
+    return u;
+}
+
 shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
                                                const MeshInstance& inst) {
     const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-    const Material& mat = scene.material_of(mesh);
-    shaders::GBufferUniforms u;
+    shaders::GBufferUniforms u = material_uniforms(scene, settings, scene.material_of(mesh), !mesh.uv0.empty(), !mesh.tangents.empty());
     // Composed in double: for geometry 10^5 m from the origin seen from 1 m away, the two
     // large translations cancel exactly instead of leaving float rounding (~8 mm) behind.
     u.model_view = settings.camera_relative ? glm::mat4(camera.view_d * inst.world) : camera.view * glm::mat4(inst.world);
     u.normal_matrix = glm::inverseTranspose(glm::mat3(u.model_view));
     u.projection = camera.projection;
-    u.base_color = mat.base_color;
-    if (mat.base_color_texture >= 0 && !mesh.uv0.empty())
-        u.base_color_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.base_color_texture)], settings);
-    u.emissive = mat.emissive;
-    if (mat.emissive_texture >= 0 && !mesh.uv0.empty())
-        u.emissive_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.emissive_texture)], settings);
-    if (mat.occlusion_texture >= 0 && !mesh.uv0.empty())
-        u.occlusion_texture = texture_binding(scene.textures[static_cast<std::size_t>(mat.occlusion_texture)], settings);
-    u.occlusion_strength = mat.occlusion_strength;
-    u.double_sided = mat.double_sided;
+    u.handedness = glm::determinant(glm::mat3(u.model_view)) < 0.0f ? -1.0f : 1.0f;
     return u;
 }
 
@@ -66,7 +84,8 @@ const ImageR32F* lighting_ao(const FrameBuffers& b, const RenderSettings& s) {
 }
 
 shaders::LightingImages lighting_images(const FrameBuffers& b, const RenderSettings& s) {
-    return {*b.position, *b.normal, *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, s), b.occlusion ? &*b.occlusion : nullptr};
+    return {*b.position, *b.normal,       *b.albedo, b.emissive ? &*b.emissive : nullptr, lighting_ao(b, s), b.occlusion ? &*b.occlusion : nullptr,
+            b.material ? &*b.material : nullptr};
 }
 
 }  // namespace tessera

@@ -14,6 +14,16 @@ namespace tessera {
 // in its place, with --anisotropy.
 shaders::TextureBinding texture_binding(const Texture& tex, const RenderSettings& settings);
 
+// The BRDF every pixel of the frame is lit with (--brdf; auto: by the scene's materials).
+shaders::BrdfModel frame_brdf(const Scene& scene, const RenderSettings& settings);
+
+// A material's part of the G-buffer uniforms: factors, the textures bound (only with UVs; the
+// normal map only with tangents; the metallic-roughness texture only under that BRDF), alpha.
+// The ray-traced references run the G-buffer fragment shader with these at each hit.
+shaders::GBufferUniforms material_uniforms(const Scene& scene, const RenderSettings& settings, const Material& material, bool has_uv,
+                                           bool has_tangents);
+
+// A draw's: its material's, and its transforms.
 shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
                                                const MeshInstance& instance);
 

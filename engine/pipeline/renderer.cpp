@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "pipeline/frame_checks.hpp"
 #include "pipeline/frame_graph.hpp"
+#include "pipeline/pass_uniforms.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "raster/setup.hpp"
 
@@ -46,6 +47,7 @@ std::vector<BufferInfo> allocated_buffers(const FrameBuffers& b) {
     add("albedo", "rgba8_srgb", b.albedo);
     add("emissive", "rgb32f", b.emissive);
     add("occlusion", "r32f", b.occlusion);
+    add("material", "rg32f", b.material);
     if (b.ssao_kernel) out.push_back({"ssao_kernel", "rgb32f", b.ssao_kernel->size() * sizeof(glm::vec3)});
     if (b.ssao_noise) out.push_back({"ssao_noise", "rgb32f", sizeof(shaders::NoiseTexture)});
     add("ssao_view_z", "r32f", b.ssao_view_z);
@@ -59,27 +61,31 @@ std::vector<BufferInfo> allocated_buffers(const FrameBuffers& b) {
 namespace {
 
 // The outputs only some scenes have: what the scene would need for `name`, "" if it has it.
-std::string scene_lacks(const Scene& scene, const std::string& name) {
+std::string scene_lacks(const Scene& scene, const RenderSettings& settings, const std::string& name) {
     if (name == "emissive" && !scene.uses_emission()) return "emissive material";
     if (name == "occlusion" && !scene.uses_occlusion()) return "material with an occlusion texture";
+    if (name == "material" && frame_brdf(scene, settings) != shaders::BrdfModel::MetallicRoughness)
+        return "material that is not a rough dielectric (or --brdf metallic-roughness)";
     return "";
 }
 
 std::uint64_t texel_bytes(const std::string& format) {
     if (format == "rgba32f") return 16;
     if (format == "rgb32f") return 12;
+    if (format == "rg32f") return 8;
     return 4;  // r32f, rgba8_srgb
 }
 
 // An upper bound of what the frame will allocate, computed before anything is: the planned
 // buffers, every draw's shaded vertices, and every triangle set up, binned once, with
-// the most varyings a G-buffer interpolates (8 floats per corner).
+// the most varyings a G-buffer interpolates (16 floats per corner: view position and normal,
+// uv0, COLOR_0, tangent).
 std::uint64_t estimate_frame_bytes(const Scene& scene, const RenderSettings& s, const FramePlan& plan, std::uint64_t& triangles) {
     const auto pixels = static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height);
     std::uint64_t bytes = 0;
     for (const auto& b : plan.buffers)
         if (b.name != "ssao_kernel" && b.name != "ssao_noise") bytes += pixels * texel_bytes(b.format);
-    constexpr std::uint64_t kVaryingFloats = 8;
+    constexpr std::uint64_t kVaryingFloats = 16;
     std::uint64_t vertices = 0;
     triangles = 0;
     for (const auto& inst : scene.instances) {
@@ -119,12 +125,12 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
         for (const auto& name : all_output_names()) {
             if (!settings.ssao.enabled && (name == "ssao" || name == "ssao_blur")) continue;
             if (settings.blur == BlurMode::None && name == "ssao_blur") continue;
-            if (!scene_lacks(scene, name).empty()) continue;
+            if (!scene_lacks(scene, settings, name).empty()) continue;
             requested.push_back(name);
         }
     } else {
         for (const auto& name : requested)
-            if (const std::string lacks = scene_lacks(scene, name); !lacks.empty())
+            if (const std::string lacks = scene_lacks(scene, settings, name); !lacks.empty())
                 throw InputError("--outputs " + name + ": " + scene.source + " has no " + lacks);
     }
     const auto passes = make_deferred_pipeline();

@@ -13,7 +13,7 @@
 namespace tessera {
 
 const std::vector<std::string>& all_output_names() {
-    static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "emissive", "occlusion", "ssao",
+    static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "emissive", "occlusion", "material", "ssao",
                                                    "ssao_blur", "lighting", "final"};
     return names;
 }

@@ -25,6 +25,11 @@ enum class AoMethod { Kernel, Gtao };
 // "Texture filtering"). Trilinear is LINEAR_MIPMAP_LINEAR, bilinear LINEAR without mipmaps.
 enum class TextureFilter { Sampler, Nearest, Bilinear, Trilinear };
 
+// What the lighting reflects with (--brdf): auto is glTF's metallic-roughness BRDF for a scene
+// with any material that is not a rough dielectric, and the lecture's Blinn-Phong otherwise
+// (the Cornell box); either can be asked for (docs/pipeline.md, "Lighting").
+enum class BrdfChoice { Auto, BlinnPhong, MetallicRoughness };
+
 struct SsaoSettings {
     bool enabled = true;
     AoMethod method = AoMethod::Kernel;
@@ -59,6 +64,7 @@ struct RenderSettings {
     // Anisotropic filtering: up to this many probes along a pixel's footprint in the texture
     // (EXT_texture_filter_anisotropic); 1 = isotropic, as glTF's samplers are.
     int anisotropy = 1;
+    BrdfChoice brdf = BrdfChoice::Auto;
     float exposure = 1.0f;
     float ambient = 0.5f;
     // What the blurred AO darkens: the ambient term (physically right), or the whole lighting

@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "pipeline/pass_uniforms.hpp"
+
 namespace tessera {
 
 // In double, like the model-view: a light 1e5 m from the origin lands where its geometry does.
@@ -35,6 +37,8 @@ shaders::LightingUniforms lighting_uniforms(const Scene& scene, const FrameCamer
     if (u.lights.empty()) u.lights.push_back(headlight());
     u.ambient = glm::vec3(settings.ambient);
     u.ao_apply = settings.ao_apply;
+    u.brdf = frame_brdf(scene, settings);
+    u.up = glm::normalize(glm::vec3(glm::dmat3(camera.view_d) * glm::dvec3(0.0, 1.0, 0.0)));
     // An orthographic projection has w = 1 everywhere (no -z in its last row).
     u.orthographic = camera.projection[2][3] == 0.0f && camera.projection[3][3] == 1.0f;
     return u;

@@ -74,6 +74,9 @@ public:
                          std::optional<simd::Isa> isa = {});
 
     void set_depth_func(DepthFunc f) { depth_func_ = f; }
+    // Off: fragments are depth-tested but do not write depth (glDepthMask(GL_FALSE)), as a
+    // pass of blended surfaces draws over an opaque frame's depth buffer. execute() only.
+    void set_depth_write(bool on) { depth_write_ = on; }
     const RasterStats& stats() const { return stats_; }
     int varying_count() const { return varying_count_; }
 
@@ -96,6 +99,7 @@ private:
     std::vector<float> varyings_;
     RasterStats stats_;
     DepthFunc depth_func_ = DepthFunc::Less;
+    bool depth_write_ = true;
 };
 
 template <class Sink>
@@ -104,7 +108,7 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
-        rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink);
+        rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink, depth_write_);
     });
 }
 

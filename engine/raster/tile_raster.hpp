@@ -6,6 +6,7 @@
 //
 // Every per-pixel value is computed from that pixel's exact edge values, never accumulated
 // from the tile's corner, so a pixel's result does not depend on the tile size.
+#include <concepts>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,28 @@ struct Fragment {
     std::uint32_t primitive = 0;
     bool front_facing = true;
 };
+
+// A sink whose fragment shader can discard (glTF's alpha MASK): for the draws it names, a
+// fragment that passes the depth test is first handed to covers(), and only if that is true
+// does it write depth and reach the sink. A GPU does the same for a shader that discards: the
+// depth write waits for the shader (no early-Z).
+template <class Sink>
+concept CoverageTestingSink = requires(const Sink& s, const Fragment& f, std::uint32_t draw) {
+    { s.tests_coverage(draw) } -> std::same_as<bool>;
+    { s.covers(f) } -> std::same_as<bool>;
+};
+
+template <class Sink>
+bool tests_coverage(const Sink& sink, std::uint32_t draw) {
+    if constexpr (CoverageTestingSink<Sink>) return sink.tests_coverage(draw);
+    else return false;
+}
+
+template <class Sink>
+bool covers(const Sink& sink, const Fragment& f) {
+    if constexpr (CoverageTestingSink<Sink>) return sink.covers(f);
+    else return true;
+}
 
 // GL_LESS (standard depth), GL_GREATER (reversed depth), or GL_ALWAYS (tests that count
 // every fragment use it; depth is still written).
@@ -86,7 +109,7 @@ inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth,
 template <class Sink>
 void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list,
                     const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
-                    int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink) {
+                    int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
     float interpolated[kMaxVaryings];
     const auto nv = static_cast<std::size_t>(varying_count);
     for (const std::uint32_t index : list) {
@@ -96,6 +119,7 @@ void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list
         if (x0 >= x1 || y0 >= y1) continue;
         const double inv_area = 1.0 / static_cast<double>(t.area);
         const float* v = varying_pool.data() + t.varyings;
+        const bool tested = tests_coverage(sink, t.draw);
         std::int64_t step[3];
         for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;
         for (int y = y0; y < y1; ++y) {
@@ -111,13 +135,15 @@ void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list
                 float& stored = depth.at(x, y);
                 if (depth_func == DepthFunc::Less && !(z < stored)) continue;
                 if (depth_func == DepthFunc::Greater && !(z > stored)) continue;
-                stored = z;
                 // Perspective-correct weights: interpolate attribute/w and 1/w, then divide.
                 const double p0 = b0 * t.inv_w[0], p1 = b1 * t.inv_w[1], p2 = b2 * t.inv_w[2];
                 const double inv = 1.0 / (p0 + p1 + p2);
                 const float w0 = static_cast<float>(p0 * inv), w1 = static_cast<float>(p1 * inv),
                             w2 = static_cast<float>(p2 * inv);
-                sink(make_fragment(t, x, y, z, w0, w1, w2, v, nv, interpolated));
+                const Fragment f = make_fragment(t, x, y, z, w0, w1, w2, v, nv, interpolated);
+                if (tested && !covers(sink, f)) continue;
+                if (depth_write) stored = z;
+                sink(f);
             }
         }
     }

@@ -59,9 +59,13 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
 
 // Phase 1 for one triangle: coverage and depth test over its part of the tile; the pixels it
 // wins get `owner` = index. With an instruction set, each row runs vectorised
-// (simd/coverage_wide.hpp), with the same result.
-inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_t index, DepthFunc depth_func,
-                             ImageR32F& depth, std::uint32_t* owner, const simd::Isa* isa) {
+// (simd/coverage_wide.hpp), with the same result. `covers`, where given, is the fragment
+// shader's own test (alpha MASK), asked of each fragment that passes the depth test, with the
+// fragment shade_point makes; such a triangle runs one pixel at a time.
+template <class Covers>
+void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_t index, DepthFunc depth_func,
+                      ImageR32F& depth, std::uint32_t* owner, const simd::Isa* isa, const Covers* covers, const float* v,
+                      std::size_t nv) {
     const int x0 = std::max(t.min_x, rect.x0), x1 = std::min(t.max_x + 1, rect.x1);
     const int y0 = std::max(t.min_y, rect.y0), y1 = std::min(t.max_y + 1, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
@@ -75,7 +79,7 @@ inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::
         std::int64_t e[3] = {edge_value(t, 0, px0, py), edge_value(t, 1, px0, py), edge_value(t, 2, px0, py)};
         float* depth_row = &depth.at(0, y);
         std::uint32_t* owner_row = owner + static_cast<std::ptrdiff_t>(y - rect.y0) * stride - rect.x0;
-        if (isa) {
+        if (isa && covers == nullptr) {
             simd::CoverageRow row;
             for (int i = 0; i < 3; ++i) row.edge[i] = e[i], row.step[i] = step[i], row.bias[i] = t.bias[i], row.z[i] = t.z[i];
             row.inv_area = inv_area;
@@ -95,6 +99,10 @@ inline void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::
             float& stored = depth_row[x];
             if (depth_func == DepthFunc::Less && !(z < stored)) continue;
             if (depth_func == DepthFunc::Greater && !(z > stored)) continue;
+            if (covers != nullptr) {
+                float interpolated[kMaxVaryings];
+                if (!(*covers)(shade_point(t, inv_area, x, y, z, v, nv, interpolated))) continue;
+            }
             stored = z;
             owner_row[x] = index;
         }
@@ -110,10 +118,15 @@ void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_
     const int stride = rect.x1 - rect.x0;
     thread_local std::vector<std::uint32_t> owner;
     owner.assign(static_cast<std::size_t>(stride) * static_cast<std::size_t>(rect.y1 - rect.y0), kNone);
-    for (const std::uint32_t index : list) resolve_triangle(rect, triangles[index], index, depth_func, depth, owner.data(), isa);
+    const auto nv = static_cast<std::size_t>(varying_count);
+    const auto test = [&sink](const Fragment& f) { return covers(sink, f); };
+    for (const std::uint32_t index : list) {
+        const SetupTriangle& t = triangles[index];
+        resolve_triangle(rect, t, index, depth_func, depth, owner.data(), isa, tests_coverage(sink, t.draw) ? &test : nullptr,
+                         varying_pool.data() + t.varyings, nv);
+    }
 
     float interpolated[kMaxVaryings];
-    const auto nv = static_cast<std::size_t>(varying_count);
     std::uint32_t last = kNone;
     double inv_area = 0.0;
     thread_local std::vector<float> weights;

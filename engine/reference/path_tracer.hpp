@@ -1,7 +1,11 @@
 #pragma once
-// A unidirectional path tracer for diffuse (Lambertian) scenes: the lecture's "for each pixel
-// fire a ray, bounce, accumulate, until it expires or hits the light", with next-event
-// estimation (a shadow ray to a light at every bounce) and Russian roulette (pbrt-v4 13.x).
+// A unidirectional path tracer: the lecture's "for each pixel fire a ray, bounce, accumulate,
+// until it expires or hits the light", with next-event estimation (a shadow ray to a light at
+// every bounce) and Russian roulette (pbrt-v4 13.x). Surfaces are what the G-buffer shader
+// makes of their materials (reference/surface.hpp): Lambertian for scenes of rough
+// dielectrics, glTF's metallic-roughness BRDF otherwise, bounced by sampling a mixture of its
+// cosine-distributed diffuse lobe and its GGX lobe; alpha MASK cut-outs let rays through and
+// BLEND surfaces with probability 1 - alpha.
 // It is the realistic, slow reference the deferred pipeline's final image is measured against.
 #include <cstdint>
 
@@ -25,7 +29,8 @@ struct PathTraceSettings {
     PathLights lights = PathLights::Auto;
     // Radiance of a uniform sky that lights every bounce ray that escapes (camera rays that
     // escape stay black, as the deferred background). Equal to --ambient, it is the light the
-    // deferred ambient x AO term stands for.
+    // deferred ambient x AO term stands for. For a scene lit by glTF's BRDF the sky is the
+    // deferred pass's: 1.5 x this above the horizon and 0.5 x below.
     float environment = 0.0f;
     std::uint64_t seed = 1;
 };

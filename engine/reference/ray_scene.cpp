@@ -43,6 +43,9 @@ WorldMesh to_world(const Mesh& mesh, const MeshInstance& inst, std::size_t mater
         const float len = glm::length(t);
         w.normals.push_back(len > 0.0f ? t / len : glm::vec3(0.0f, 0.0f, 1.0f));
     }
+    // Tangents lie in the surface and transform as positions do; a mirror turns the bitangent.
+    const float handedness = inst.mirrored() ? -1.0f : 1.0f;
+    for (const glm::vec4& t : mesh.tangents) w.tangents.emplace_back(linear * glm::vec3(t), t.w * handedness);
     if (inst.mirrored())
         for (std::size_t i = 0; i + 2 < w.indices.size(); i += 3) std::swap(w.indices[i + 1], w.indices[i + 2]);
     return w;
@@ -123,6 +126,10 @@ RayHit RayScene::intersect(const glm::vec3& origin, const glm::vec3& dir, float 
     h.has_uv = !m.uv0.empty();
     if (h.has_uv) h.uv = m.uv0[tri[0]] * b0 + m.uv0[tri[1]] * b1 + m.uv0[tri[2]] * b2;
     if (!m.colors0.empty()) h.color0 = m.colors0[tri[0]] * b0 + m.colors0[tri[1]] * b1 + m.colors0[tri[2]] * b2;
+    h.has_tangent = !m.tangents.empty();
+    if (h.has_tangent)
+        h.tangent = glm::vec4(glm::vec3(m.tangents[tri[0]]) * b0 + glm::vec3(m.tangents[tri[1]]) * b1 + glm::vec3(m.tangents[tri[2]]) * b2,
+                              m.tangents[tri[0]].w);
     h.material = m.material;
     h.instance = rh.hit.geomID;
     h.triangle = rh.hit.primID;

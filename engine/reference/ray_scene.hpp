@@ -23,6 +23,8 @@ struct RayHit {
     glm::vec2 uv{0.0f};
     bool has_uv = false;               // the mesh has TEXCOORD_0
     glm::vec4 color0{1.0f};            // COLOR_0, white where the mesh has none
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // world space, w the bitangent's sign
+    bool has_tangent = false;          // the mesh has tangents (its material a normal map)
     int material = -1;                 // index into Scene::materials, -1 = default
     std::uint32_t instance = 0;
     std::uint32_t triangle = 0;
@@ -33,6 +35,7 @@ struct WorldMesh {
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec2> uv0;
     std::vector<glm::vec4> colors0;
+    std::vector<glm::vec4> tangents;  // w times the placement's handedness
     std::vector<std::uint32_t> indices;
     int material = -1;
 };

@@ -2,26 +2,31 @@
 
 #include <glm/common.hpp>
 
-#include "shaders_cpp/texture.hpp"
+#include "pipeline/pass_uniforms.hpp"
+#include "shaders_cpp/gbuffer.hpp"
 
 namespace tessera::reference {
 
 Surface surface_at(const Scene& scene, const RayHit& hit) {
-    Surface s;
-    static const Material kDefault{};  // glTF 3.9.6's default material, as Scene::material_of
+    static const Material kDefault{};  // as Scene::material_of
     const Material& m = hit.material < 0 ? kDefault : scene.materials[static_cast<std::size_t>(hit.material)];
-    // A texture applies only where the mesh has texture coordinates (as in the G-buffer pass).
-    auto texture = [&](int index) -> const Texture* {
-        return hit.has_uv && index >= 0 && static_cast<std::size_t>(index) < scene.textures.size()
-                   ? &scene.textures[static_cast<std::size_t>(index)]
-                   : nullptr;
-    };
-    glm::vec4 base = m.base_color;
-    if (const Texture* t = texture(m.base_color_texture)) base *= shaders::texture(*t, hit.uv);
-    base *= hit.color0;  // COLOR_0 multiplies the base colour (glTF 3.9.2), as in the G-buffer
-    s.albedo = glm::clamp(glm::vec3(base), glm::vec3(0.0f), glm::vec3(1.0f));
-    s.emission = m.emissive;
-    if (const Texture* t = texture(m.emissive_texture)) s.emission *= glm::vec3(shaders::texture(*t, hit.uv));
+    // The material's uniforms as the raster binds them, through each texture's own sampler.
+    const shaders::GBufferUniforms u = material_uniforms(scene, RenderSettings{}, m, hit.has_uv, hit.has_tangent);
+    shaders::GBufferFragmentInput in;
+    in.varyings.view_position = hit.position;  // world space: the shader's arithmetic does not care which
+    in.varyings.view_normal = hit.shading_normal;
+    in.varyings.uv = hit.uv;
+    in.varyings.color0 = hit.color0;
+    in.varyings.view_tangent = hit.tangent;
+    const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment(in, u);
+    Surface s;
+    s.albedo = glm::clamp(glm::vec3(o.albedo), glm::vec3(0.0f), glm::vec3(1.0f));  // as the 8-bit G-buffer keeps it
+    s.emission = o.emissive;
+    s.normal = o.view_normal;
+    s.metallic = o.material.x, s.roughness = o.material.y;
+    s.alpha = o.albedo.a;
+    s.alpha_mode = m.alpha_mode;
+    s.alpha_cutoff = m.alpha_cutoff;
     s.double_sided = m.double_sided;
     return s;
 }

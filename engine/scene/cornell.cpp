@@ -74,11 +74,19 @@ Scene make_cornell_box() {
     Scene scene;
     scene.source = "cornell";
     // Linear RGB reflectances of the box's measured spectra (as in Mitsuba's cbox scene).
+    // Rough dielectrics (Material's defaults): the diffuse box of the measurements.
+    auto material = [](const char* name, glm::vec3 reflectance, glm::vec3 emissive) {
+        Material m;
+        m.name = name;
+        m.base_color = glm::vec4(reflectance, 1.0f);
+        m.emissive = emissive;
+        return m;
+    };
     scene.materials = {
-        {"white", glm::vec4(0.725f, 0.71f, 0.68f, 1.0f), -1, glm::vec3(0.0f), -1, false},
-        {"red", glm::vec4(0.63f, 0.065f, 0.05f, 1.0f), -1, glm::vec3(0.0f), -1, false},
-        {"green", glm::vec4(0.14f, 0.45f, 0.091f, 1.0f), -1, glm::vec3(0.0f), -1, false},
-        {"light", glm::vec4(0.78f, 0.78f, 0.78f, 1.0f), -1, glm::vec3(17.0f, 12.0f, 4.0f), -1, false},
+        material("white", {0.725f, 0.71f, 0.68f}, glm::vec3(0.0f)),
+        material("red", {0.63f, 0.065f, 0.05f}, glm::vec3(0.0f)),
+        material("green", {0.14f, 0.45f, 0.091f}, glm::vec3(0.0f)),
+        material("light", {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}),
     };
     const glm::vec3 room_centre(278.0f, 274.4f, 279.6f);
     auto add_mesh = [&](const char* name, int material) -> Mesh& {

@@ -18,6 +18,7 @@
 #include "scene/gltf_document.hpp"
 #include "scene/gltf_images.hpp"
 #include "scene/mip_chain.hpp"
+#include "scene/tangents.hpp"
 
 namespace tessera {
 namespace {
@@ -52,6 +53,21 @@ struct Loader {
     int texture_of(const Info& t, const std::string& path, bool srgb = true);
     int decode_texture(std::size_t t, bool srgb);
     UvTransform uv_transform(const tinygltf::TextureInfo& t, const std::string& path) const;
+
+    int default_material_index = -1;
+    // glTF 2.0, 3.9.6: a primitive without a material gets every property's default, which
+    // makes it a white rough metal (not the built-in scenes' rough dielectric).
+    int default_material() {
+        if (default_material_index < 0) {
+            Material m;
+            m.name = "default (glTF 2.0, 3.9.6)";
+            m.metallic = 1.0f;
+            scene.materials.push_back(m);
+            material_uv.push_back({});
+            default_material_index = static_cast<int>(scene.materials.size()) - 1;
+        }
+        return default_material_index;
+    }
 
     void load_textures();
     void load_materials();
@@ -196,6 +212,23 @@ void Loader::load_materials() {
             out.emissive *= static_cast<float>(k);
         }
         out.double_sided = m.doubleSided;
+        // glTF 2.0, 3.9.2: metallic and roughness default to 1, a rough metal.
+        out.metallic = static_cast<float>(m.pbrMetallicRoughness.metallicFactor);
+        out.roughness = static_cast<float>(m.pbrMetallicRoughness.roughnessFactor);
+        if (!(out.metallic >= 0.0f && out.metallic <= 1.0f)) fail(path + ".pbrMetallicRoughness.metallicFactor", "must be in [0, 1]");
+        if (!(out.roughness >= 0.0f && out.roughness <= 1.0f)) fail(path + ".pbrMetallicRoughness.roughnessFactor", "must be in [0, 1]");
+        out.metallic_roughness_texture =
+            texture_of(m.pbrMetallicRoughness.metallicRoughnessTexture, path + ".pbrMetallicRoughness.metallicRoughnessTexture", false);
+        // 3.9.3: tangent-space normals, linear; scale multiplies X and Y.
+        out.normal_texture = texture_of(m.normalTexture, path + ".normalTexture", false);
+        out.normal_scale = static_cast<float>(m.normalTexture.scale);
+        if (!std::isfinite(out.normal_scale)) fail(path + ".normalTexture.scale", "must be a finite number");
+        // 3.9.4, "Alpha Coverage".
+        if (m.alphaMode == "MASK") out.alpha_mode = AlphaMode::Mask;
+        else if (m.alphaMode == "BLEND") out.alpha_mode = AlphaMode::Blend;
+        else if (!m.alphaMode.empty() && m.alphaMode != "OPAQUE") fail(path + ".alphaMode", "must be OPAQUE, MASK or BLEND, not '" + m.alphaMode + "'");
+        out.alpha_cutoff = static_cast<float>(m.alphaCutoff);
+        if (!(out.alpha_cutoff >= 0.0f) || !std::isfinite(out.alpha_cutoff)) fail(path + ".alphaCutoff", "must be a finite number >= 0");
         // glTF 2.0, 3.9.4: occlusion is the red channel, linear, scaled toward 1 by strength.
         out.occlusion_texture = texture_of(m.occlusionTexture, path + ".occlusionTexture", false);
         out.occlusion_strength = static_cast<float>(m.occlusionTexture.strength);
@@ -216,6 +249,7 @@ void Loader::load_materials() {
             out.emissive_texture = out.base_color_texture;
             out.base_color = glm::vec4(0.0f, 0.0f, 0.0f, out.base_color.a);
             out.base_color_texture = -1;
+            out.metallic = 0.0f, out.roughness = 1.0f, out.metallic_roughness_texture = -1;  // nothing is reflected
             uv = base_uv;
         }
         material_uv.push_back(uv);
@@ -284,9 +318,9 @@ void Loader::add_primitive(int mesh_index, int prim_index) {
     Mesh mesh;
     mesh.name = gmesh.name.empty() ? "mesh" + std::to_string(mesh_index) : gmesh.name;
     if (gmesh.primitives.size() > 1) mesh.name += "/" + std::to_string(prim_index);
-    if (prim.material >= static_cast<int>(scene.materials.size()))
+    if (prim.material >= static_cast<int>(model.materials.size()))
         fail(path + ".material", "index " + std::to_string(prim.material) + " is out of range");
-    mesh.material = prim.material;
+    mesh.material = prim.material >= 0 ? prim.material : default_material();
 
     const std::vector<float> pos = gltf::read_floats(ctx(), pos_it->second, 3);
     const std::size_t nverts = pos.size() / 3;
@@ -331,7 +365,18 @@ void Loader::add_primitive(int mesh_index, int prim_index) {
         for (std::size_t i = 0; i < nverts; ++i) idx[i] = static_cast<std::uint32_t>(i);
     }
     mesh.indices = to_triangle_list(idx, prim.mode);
+    if (auto it = prim.attributes.find("TANGENT"); it != prim.attributes.end() && !mesh.normals.empty()) {
+        const std::vector<float> t = gltf::read_floats(ctx(), it->second, 4);
+        if (t.size() / 4 != nverts) fail(path + ".attributes.TANGENT", "count differs from POSITION's");
+        for (std::size_t i = 0; i < nverts; ++i)  // w is +1 or -1; anything else is read by its sign
+            mesh.tangents.emplace_back(t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3] < 0.0f ? -1.0f : 1.0f);
+    }
+    // 3.7.2.1: without NORMAL, flat normals, and the file's tangents (if any) are ignored.
     if (mesh.normals.empty()) make_flat(mesh);
+    // Tangents only where a normal map needs them: the file's, else MikkTSpace's rules.
+    const bool normal_mapped = scene.material_of(mesh).normal_texture >= 0 && !mesh.uv0.empty();
+    if (!normal_mapped) mesh.tangents.clear();
+    else if (mesh.tangents.empty()) generate_tangents(mesh);
     scene.meshes.push_back(std::move(mesh));
 }
 

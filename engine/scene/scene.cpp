@@ -66,7 +66,8 @@ bool Scene::uses_textures() const {
     for (const auto& inst : instances) {
         const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];
         const Material& mat = material_of(m);
-        if ((mat.base_color_texture >= 0 || mat.emissive_texture >= 0 || mat.occlusion_texture >= 0) && !m.uv0.empty()) return true;
+        if ((mat.base_color_texture >= 0 || mat.emissive_texture >= 0 || mat.occlusion_texture >= 0 ||
+             mat.metallic_roughness_texture >= 0 || mat.normal_texture >= 0) && !m.uv0.empty()) return true;
     }
     return false;
 }
@@ -82,6 +83,26 @@ bool Scene::uses_occlusion() const {
         const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];
         if (material_of(m).occlusion_texture >= 0 && !m.uv0.empty()) return true;
     }
+    return false;
+}
+
+bool Scene::uses_metallic_roughness() const {
+    for (const auto& inst : instances)
+        if (!material_of(meshes[static_cast<std::size_t>(inst.mesh)]).rough_dielectric()) return true;
+    return false;
+}
+
+bool Scene::uses_normal_maps() const {
+    for (const auto& inst : instances) {
+        const Mesh& m = meshes[static_cast<std::size_t>(inst.mesh)];
+        if (material_of(m).normal_texture >= 0 && !m.uv0.empty() && !m.tangents.empty()) return true;
+    }
+    return false;
+}
+
+bool Scene::uses_alpha(AlphaMode mode) const {
+    for (const auto& inst : instances)
+        if (material_of(meshes[static_cast<std::size_t>(inst.mesh)]).alpha_mode == mode) return true;
     return false;
 }
 

@@ -23,7 +23,7 @@ inline V shuffle(V a, V b) {
     return shuffle<W, Fn>(a, b, std::make_index_sequence<W>{});
 }
 
-// Channel Offset of the W pixels whose C channels (C = 3 or 4) lie interleaved across
+// Channel Offset of the W pixels whose C channels (C = 2, 3 or 4) lie interleaved across
 // v[0] .. v[C-1]: lane j = element C j + Offset of the vectors laid end to end.
 template <int W, int C, int Offset, class V>
 inline V deinterleave(const V (&v)[C]) {
@@ -40,7 +40,8 @@ inline V deinterleave(const V (&v)[C]) {
         constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? j : W + j; }
     };
     const V ab = shuffle<W, FromAB>(v[0], v[1]);
-    if constexpr (C == 3) return shuffle<W, ThenC>(ab, v[2]);
+    if constexpr (C == 2) return ab;
+    else if constexpr (C == 3) return shuffle<W, ThenC>(ab, v[2]);
     else return shuffle<W, Pick>(ab, shuffle<W, FromCD>(v[2], v[3]));
 }
 
@@ -67,7 +68,8 @@ inline F<W> interleave(const F<W> (&plane)[C]) {
         constexpr int operator()(int j) const { return Comp{}(j) < 2 ? j : W + j; }
     };
     const F<W> xy = shuffle<W, XY>(plane[0], plane[1]);
-    if constexpr (C == 3) return shuffle<W, ThenZ>(xy, plane[2]);
+    if constexpr (C == 2) return xy;
+    else if constexpr (C == 3) return shuffle<W, ThenZ>(xy, plane[2]);
     else return shuffle<W, ThenZW>(xy, shuffle<W, ZW>(plane[2], plane[3]));
 }
 

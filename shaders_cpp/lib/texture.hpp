@@ -55,6 +55,12 @@ inline Float texel(const ImageR32F& image, const Invocation<Float>& inv) {
     return c[0];
 }
 template <class Float>
+inline vec2<Float> texel(const ImageRG32F& image, const Invocation<Float>& inv) {
+    Float c[2];
+    texture_detail::load_channels<2>(image, inv, 0, 0, c);
+    return {c[0], c[1]};
+}
+template <class Float>
 inline vec3<Float> texel(const ImageRGB32F& image, const Invocation<Float>& inv) {
     Float c[3];
     texture_detail::load_channels<3>(image, inv, 0, 0, c);
@@ -116,6 +122,16 @@ inline void store(ImageR32F& out, const Invocation<Float>& inv, Float value) {
     float* p = out.data() + static_cast<std::ptrdiff_t>(inv.j) * out.width() + inv.i0;
     if constexpr (kScalar<Float>) *p = value;
     else simd::store_first(p, value, inv.count);
+}
+template <class Float>
+inline void store(ImageRG32F& out, const Invocation<Float>& inv, const vec2<Float>& value) {
+    float* p = &out.data()[static_cast<std::ptrdiff_t>(inv.j) * out.width() + inv.i0].x;
+    if constexpr (kScalar<Float>) {
+        p[0] = value.x, p[1] = value.y;
+    } else {
+        const Float planes[2] = {value.x, value.y};
+        simd::store_planes<kWidth<Float>, 2>(p, planes, inv.count);
+    }
 }
 template <class Float>
 inline void store(ImageRGB32F& out, const Invocation<Float>& inv, const vec3<Float>& value) {

@@ -94,6 +94,14 @@ TEST(ValidCorpus, EveryAssetLoadsAndRendersAsItsRuleSays) {
             EXPECT_EQ(r.mask, base.mask) << n << " pixels covered, the base covers " << covered;
         } else if (e.coverage == "some") {
             EXPECT_GT(n, 0);
+        } else if (e.coverage == "blended") {
+            EXPECT_EQ(n, 0) << "a blended surface is not in the G-buffer";
+            int lit = 0;
+            for (std::size_t i = 0; i < base.mask.size(); ++i) {
+                const glm::vec3 c = r.frame.buffers.lighting->texels()[i];
+                lit += base.mask[i] && c.x + c.y + c.z > 0.0f;
+            }
+            EXPECT_EQ(lit, covered) << "the blend pass lights every pixel the surface covers";
         } else {
             EXPECT_EQ(n, 0);
         }

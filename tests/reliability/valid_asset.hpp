@@ -33,7 +33,9 @@ enum Component : int { kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 512
 
 // What the runner checks (tests/reliability/run_valid_corpus.cpp).
 struct Expect {
-    std::string coverage = "same";  // same: the base asset's pixels exactly; some: > 0; none: 0
+    // same: the base asset's pixels exactly; some: > 0; none: 0; blended: none in the G-buffer,
+    // but every pixel the base covers is lit (the blend pass drew it)
+    std::string coverage = "same";
     std::string albedo;             // "r,g,b" (sRGB bytes, +-3) at the centre pixel, or empty
     std::string emissive;           // "r,g,b" (linear, +-0.01) at the centre pixel, or empty
     std::string warning;            // a substring stderr must contain; empty: no warning at all

@@ -221,7 +221,14 @@ void material_cases_proper(const Add& add) {
         json m = {{"alphaMode", mode}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.9}}}}};
         if (std::string(mode) == "MASK") m["alphaCutoff"] = 0.25;
         Asset a = textured(m);
+        // A blended surface is not in the G-buffer: the blend pass draws it over the lit frame.
+        if (std::string(mode) == "BLEND") a.expect.coverage = "blended";
         add(std::string("alpha_mode_") + mode, std::string("alphaMode ") + mode + " with alpha 0.9", a, false);
+    }
+    {  // alpha 0.1 under the default cutoff 0.5: every fragment is cut out
+        Asset a = textured({{"alphaMode", "MASK"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.1}}}}});
+        a.expect.coverage = "none";
+        add("alpha_mode_MASK_below_cutoff", "alphaMode MASK with alpha 0.1 under the default alphaCutoff 0.5: nothing drawn", a, false);
     }
     {
         Asset a = textured({{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}});

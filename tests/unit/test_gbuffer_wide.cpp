@@ -2,7 +2,7 @@
 // run of a row) against its scalar instantiation: bit for bit for every run length and
 // instruction set this CPU has, with zero, tiny, huge and NaN normals and the double-sided
 // flip; and whole frames, lanes against --scalar-shaders, with overlapping, back-facing,
-// emissive and textured draws.
+// emissive, textured, metal-rough and normal-mapped draws.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -50,7 +50,7 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
     shaders::GBufferUniforms u;
     u.double_sided = flip;
     u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
-    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1, -1, {}};
+    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1, -1, -1, {}};
     const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
     simd::with_lane_type(isa, [&]<class Float>() { shaders::gbuffer_run<Float>(run, u, targets); });
 
@@ -118,6 +118,10 @@ Scene mixed_scene() {
     noisy.base_color_texture = 1;
     noisy.occlusion_texture = 1;  // and its red channel as baked AO
     noisy.occlusion_strength = 0.7f;
+    noisy.metallic = 0.8f, noisy.roughness = 0.6f;
+    noisy.metallic_roughness_texture = 1;  // and its B, G channels as metallic, roughness
+    noisy.normal_texture = 1;              // and as a normal map, through the mesh's tangents
+    noisy.normal_scale = 0.5f;
     s.materials = {two_sided, glowing, textured, noisy};
     Texture checker;
     checker.width = checker.height = 2;
@@ -145,6 +149,8 @@ Scene mixed_scene() {
     s.meshes.back().uv0 = {{0, 0}, {3, 0}, {3, 3}, {0, 3}};
     test::add_quad(s, {-3.0f, -1.2f, 2.0f}, {6.0f, 0, 0}, {0, 0.4f, -40.0f}, 3);
     s.meshes.back().uv0 = {{0, 0}, {8, 0}, {8, 90}, {0, 90}};
+    // Tangents of both handedness, one unnormalised and one along the normal (no frame there).
+    s.meshes.back().tangents = {{1, 0, 0, 1}, {3, 0, 0.1f, -1}, {1, 0, 0, 1}, {0, 0.01f, 0.4f, -1}};
     s.cameras.push_back(test::look_at({0.1f, 0.05f, 3.0f}, {0, 0, 0}, 50.0f));
     return s;
 }
@@ -166,7 +172,7 @@ TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
         s.height = 93;
         s.threads = 2;
         s.tile = 32;
-        s.outputs = {"depth", "position", "normal", "albedo", "lighting"};  // lighting reads emissive
+        s.outputs = {"depth", "position", "normal", "albedo", "lighting"};  // lighting reads emissive (and material)
         const FrameResult wide = render_frame(scene, s);
         s.scalar_shaders = true;
         const FrameResult scalar = render_frame(scene, s);
@@ -178,6 +184,8 @@ TEST(GBufferWidePath, WholeFramesAreTheSameOnBothPaths) {
         expect_same(wide.buffers.albedo, scalar.buffers.albedo, "albedo");
         expect_same(wide.buffers.emissive, scalar.buffers.emissive, "emissive");
         expect_same(wide.buffers.occlusion, scalar.buffers.occlusion, "occlusion");
+        expect_same(wide.buffers.material, scalar.buffers.material, "material");
+        EXPECT_EQ(wide.buffers.material.has_value(), scene.uses_metallic_roughness()) << scene.source;
         expect_same(wide.buffers.lighting, scalar.buffers.lighting, "lighting");
     }
 }

@@ -1,6 +1,7 @@
 // The lighting shader's lane instantiations (shaders_cpp/lighting.cpp) against its scalar
 // instantiation: bit for bit on every pixel, for every instruction set this CPU has, with point lights (with and without a range), spot and directional lights, emissive
-// and AO inputs, background, grazing and back-facing normals, and a light at the surface.
+// and AO inputs, both BRDFs (Blinn-Phong; metallic-roughness over metals, dielectrics and
+// roughness 0), background, grazing and back-facing normals, and a light at the surface.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -44,14 +45,15 @@ shaders::LightingUniforms lights_of_every_kind() {
 }
 
 void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd::Isa isa,
-                           shaders::AoApply ao_apply = shaders::AoApply::Ambient) {
+                           shaders::AoApply ao_apply = shaders::AoApply::Ambient, bool metallic_roughness = false) {
     SCOPED_TRACE(simd::isa_name(isa) + " " + std::to_string(w) + "x" + std::to_string(h) +
-                 (ao_apply == shaders::AoApply::All ? " --ao-apply all" : ""));
+                 (ao_apply == shaders::AoApply::All ? " --ao-apply all" : "") + (metallic_roughness ? " --brdf metallic-roughness" : ""));
     Pcg32 rng(static_cast<std::uint64_t>(w * 7 + h));
     ImageRGBA32F position(w, h);
     ImageRGB32F normal(w, h), emissive(w, h), out(w, h, glm::vec3(-1.0f));
     ImageRGBA8 albedo(w, h);
     ImageR32F ao(w, h), baked(w, h);
+    ImageRG32F material(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const bool background = rng.next_float() < 0.1f;
@@ -62,6 +64,8 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
             emissive.at(x, y) = rng.next_float() < 0.2f ? glm::vec3(rng.next_float()) : glm::vec3(0.0f);
             ao.at(x, y) = rng.next_float();
             baked.at(x, y) = rng.next_float();
+            // Metals and dielectrics, from a mirror (roughness 0, the clamp's case) to fully rough.
+            material.at(x, y) = glm::vec2(rng.next_float() < 0.5f ? 1.0f : rng.next_float(), rng.next_float() < 0.1f ? 0.0f : rng.next_float());
         }
     if (w > 3) {
         position.at(1, 0) = glm::vec4(0.2f, 0.5f, -1.0f, 1.0f);  // exactly at the first light
@@ -70,9 +74,10 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
     }
     shaders::LightingUniforms u = lights_of_every_kind();
     u.ao_apply = ao_apply;
+    if (metallic_roughness) u.brdf = shaders::BrdfModel::MetallicRoughness;
     // With AO, baked occlusion too: the lanes' minimum of the two must be the scalar one.
     const shaders::LightingImages g{position, normal, albedo, with_emissive ? &emissive : nullptr, with_ao ? &ao : nullptr,
-                                    with_ao ? &baked : nullptr};
+                                    with_ao ? &baked : nullptr, metallic_roughness ? &material : nullptr};
     simd::with_lane_type(isa, [&]<class Float>() {
         shaders::lighting_block<Float>({0, w, 0, h / 2, 1}, g, u, out);
         shaders::lighting_block<Float>({0, w, h / 2, h, 1}, g, u, out);
@@ -87,7 +92,8 @@ void expect_same_as_scalar(int w, int h, bool with_emissive, bool with_ao, simd:
                 const glm::u8vec4 a = albedo.at(x, y);
                 const shaders::LightingInputs in{glm::vec3(position.at(x, y)), normal.at(x, y), glm::vec3(srgb[a.r], srgb[a.g], srgb[a.b]),
                                                  with_emissive ? emissive.at(x, y) : glm::vec3(0.0f),
-                                                 with_ao ? std::min(ao.at(x, y), baked.at(x, y)) : 1.0f};
+                                                 with_ao ? std::min(ao.at(x, y), baked.at(x, y)) : 1.0f,
+                                                 metallic_roughness ? material.at(x, y).x : 0.0f, metallic_roughness ? material.at(x, y).y : 1.0f};
                 scalar = shaders::lighting_fragment(in, u);
             }
             lit += scalar.r > 0.0f;
@@ -107,6 +113,8 @@ TEST(LightingWide, EqualsTheScalarShaderBitForBit) {
         expect_same_as_scalar(1, 1, false, false, isa);
         expect_same_as_scalar(53, 21, true, true, isa, shaders::AoApply::All);
         expect_same_as_scalar(7, 5, false, true, isa, shaders::AoApply::All);
+        expect_same_as_scalar(53, 21, true, true, isa, shaders::AoApply::Ambient, true);
+        expect_same_as_scalar(9, 4, false, false, isa, shaders::AoApply::All, true);
     }
 }
 

@@ -320,10 +320,10 @@ TEST(Materials, SsaoAndBakedOcclusionCombineByTheirMinimum) {
     ImageRGBA8 albedo(1, 1, glm::u8vec4(255));
     for (const auto& [ssao, baked] : {std::pair{0.6f, 0.3f}, {0.2f, 0.9f}, {1.0f, 1.0f}}) {
         ImageR32F ao(1, 1, ssao), occ(1, 1, baked);
-        const shaders::LightingImages images{position, normal, albedo, nullptr, &ao, &occ};
+        const shaders::LightingImages images{position, normal, albedo, nullptr, &ao, &occ, nullptr};
         bool covered = false;
         EXPECT_EQ(shaders::lighting_inputs<float>(images, {0, 0, 1, 1}, covered).ambient_occlusion, std::min(ssao, baked));
-        const shaders::LightingImages no_baked{position, normal, albedo, nullptr, &ao, nullptr};
+        const shaders::LightingImages no_baked{position, normal, albedo, nullptr, &ao, nullptr, nullptr};
         EXPECT_EQ(shaders::lighting_inputs<float>(no_baked, {0, 0, 1, 1}, covered).ambient_occlusion, ssao);
     }
 }

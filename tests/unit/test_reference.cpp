@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/analytic_scenes.hpp"
+#include "core/color.hpp"
 #include "core/thread_pool.hpp"
 #include "image_checks.hpp"
 #include "pipeline/renderer.hpp"
@@ -217,6 +218,78 @@ TEST(PathTracer, BitIdenticalForAnyThreadCount) {
     const ImageRGB32F a = trace(s, 32, 24, pt, 0), b = trace(s, 32, 24, pt, 4);
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.bytes()), 0);
     EXPECT_EQ(test::count_nonfinite(a), 0);
+}
+
+}  // namespace
+}  // namespace tessera
+
+namespace tessera {
+namespace {
+
+// glTF's BRDF in the path tracer is the lighting shader's: a metal floor under one
+// directional light and a black sky has no indirect light, so every path's radiance is the
+// direct term f(l, v) E (n.l), exactly what the deferred pass computes with no ambient term.
+TEST(PathTracer, AMetalUnderOneLightIsTheDeferredPassesDirectTerm) {
+    Scene s;
+    s.source = "metal floor";
+    Material m;
+    // Colours the G-buffer's 8-bit sRGB albedo holds exactly, so both see the same F0.
+    const float* srgb = srgb8_to_linear_table();
+    m.base_color = glm::vec4(srgb[243], srgb[200], srgb[150], 1.0f);
+    m.metallic = 1.0f, m.roughness = 0.4f;
+    s.materials.push_back(m);
+    test::add_quad(s, {-50, 0, 50}, {100, 0, 0}, {0, 0, -100}, 0);
+    s.cameras.push_back(test::look_at({0.0f, 1.0f, 2.0f}, {0.0f, 0.0f, -1.0f}));
+    Light sun;
+    sun.type = Light::Type::Directional;
+    sun.intensity = 683.0f * 2.0f;  // lux: 2 W/m^2
+    sun.direction = glm::normalize(glm::vec3(0.0f, -1.0f, 0.6f));  // toward the camera: a highlight
+    s.lights.push_back(sun);
+    RenderSettings rs;
+    rs.width = 32, rs.height = 24, rs.threads = 1, rs.ambient = 0.0f, rs.ssao.enabled = false;
+    rs.outputs = {"lighting"};
+    const FrameResult deferred = render_frame(s, rs);
+    reference::PathTraceSettings pt;
+    pt.spp = 2;
+    pt.lights = reference::PathLights::Punctual;
+    const ImageRGB32F traced = trace(s, rs.width, rs.height, pt);
+    int compared = 0;
+    for (int y = rs.height / 2; y < rs.height; ++y)
+        for (int x = 0; x < rs.width; ++x) {
+            const glm::vec3 a = deferred.buffers.lighting->at(x, y), b = traced.at(x, y);
+            if (a == glm::vec3(0.0f)) continue;
+            ++compared;
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[c], a[c], 2e-3f * std::max(1.0f, a[c])) << x << "," << y;
+        }
+    EXPECT_GT(compared, rs.width * rs.height / 3);
+}
+
+// Alpha in the path tracer: a MASK quad whose alpha is under the cutoff lets every ray through
+// to the floor behind it; a BLEND quad of alpha 0.25 passes 3/4 of them (stochastic
+// transparency), so the pixel converges to the "over" of the two.
+TEST(PathTracer, CutOutAndBlendedSurfacesLetRaysThrough) {
+    for (const AlphaMode mode : {AlphaMode::Mask, AlphaMode::Blend}) {
+        Scene s;
+        s.source = "alpha";
+        Material floor;
+        floor.base_color = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
+        Material veil;
+        veil.base_color = glm::vec4(1.0f, 1.0f, 1.0f, 0.25f);
+        veil.alpha_mode = mode;
+        s.materials = {floor, veil};
+        test::add_quad(s, {-50, 0, 50}, {100, 0, 0}, {0, 0, -100}, 0);
+        test::add_quad(s, {-50, 0.5f, 50}, {100, 0, 0}, {0, 0, -100}, 1);  // above the floor, under the camera
+        s.cameras.push_back(test::look_at({0.0f, 2.0f, 0.5f}, {0.0f, 0.0f, 0.0f}));
+        reference::PathTraceSettings pt;
+        pt.spp = mode == AlphaMode::Mask ? 2 : 2048;
+        pt.lights = reference::PathLights::Area;  // no emitters: the sky lights it
+        pt.environment = 1.0f;
+        const glm::vec3 p = trace(s, 4, 4, pt).at(2, 2);
+        // Each surface, open to the sky above, reflects its albedo; under the veil the floor
+        // sees the veil's underside as well, but a cut-out (MASK) veil is not there at all.
+        if (mode == AlphaMode::Mask) EXPECT_NEAR(p.x, 0.2f, 1e-5f);
+        else EXPECT_GT(p.x, 0.25f * 1.0f + 0.75f * 0.2f - 0.05f);
+    }
 }
 
 }  // namespace

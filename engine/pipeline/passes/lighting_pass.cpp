@@ -19,6 +19,7 @@ public:
         if (const char* ao = lighting_ao_name(frame.settings)) d.inputs.emplace_back(ao);
         if (frame.scene.uses_emission()) d.inputs.emplace_back("emissive");
         if (frame.scene.uses_occlusion()) d.inputs.emplace_back("occlusion");
+        if (frame_brdf(frame.scene, frame.settings) == shaders::BrdfModel::MetallicRoughness) d.inputs.emplace_back("material");
         return d;
     }
     void run(FrameContext& frame, const std::set<std::string>&) override {

@@ -13,6 +13,7 @@ std::unique_ptr<Pass> make_ssao_kernel_pass();
 std::unique_ptr<Pass> make_ssao_pass();
 std::unique_ptr<Pass> make_blur_pass();
 std::unique_ptr<Pass> make_lighting_pass();
+std::unique_ptr<Pass> make_blend_pass();
 std::unique_ptr<Pass> make_composite_pass();
 
 inline std::vector<std::unique_ptr<Pass>> make_deferred_pipeline() {
@@ -22,6 +23,7 @@ inline std::vector<std::unique_ptr<Pass>> make_deferred_pipeline() {
     p.push_back(make_ssao_pass());
     p.push_back(make_blur_pass());
     p.push_back(make_lighting_pass());
+    p.push_back(make_blend_pass());
     p.push_back(make_composite_pass());
     return p;
 }

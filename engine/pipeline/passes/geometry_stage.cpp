@@ -1,0 +1,33 @@
+#include "pipeline/passes/geometry_stage.hpp"
+
+#include <algorithm>
+
+namespace tessera {
+
+void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
+                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings, const std::vector<char>& shade) {
+    constexpr std::size_t kChunk = 4096;
+    const auto nv = static_cast<std::size_t>(layout.count);
+    std::vector<std::pair<std::size_t, std::size_t>> items;  // (draw, first vertex)
+    for (std::size_t d = 0; d < clip.size(); ++d) {
+        if (!shade.empty() && !shade[d]) continue;
+        const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+        clip[d].resize(mesh.positions.size());
+        varyings[d].resize(mesh.positions.size() * nv);
+        for (std::size_t i = 0; i < mesh.positions.size(); i += kChunk) items.emplace_back(d, i);
+    }
+    frame.pool.parallel_for(items.size(), [&](std::size_t k) {
+        const auto [d, first] = items[k];
+        const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+        for (std::size_t i = first; i < std::min(mesh.positions.size(), first + kChunk); ++i) {
+            const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i], mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[i],
+                                                 mesh.colors0.empty() ? glm::vec4(1.0f) : mesh.colors0[i],
+                                                 mesh.tangents.empty() ? glm::vec4(1.0f, 0.0f, 0.0f, 1.0f) : mesh.tangents[i]};
+            const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, uniforms[d]);
+            clip[d][i] = o.clip_position;
+            layout.pack(o.varyings, varyings[d].data() + i * nv);
+        }
+    });
+}
+
+}  // namespace tessera

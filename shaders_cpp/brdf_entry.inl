@@ -1,0 +1,28 @@
+// How a grader or a tool runs the BRDF on lanes: the part given to lab 9 and the solution alike
+// (each includes it at its end). W inputs at a time from plain arrays (structure of arrays),
+// the outputs stored the same way; instantiated for this object's lane types.
+namespace tessera::shaders {
+
+template <class Float>
+void brdf_batch(const BrdfBatch& b) {
+    constexpr int W = kWidth<Float>;
+    for (int i = 0; i < b.count; i += W) {
+        const int n = b.count - i < W ? b.count - i : W;
+        auto at = [&](const float* p) {
+            if constexpr (kScalar<Float>) return p[i];
+            else return simd::load_first<Float>(p + i, n);
+        };
+        auto put = [&](float* p, Float v) {
+            if constexpr (kScalar<Float>) p[i] = v;
+            else simd::store_first(p + i, v, n);
+        };
+        const vec3<Float> nrm{at(b.n[0]), at(b.n[1]), at(b.n[2])}, l{at(b.l[0]), at(b.l[1]), at(b.l[2])}, v{at(b.v[0]), at(b.v[1]), at(b.v[2])};
+        const BrdfMaterial<Float> m{{at(b.base_color[0]), at(b.base_color[1]), at(b.base_color[2])}, at(b.metallic), at(b.roughness)};
+        const BrdfTerms<Float> f = brdf_metallic_roughness(m, nrm, l, v);
+        put(b.diffuse[0], f.diffuse.x), put(b.diffuse[1], f.diffuse.y), put(b.diffuse[2], f.diffuse.z);
+        put(b.specular[0], f.specular.x), put(b.specular[1], f.specular.y), put(b.specular[2], f.specular.z);
+    }
+}
+TESSERA_SHADER_ENTRY(brdf_batch, const BrdfBatch&)
+
+}  // namespace tessera::shaders
