@@ -48,16 +48,15 @@ vec3<Float> diffuse_colour(const BrdfMaterial<Float>& m) {
 template <class Float>
 BrdfTerms<Float> brdf_metallic_roughness(const BrdfMaterial<Float>& m, const vec3<Float>& n, const vec3<Float>& l,
                                          const vec3<Float>& v) {
-    using vec3 = shaders::vec3<Float>;
     const Float alpha = max(m.roughness * m.roughness, Float{} + kMinBrdfAlpha);
-    const vec3 h = normalize(l + v);
+    const vec3<Float> h = normalize(l + v);
     const Float n_dot_l = max(dot(n, l), Float{} + kMinBrdfCosine);
     const Float n_dot_v = max(dot(n, v), Float{} + kMinBrdfCosine);
     const Float n_dot_h = clamp(dot(n, h), Float{} + 0.0f, Float{} + 1.0f);
-    const vec3 f = fresnel_schlick(specular_f0(m), dot(v, h));
+    const vec3<Float> f = fresnel_schlick(specular_f0(m), dot(v, h));
     // What the specular lobe reflects is not diffused: (1 - F) scales the Lambertian lobe.
-    const vec3 diffuse = (vec3(glm::vec3(1.0f)) - f) * diffuse_colour(m) / kPi;
-    const vec3 specular = f * (distribution_ggx(n_dot_h, alpha) * visibility_smith_ggx(n_dot_l, n_dot_v, alpha));
+    const vec3<Float> diffuse = (vec3<Float>(glm::vec3(1.0f)) - f) * diffuse_colour(m) / kPi;
+    const vec3<Float> specular = f * (distribution_ggx(n_dot_h, alpha) * visibility_smith_ggx(n_dot_l, n_dot_v, alpha));
     return {diffuse, specular};
 }
 

@@ -79,13 +79,12 @@ void brdf_batch(const BrdfBatch& batch);
 // Lazarov 2013): F0 scaled and biased by functions of roughness and n.v.
 template <class Float>
 BrdfTerms<Float> ambient_reflectance(const BrdfMaterial<Float>& m, Float n_dot_v) {
-    using vec3 = shaders::vec3<Float>;
     const Float nv = clamp(n_dot_v, Float{} + kMinBrdfCosine, Float{} + 1.0f);
     const Float r_x = m.roughness * -1.0f + 1.0f, r_y = m.roughness * -0.0275f + 0.0425f;
     const Float r_z = m.roughness * -0.572f + 1.04f, r_w = m.roughness * 0.022f - 0.04f;
     const Float a004 = min(r_x * r_x, exp2(nv * -9.28f)) * r_x + r_y;
     const Float scale = a004 * -1.04f + r_z, bias = a004 * 1.04f + r_w;
-    return {diffuse_colour(m), specular_f0(m) * scale + vec3(glm::vec3(1.0f)) * bias};
+    return {diffuse_colour(m), specular_f0(m) * scale + vec3<Float>(glm::vec3(1.0f)) * bias};
 }
 
 }  // namespace tessera::shaders

@@ -126,7 +126,7 @@ struct Shading {
     float alpha() const { return std::max(material.roughness * material.roughness, shaders::kMinBrdfAlpha); }
     // The GGX lobe's density of l: D(h) (n.h) / (4 v.h) (Walter et al. 2007, eq. 14 and 38).
     float specular_pdf(const glm::vec3& l) const {
-        const glm::vec3 h = glm::normalize(l + v);
+        const glm::vec3 h = glm::normalize(v + l);
         const float n_dot_h = std::max(glm::dot(n, h), 0.0f), v_dot_h = std::max(glm::dot(v, h), 1e-6f);
         return shaders::distribution_ggx<float>(n_dot_h, alpha()) * n_dot_h / (4.0f * v_dot_h);
     }
