@@ -60,17 +60,6 @@ BrdfTerms<Float> brdf_metallic_roughness(const BrdfMaterial<Float>& m, const vec
     return {diffuse, specular};
 }
 
-// Every lane type of this object (the base object: float and 4 lanes).
-#define TESSERA_BRDF_ONE(T, unused)                                                                                   \
-    template T distribution_ggx<T>(T, T);                                                                            \
-    template T visibility_smith_ggx<T>(T, T, T);                                                                     \
-    template vec3<T> fresnel_schlick<T>(const vec3<T>&, T);                                                          \
-    template vec3<T> specular_f0<T>(const BrdfMaterial<T>&);                                                         \
-    template vec3<T> diffuse_colour<T>(const BrdfMaterial<T>&);                                                      \
-    template BrdfTerms<T> brdf_metallic_roughness<T>(const BrdfMaterial<T>&, const vec3<T>&, const vec3<T>&, const vec3<T>&);
-TESSERA_LANES_OF(TESSERA_ISA)(TESSERA_BRDF_ONE, 0)
-#undef TESSERA_BRDF_ONE
-
 }  // namespace tessera::shaders
 
 #include "shaders_cpp/brdf_entry.inl"

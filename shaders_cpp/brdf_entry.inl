@@ -1,7 +1,19 @@
-// How a grader or a tool runs the BRDF on lanes: the part given to lab 9 and the solution alike
-// (each includes it at its end). W inputs at a time from plain arrays (structure of arrays),
-// the outputs stored the same way; instantiated for this object's lane types.
+// The part of the BRDF given to lab 9 and the solution alike (each includes it at its end): the
+// instantiations of its functions for this object's lane types (float and 4 lanes in the base
+// object, 8 or 16 in the AVX2 and AVX-512 ones), which the lighting shader and the path tracer
+// call; and how a grader or a tool runs it on lanes, W inputs at a time from plain arrays
+// (structure of arrays), the outputs stored the same way.
 namespace tessera::shaders {
+
+#define TESSERA_BRDF_ONE(T, unused)                                                                                   \
+    template T distribution_ggx<T>(T, T);                                                                            \
+    template T visibility_smith_ggx<T>(T, T, T);                                                                     \
+    template vec3<T> fresnel_schlick<T>(const vec3<T>&, T);                                                          \
+    template vec3<T> specular_f0<T>(const BrdfMaterial<T>&);                                                         \
+    template vec3<T> diffuse_colour<T>(const BrdfMaterial<T>&);                                                      \
+    template BrdfTerms<T> brdf_metallic_roughness<T>(const BrdfMaterial<T>&, const vec3<T>&, const vec3<T>&, const vec3<T>&);
+TESSERA_LANES_OF(TESSERA_ISA)(TESSERA_BRDF_ONE, 0)
+#undef TESSERA_BRDF_ONE
 
 template <class Float>
 void brdf_batch(const BrdfBatch& b) {

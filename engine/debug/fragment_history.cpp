@@ -49,12 +49,13 @@ std::vector<FragmentRecord> fragment_history(const Scene& scene, const RenderSet
     const raster::ClipPlanes planes{static_cast<float>(2.0 * raster::kGuardBandHalfExtent / s.width),
                                     static_cast<float>(2.0 * raster::kGuardBandHalfExtent / s.height), cam.reversed_depth};
     raster::ClipScratch scratch;
+    const shaders::BrdfModel brdf = frame_brdf(scene, s);
     for (std::size_t ii = 0; ii < scene.instances.size(); ++ii) {
         const MeshInstance& inst = scene.instances[ii];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
         // The frame's own vertex shader and uniforms, so the clip positions are the frame's to
         // the bit and the owner named here is the owner the frame drew.
-        const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst);
+        const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst, brdf);
         const bool double_sided = scene.material_of(mesh).double_sided;
         const raster::FrontFace facing = raster::front_face_of(inst.mirrored());
         for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {

@@ -24,7 +24,7 @@ shaders::BrdfModel frame_brdf(const Scene& scene, const RenderSettings& settings
 }
 
 shaders::GBufferUniforms material_uniforms(const Scene& scene, const RenderSettings& settings, const Material& mat, bool has_uv,
-                                           bool has_tangents) {
+                                           bool has_tangents, shaders::BrdfModel brdf) {
     shaders::GBufferUniforms u;
     auto bind = [&](int texture) {
         return texture >= 0 && has_uv ? texture_binding(scene.textures[static_cast<std::size_t>(texture)], settings) : shaders::TextureBinding{};
@@ -37,7 +37,7 @@ shaders::GBufferUniforms material_uniforms(const Scene& scene, const RenderSetti
     u.occlusion_strength = mat.occlusion_strength;
     u.metallic = mat.metallic;
     u.roughness = mat.roughness;
-    if (frame_brdf(scene, settings) == shaders::BrdfModel::MetallicRoughness) u.metallic_roughness_texture = bind(mat.metallic_roughness_texture);
+    if (brdf == shaders::BrdfModel::MetallicRoughness) u.metallic_roughness_texture = bind(mat.metallic_roughness_texture);
     if (has_tangents) u.normal_texture = bind(mat.normal_texture);
     u.normal_scale = mat.normal_scale;
     u.double_sided = mat.double_sided;
@@ -47,9 +47,9 @@ shaders::GBufferUniforms material_uniforms(const Scene& scene, const RenderSetti
 }
 
 shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
-                                               const MeshInstance& inst) {
+                                               const MeshInstance& inst, shaders::BrdfModel brdf) {
     const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-    shaders::GBufferUniforms u = material_uniforms(scene, settings, scene.material_of(mesh), !mesh.uv0.empty(), !mesh.tangents.empty());
+    shaders::GBufferUniforms u = material_uniforms(scene, settings, scene.material_of(mesh), !mesh.uv0.empty(), !mesh.tangents.empty(), brdf);
     // Composed in double: for geometry 10^5 m from the origin seen from 1 m away, the two
     // large translations cancel exactly instead of leaving float rounding (~8 mm) behind.
     u.model_view = settings.camera_relative ? glm::mat4(camera.view_d * inst.world) : camera.view * glm::mat4(inst.world);

@@ -18,14 +18,15 @@ shaders::TextureBinding texture_binding(const Texture& tex, const RenderSettings
 shaders::BrdfModel frame_brdf(const Scene& scene, const RenderSettings& settings);
 
 // A material's part of the G-buffer uniforms: factors, the textures bound (only with UVs; the
-// normal map only with tangents; the metallic-roughness texture only under that BRDF), alpha.
-// The ray-traced references run the G-buffer fragment shader with these at each hit.
+// normal map only with tangents; the metallic-roughness texture only when `brdf` reads it),
+// alpha. The ray-traced references run the G-buffer fragment shader with these at each hit.
 shaders::GBufferUniforms material_uniforms(const Scene& scene, const RenderSettings& settings, const Material& material, bool has_uv,
-                                           bool has_tangents);
+                                           bool has_tangents, shaders::BrdfModel brdf);
 
-// A draw's: its material's, and its transforms.
+// A draw's: its material's, and its transforms. `brdf` is the frame's (frame_brdf, computed
+// once per frame: it looks at every draw).
 shaders::GBufferUniforms gbuffer_draw_uniforms(const Scene& scene, const RenderSettings& settings, const FrameCamera& camera,
-                                               const MeshInstance& instance);
+                                               const MeshInstance& instance, shaders::BrdfModel brdf);
 
 // The kernel SSAO's: the frame's kernel and noise, the camera's projection, the settings.
 shaders::SsaoUniforms ssao_uniforms(const FrameBuffers& buffers, const FrameCamera& camera, const RenderSettings& settings);

@@ -11,7 +11,10 @@ Surface surface_at(const Scene& scene, const RayHit& hit) {
     static const Material kDefault{};  // as Scene::material_of
     const Material& m = hit.material < 0 ? kDefault : scene.materials[static_cast<std::size_t>(hit.material)];
     // The material's uniforms as the raster binds them, through each texture's own sampler.
-    const shaders::GBufferUniforms u = material_uniforms(scene, RenderSettings{}, m, hit.has_uv, hit.has_tangent);
+    // The metallic-roughness texture is always bound: a scene the path tracer lights as
+    // Lambertian (all rough dielectrics) has none.
+    const shaders::GBufferUniforms u =
+        material_uniforms(scene, RenderSettings{}, m, hit.has_uv, hit.has_tangent, shaders::BrdfModel::MetallicRoughness);
     shaders::GBufferFragmentInput in;
     in.varyings.view_position = hit.position;  // world space: the shader's arithmetic does not care which
     in.varyings.view_normal = hit.shading_normal;

@@ -47,10 +47,11 @@ inline FloatImage cornell_fragments() {
     std::vector<std::vector<glm::vec4>> clip(scene.instances.size());
     std::vector<std::vector<float>> ids(scene.instances.size());
     std::vector<raster::DrawCall> calls;
+    const shaders::BrdfModel brdf = frame_brdf(scene, s);
     for (std::size_t d = 0; d < scene.instances.size(); ++d) {
         const MeshInstance& inst = scene.instances[d];
         const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-        const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst);
+        const shaders::GBufferUniforms u = gbuffer_draw_uniforms(scene, s, cam, inst, brdf);
         for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
             clip[d].push_back(shaders::gbuffer_vertex({mesh.positions[i], mesh.normals[i], glm::vec2(0.0f)}, u).clip_position);
             ids[d].push_back(static_cast<float>(i));

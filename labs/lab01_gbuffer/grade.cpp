@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
             if (fragments.at(x, y, 0) == 0.0f) continue;  // nothing drawn there
             const MeshInstance& inst = cornell.instances[static_cast<std::size_t>(fragments.at(x, y, 0)) - 1];
             const Mesh& mesh = cornell.meshes[static_cast<std::size_t>(inst.mesh)];
-            const shaders::GBufferUniforms u = gbuffer_draw_uniforms(cornell, lab::cornell_settings(), cam, inst);
+            const shaders::GBufferUniforms u = gbuffer_draw_uniforms(cornell, lab::cornell_settings(), cam, inst, shaders::BrdfModel::BlinnPhong);
             // The student's vertex shader at the three corners, interpolated as the rasterizer does.
             float corners[3 * 8];
             for (int k = 0; k < 3; ++k) {

@@ -100,9 +100,10 @@ public:
         const std::size_t draws = scene.instances.size();
         std::vector<char> blended(draws);
         std::vector<shaders::GBufferUniforms> uniforms;
+        const shaders::BrdfModel brdf = frame_brdf(scene, frame.settings);
         for (std::size_t d = 0; d < draws; ++d) {
             blended[d] = scene.material_of(scene.meshes[static_cast<std::size_t>(scene.instances[d].mesh)]).alpha_mode == AlphaMode::Blend;
-            uniforms.push_back(gbuffer_draw_uniforms(scene, frame.settings, frame.camera, scene.instances[d]));
+            uniforms.push_back(gbuffer_draw_uniforms(scene, frame.settings, frame.camera, scene.instances[d], brdf));
         }
         // Every varying the shaders read: the pass writes only the lit colour, which needs them all.
         VaryingLayout layout;

@@ -134,8 +134,9 @@ public:
         raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool);
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
         std::vector<shaders::GBufferUniforms> uniforms;
+        const shaders::BrdfModel brdf = frame_brdf(frame.scene, frame.settings);
         for (const MeshInstance& inst : frame.scene.instances)
-            uniforms.push_back(gbuffer_draw_uniforms(frame.scene, frame.settings, frame.camera, inst));
+            uniforms.push_back(gbuffer_draw_uniforms(frame.scene, frame.settings, frame.camera, inst, brdf));
         // Every draw's vertices, then every draw's triangles, each in one parallel loop.
         const std::size_t draws = frame.scene.instances.size();
         std::vector<std::vector<glm::vec4>> clip(draws);
