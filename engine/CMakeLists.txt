@@ -57,6 +57,7 @@ add_library(tessera_engine_objects OBJECT
   io/viewer.cpp
   reference/ray_scene.cpp
   reference/reference_ao.cpp
+  reference/visible_occluders.cpp
   reference/ao_estimator.cpp
   reference/path_tracer.cpp
   reference/reference_albedo.cpp

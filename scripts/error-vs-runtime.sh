@@ -4,8 +4,9 @@
 # glTF's metallic-roughness BRDF, from ../shared/assets/khronos when it is there, or the folder
 # given as the last argument), at 320x240, and the Cornell box again at 1280x720; and `tessera
 # filter-sweep` on the texture-filtering plane at 1280x720. Takes about half an hour on 2 cores;
-# --filters runs only the texture-filtering table (under a minute), --khronos only the samples.
-#   scripts/error-vs-runtime.sh [--filters | --khronos] [KHRONOS_DIR]
+# --filters runs only the texture-filtering table (under a minute), --khronos only the samples,
+# --only NAME only one of the sweeps (cornell, crevices or cornell_720p: a few minutes).
+#   scripts/error-vs-runtime.sh [--filters | --khronos | --only NAME] [KHRONOS_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -13,8 +14,9 @@ scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target tessera -j2 >/dev/null
 tessera=build/release/engine/tessera
-filters_only=0 khronos_only=0
+filters_only=0 khronos_only=0 only=
 if [[ ${1:-} == --filters ]]; then filters_only=1; shift; fi
+if [[ ${1:-} == --only ]]; then only=${2:?--only NAME}; shift 2; fi
 if [[ ${1:-} == --khronos ]]; then khronos_only=1; shift; fi
 khronos=${1:-$root/../shared/assets/khronos}
 suzanne=$khronos/Suzanne/glTF/Suzanne.gltf
@@ -73,6 +75,14 @@ khronos_samples() {
   fi
 }
 if ((khronos_only)); then khronos_samples; tables; echo "wrote $docs/"; exit 0; fi
+case $only in
+  '') ;;
+  cornell) run cornell cornell "${small[@]}" ;;
+  crevices) run crevices tests/scenes/crevices.gltf "${small[@]}" ;;
+  cornell_720p) run cornell_720p cornell "${large[@]}" ;;
+  *) echo "error-vs-runtime: --only $only: must be cornell, crevices or cornell_720p" >&2; exit 2 ;;
+esac
+if [[ -n $only ]]; then tables; echo "wrote $docs/$only/"; exit 0; fi
 filters
 if ((filters_only)); then echo "wrote $docs/texture_filtering/"; exit 0; fi
 

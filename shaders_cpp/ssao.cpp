@@ -7,21 +7,9 @@
 #include "shaders_cpp/lib/math.hpp"
 #include "shaders_cpp/lib/texture.hpp"
 #include "shaders_cpp/lib/vec.hpp"
+#include "shaders_cpp/lib/window.hpp"
 
 namespace tessera::shaders {
-namespace {
-
-// A unit vector perpendicular to unit n (Duff et al. 2017, "Building an Orthonormal Basis,
-// Revisited", JCGT 6(1)): continuous and branch-free for every n.
-template <class Float>
-vec3<Float> any_perpendicular(const vec3<Float>& n) {
-    const Float sign = simd::sign_of(n.z);
-    const Float a = -1.0f / (sign + n.z);
-    const Float b = n.x * n.y * a;
-    return {1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x};
-}
-
-}  // namespace
 
 // Gram-Schmidt. When the noise vector is (nearly) parallel to the normal, any vector
 // perpendicular to the normal is used instead, so the basis is never NaN.
@@ -38,39 +26,6 @@ mat3<Float> ssao_tbn(const vec3<Float>& normal, const vec3<Float>& noise) {
 }
 
 TESSERA_SCALAR_ONLY(template mat3<float> ssao_tbn<float>(const vec3<float>&, const vec3<float>&);)
-
-namespace {
-
-// A sample's pixel coordinate: floor(clamp(v, 0, last)), and 0 for NaN (always a pixel of the
-// image, so the depth read is valid even for a sample that will not count).
-template <class Float>
-IntOf<Float> pixel_of(Float v, float last) {
-    return simd::to_int(min(select(v > 0.0f, v, Float{} + 0.0f), Float{} + last));
-}
-
-// The projection followed by the window transform (NDC [-1, 1] to pixels, y down), as three
-// rows that give homogeneous pixel coordinates (x w, y w, w) of a view-space point.
-struct WindowRows {
-    glm::vec4 x, y, w;
-    template <class Float>
-    vec3<Float> point(const vec3<Float>& p) const {  // (c0 x + c1 y) + (c2 z + c3), as glm sums
-        const auto row = [&](const glm::vec4& r) { return (r.x * p.x + r.y * p.y) + (r.z * p.z + r.w); };
-        return {row(x), row(y), row(w)};
-    }
-    template <class Float>
-    vec3<Float> direction(const vec3<Float>& d) const {  // the linear part only
-        const auto row = [&](const glm::vec4& r) { return (r.x * d.x + r.y * d.y) + r.z * d.z; };
-        return {row(x), row(y), row(w)};
-    }
-};
-
-WindowRows window_rows(const glm::mat4& projection, int width, int height) {
-    const auto row = [&](int r) { return glm::vec4(projection[0][r], projection[1][r], projection[2][r], projection[3][r]); };
-    // pixel x = (ndc_x + 1) W / 2 = (clip x + clip w) (W / 2) / clip w; pixel y = (clip w - clip y) (H / 2) / clip w.
-    return {(row(0) + row(3)) * (0.5f * static_cast<float>(width)), (row(3) - row(1)) * (0.5f * static_cast<float>(height)), row(3)};
-}
-
-}  // namespace
 
 template <class Float>
 Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const SsaoUniforms& u, SsaoTrace* trace) {

@@ -84,7 +84,7 @@ TimeStats time_stats(std::vector<double> ms) {
 }
 
 std::string SweepConfig::family() const {
-    std::string s = method == AoMethod::Gtao ? std::string("gtao") : std::string("kernel ") + kernel_name(kernel);
+    std::string s = method == AoMethod::Kernel ? std::string("kernel ") + kernel_name(kernel) : std::string(ao_method_name(method));
     s += noise ? ", 4x4 noise" : ", no noise";
     s += std::string(", ") + blur_name(blur);
     s += half_resolution ? ", half" : ", full";
@@ -108,7 +108,10 @@ std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
     using K = shaders::KernelShape;
     for (K k : {K::Biased, K::Unbiased, K::Sphere})
         for (int n : counts) out.push_back({AoMethod::Kernel, k, n, true, BlurMode::Box4, false});
-    for (int n : counts) out.push_back({AoMethod::Gtao, K::Biased, n, true, BlurMode::Box4, false});
+    for (AoMethod m : {AoMethod::Gtao, AoMethod::RayMarch})
+        for (int n : counts) out.push_back({m, K::Biased, n, true, BlurMode::Box4, false});
+    // The ray march at half resolution too: a quarter of the rays' cost, for more of them.
+    for (int n : counts) out.push_back({AoMethod::RayMarch, K::Biased, n, true, BlurMode::Box4, true});
     // The variants, at the default sample count and at the largest (or the two middle) counts.
     std::vector<int> variant_counts;
     for (int n : {16, 64})
@@ -162,8 +165,15 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
     reference::ReferenceAoSettings other = ref;
     other.weighting = s.weighting == reference::AoWeighting::Cosine ? reference::AoWeighting::Uniform : reference::AoWeighting::Cosine;
     res.other_ground_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, other, pool);
-    const ImageR32F truth = channel0(res.ground_truth), other_truth = channel0(res.other_ground_truth);
+    // And what a depth buffer could know of the same estimand: where the bias splits.
+    res.visible_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, ref, pool,
+                                                reference::AoOccluders::Visible);
+    const ImageR32F truth = channel0(res.ground_truth), other_truth = channel0(res.other_ground_truth),
+                    visible_truth = channel0(res.visible_truth);
     const Mask covered = coverage_mask(res.position), edges = depth_edge_mask(res.position);
+    const ErrorMetrics blindness = compare(visible_truth, truth, covered);
+    res.blindness_rmse = blindness.rmse;
+    res.blindness_bias = blindness.bias;
     for (std::uint8_t v : covered.texels()) res.covered += v;
     for (std::uint8_t v : edges.texels()) res.edge_pixels += v;
     step("ground truth");
@@ -193,6 +203,7 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
         row.all = compare(ao, truth, covered);
         row.edges = compare(ao, truth, edges);
         row.bias_rmse = rmse(it->second, truth, covered);
+        row.mismatch_rmse = rmse(it->second, visible_truth, covered);
         row.variance_rmse = rmse(ao, it->second, covered);
         row.other_weighting_rmse = rmse(ao, other_truth, covered);
         res.rows.push_back(row);

@@ -54,6 +54,7 @@ struct SweepRow {
     TimeStats time;               // SSAO kernel + SSAO + blur passes
     ErrorMetrics all, edges;      // against the ground truth, over covered / depth-edge pixels
     double bias_rmse = 0.0;       // converged estimator vs ground truth
+    double mismatch_rmse = 0.0;   // converged estimator vs the truth of visible occluders only
     double variance_rmse = 0.0;   // this configuration vs its converged estimator
     double other_weighting_rmse = 0.0;  // against the ground truth of the other weighting
     bool pareto = false;
@@ -97,6 +98,10 @@ struct SweepResult {
     std::size_t covered = 0, edge_pixels = 0;
     reference::AoImage ground_truth;
     reference::AoImage other_ground_truth;  // the other weighting (uniform if the truth is cosine)
+    // The same estimand with only the occluders the camera sees (reference/visible_occluders.hpp),
+    // and its RMSE against the ground truth: the screen-space blindness no method can remove.
+    reference::AoImage visible_truth;
+    double blindness_rmse = 0.0, blindness_bias = 0.0;
     ImageRGBA32F position;
     std::vector<SweepRow> rows;
     bool has_whole_image = false;

@@ -18,10 +18,10 @@ std::string fmt(const char* f, double v) { return format_number(f, v); }
 std::string csv(const SweepResult& r) {
     std::string s =
         "configuration,method,kernel,samples,noise,blur,resolution,median_ms,min_ms,max_ms,rmse,mae,bias,ssim,psnr,"
-        "over_0.1,edge_rmse,edge_mae,edge_bias,edge_ssim,edge_psnr,edge_over_0.1,bias_rmse,variance_rmse,other_weighting_rmse,pareto\n";
+        "over_0.1,edge_rmse,edge_mae,edge_bias,edge_ssim,edge_psnr,edge_over_0.1,bias_rmse,mismatch_rmse,variance_rmse,other_weighting_rmse,pareto\n";
     for (const SweepRow& row : r.rows) {
         const SweepConfig& c = row.config;
-        const char* kernel = c.method == AoMethod::Gtao ? "-"
+        const char* kernel = c.method != AoMethod::Kernel ? "-"
                              : c.kernel == shaders::KernelShape::Unbiased ? "unbiased"
                              : c.kernel == shaders::KernelShape::Sphere  ? "sphere"
                                                                          : "biased";
@@ -29,7 +29,8 @@ std::string csv(const SweepResult& r) {
         s += '"';
         s += c.name();
         s += "\",";
-        s += c.method == AoMethod::Gtao ? "gtao," : "kernel,";
+        s += ao_method_name(c.method);
+        s += ',';
         s += kernel;
         s += ',';
         s += std::to_string(c.samples);
@@ -39,7 +40,7 @@ std::string csv(const SweepResult& r) {
         for (double v : {row.time.median_ms, row.time.min_ms, row.time.max_ms}) s += fmt("%.4f", v) + ",";
         for (const ErrorMetrics* m : {&row.all, &row.edges})
             for (double v : {m->rmse, m->mae, m->bias, m->ssim, m->psnr, m->over_threshold}) s += fmt("%.6g", v) + ",";
-        s += fmt("%.6g", row.bias_rmse) + "," + fmt("%.6g", row.variance_rmse) + "," + fmt("%.6g", row.other_weighting_rmse) + "," +
+        s += fmt("%.6g", row.bias_rmse) + "," + fmt("%.6g", row.mismatch_rmse) + "," + fmt("%.6g", row.variance_rmse) + "," + fmt("%.6g", row.other_weighting_rmse) + "," +
              (row.pareto ? "1" : "0") + "\n";
     }
     return s;
@@ -103,20 +104,24 @@ std::string report(const SweepResult& r, const SweepSettings& s) {
     m += "Covered pixels: " + std::to_string(r.covered) + "; on a depth edge: " + std::to_string(r.edge_pixels) + ".\n";
     m += "Times are medians of " + std::to_string(s.runs) + " runs of the SSAO kernel, SSAO and blur passes. "
          "Bias = converged estimator (" + std::to_string(s.converged_samples) + " samples) vs truth; "
-         "variance = configuration vs its converged estimator (both as RMSE). The last column is the RMSE against the "
+         "variance = configuration vs its converged estimator (both as RMSE). Mismatch = the converged estimator vs the "
+         "same estimand ray-traced against only the surfaces the camera sees (what a depth buffer can hold): the part of "
+         "the bias a screen-space method could remove. The rest is blindness: that restricted truth is RMSE " +
+         fmt("%.4f", r.blindness_rmse) + " (bias " + fmt("%+.4f", r.blindness_bias) +
+         ") from the ground truth, for every method alike. The last column is the RMSE against the "
          "other estimand (" + std::string(s.weighting == reference::AoWeighting::Cosine ? "uniform-weighted obscurance" : "cosine-weighted AO") +
          ", same rays and radius).\n\n";
     m += "![AO error against run time](error_vs_time.png)\n\n";
-    m += "| configuration | median ms | min-max ms | RMSE | MAE | bias | SSIM | PSNR dB | >0.1 | edge RMSE | edge >0.1 | bias RMSE | variance RMSE | RMSE vs " +
+    m += "| configuration | median ms | min-max ms | RMSE | MAE | bias | SSIM | PSNR dB | >0.1 | edge RMSE | edge >0.1 | bias RMSE | mismatch RMSE | variance RMSE | RMSE vs " +
          std::string(s.weighting == reference::AoWeighting::Cosine ? "uniform" : "cosine") + " | Pareto |\n";
-    m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    m += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SweepRow& row : r.rows) {
         m += "| " + row.config.name() + " | " + fmt("%.2f", row.time.median_ms) + " | " + fmt("%.2f", row.time.min_ms) + "-" +
              fmt("%.2f", row.time.max_ms) + " | " + fmt("%.4f", row.all.rmse) + " | " + fmt("%.4f", row.all.mae) + " | " +
              fmt("%+.4f", row.all.bias) + " | " + fmt("%.3f", row.all.ssim) + " | " + fmt("%.1f", row.all.psnr) + " | " +
              fmt("%.1f %%", 100.0 * row.all.over_threshold) + " | " + fmt("%.4f", row.edges.rmse) + " | " +
              fmt("%.1f %%", 100.0 * row.edges.over_threshold) + " | " + fmt("%.4f", row.bias_rmse) + " | " +
-             fmt("%.4f", row.variance_rmse) + " | " + fmt("%.4f", row.other_weighting_rmse) + " | " + (row.pareto ? "yes" : "") + " |\n";
+             fmt("%.4f", row.mismatch_rmse) + " | " + fmt("%.4f", row.variance_rmse) + " | " + fmt("%.4f", row.other_weighting_rmse) + " | " + (row.pareto ? "yes" : "") + " |\n";
     }
     if (!r.has_whole_image) return m;
     const WholeImage& w = r.whole;

@@ -32,6 +32,7 @@ struct ReferenceAoOptions {
     int rays = 256;
     float radius = 0.0f;  // 0: the SSAO radius
     std::string weighting = "cosine";
+    std::string occluders = "all";
     std::string out;
 };
 
@@ -51,7 +52,8 @@ int run_reference_ao(ReferenceAoOptions& o) {
                                              s.ssao.seed};
     const auto t0 = Clock::now();
     const reference::AoImage ao =
-        reference::reference_ao(rays, *frame.buffers.position, *frame.buffers.normal, resolve_camera(scene, s), ref, pool);
+        reference::reference_ao(rays, *frame.buffers.position, *frame.buffers.normal, resolve_camera(scene, s), ref, pool,
+                                o.occluders == "visible" ? reference::AoOccluders::Visible : reference::AoOccluders::All);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     io::write_exr(o.out, ao.width(), ao.height(), 2, &ao.data()->x, {"ao", "ao_stderr"});
     double sum = 0.0, se = 0.0;
@@ -59,9 +61,9 @@ int run_reference_ao(ReferenceAoOptions& o) {
     for (int y = 0; y < ao.height(); ++y)
         for (int x = 0; x < ao.width(); ++x)
             if (frame.buffers.position->at(x, y).w != 0.0f) sum += ao.at(x, y).x, se += ao.at(x, y).y, ++n;
-    std::printf("reference-ao: %s, %dx%d, %s weighting, %d rays/pixel, radius %g: %zu covered pixels, mean AO %.4f, "
+    std::printf("reference-ao: %s, %dx%d, %s weighting, %s occluders, %d rays/pixel, radius %g: %zu covered pixels, mean AO %.4f, "
                 "mean standard error %.4f, %.0f ms\nwrote %s (channels ao, ao_stderr)\n",
-                scene.source.c_str(), s.width, s.height, o.weighting.c_str(), o.rays, s.ssao.radius, n,
+                scene.source.c_str(), s.width, s.height, o.weighting.c_str(), o.occluders.c_str(), o.rays, s.ssao.radius, n,
                 n ? sum / static_cast<double>(n) : 1.0, n ? se / static_cast<double>(n) : 0.0, ms, o.out.c_str());
     return 0;
 }
@@ -109,6 +111,11 @@ Command add_reference_ao_command(CLI::App& app) {
     cmd->add_option("--radius", o->radius, "occlusion radius in scene units (default: --ssao-radius)");
     cmd->add_option("--weighting", o->weighting, "cosine: ambient occlusion; uniform: obscurance (docs/error-vs-runtime.md)")
         ->check(CLI::IsMember({"cosine", "uniform"}))
+        ->capture_default_str();
+    cmd->add_option("--occluders", o->occluders,
+                    "all: the whole scene (the ground truth); visible: only surfaces the camera sees in the image, "
+                    "what a depth buffer can hold (docs/error-vs-runtime.md)")
+        ->check(CLI::IsMember({"all", "visible"}))
         ->capture_default_str();
     cmd->add_option("--out", o->out, "output .exr: channel ao in [0, 1], channel ao_stderr its standard error")->required();
     return [o] { return run_reference_ao(*o); };

@@ -8,8 +8,9 @@ namespace tessera::cli {
 
 const std::vector<ChoiceOption>& choice_options() {
     static const std::vector<ChoiceOption> options = {
-        {"--ssao-method", "SSAO method", &RenderOptions::method, {"kernel", "gtao"},
-         "kernel: the lecture's SSAO; gtao: horizon-based (Jimenez 2016)"},
+        {"--ssao-method", "SSAO method", &RenderOptions::method, {"kernel", "gtao", "raymarch"},
+         "kernel: the lecture's SSAO; gtao: horizon-based (Jimenez 2016); raymarch: cosine-weighted rays marched through the "
+         "depth buffer"},
         {"--ssao-kernel", "Kernel", &RenderOptions::kernel, {"biased", "unbiased", "sphere"},
          "kernel: centre-biased hemisphere, unbiased hemisphere (random lengths only; 'uniform', its old name, still works), full sphere",
          {"uniform"}},
@@ -39,6 +40,8 @@ const std::vector<NumberOption>& number_options() {
          "SSAO depth bias in scene units"},
         {"--ssao-center-offset", "Centre offset", [](RenderSettings& s) -> float& { return s.ssao.center_offset; }, nullptr, 0.0f,
          0.05f, false, "move P toward the camera by this fraction before sampling (grazing-angle fix)"},
+        {"--ssao-thickness", "Thickness", [](RenderSettings& s) -> float& { return s.ssao.thickness; }, nullptr, 0.0f, 2.0f, false,
+         "raymarch: how deep a surface in the depth buffer is taken to be, in scene units (0 = the radius)"},
         {"--anisotropy", "Anisotropy", nullptr, [](RenderSettings& s) -> int& { return s.anisotropy; }, 1, 16, false,
          "anisotropic filtering: at most this many probes per texture lookup (1 = off)"},
         {"--exposure", "Exposure", [](RenderSettings& s) -> float& { return s.exposure; }, nullptr, 0.05f, 20.0f, true,
@@ -85,7 +88,8 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
 RenderSettings resolve_render_settings(RenderOptions& o) {
     RenderSettings& s = o.settings;
     s.ssao.enabled = !o.no_ssao;
-    s.ssao.method = o.method == "gtao" ? AoMethod::Gtao : AoMethod::Kernel;
+    for (AoMethod m : {AoMethod::Kernel, AoMethod::Gtao, AoMethod::RayMarch})
+        if (o.method == ao_method_name(m)) s.ssao.method = m;
     s.ssao.kernel = o.kernel == "unbiased" || o.kernel == "uniform" ? shaders::KernelShape::Unbiased
                     : o.kernel == "sphere" ? shaders::KernelShape::Sphere
                                            : shaders::KernelShape::Biased;

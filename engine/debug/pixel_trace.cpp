@@ -23,7 +23,7 @@ namespace {
 // itself computed (shaders_cpp/ssao.cpp), on the frame's own buffers.
 void trace_ssao(const FrameResult& f, const FrameCamera& cam, const RenderSettings& s, PixelTrace& t) {
     const FrameBuffers& b = f.buffers;
-    t.ssao_method = s.ssao.method == AoMethod::Gtao ? "gtao" : "kernel";
+    t.ssao_method = ao_method_name(s.ssao.method);
     t.ao_shader = b.ssao->at(t.x, t.y);
     t.ao_traced = t.ao_shader;
     if (!t.covered || s.ssao.method != AoMethod::Kernel) return;

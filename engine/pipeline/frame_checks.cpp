@@ -59,7 +59,7 @@ std::string settings_as_options(const RenderSettings& s) {
     std::ostringstream o;
     o << " --width " << s.width << " --height " << s.height;
     if (s.camera >= 0) o << " --camera " << s.camera;
-    if (s.ssao.method == AoMethod::Gtao) o << " --ssao-method gtao";
+    if (s.ssao.method != d.ssao.method) o << " --ssao-method " << ao_method_name(s.ssao.method);
     if (!s.ssao.enabled) o << " --no-ssao";
     if (s.ssao.samples != d.ssao.samples) o << " --ssao-samples " << s.ssao.samples;
     if (s.ssao.radius != d.ssao.radius) o << " --ssao-radius " << s.ssao.radius;
@@ -69,6 +69,7 @@ std::string settings_as_options(const RenderSettings& s) {
     if (!s.ssao.noise) o << " --ssao-noise none";
     if (s.ssao.half_resolution) o << " --ssao-resolution half";
     if (s.ssao.center_offset != d.ssao.center_offset) o << " --ssao-center-offset " << s.ssao.center_offset;
+    if (s.ssao.thickness != d.ssao.thickness) o << " --ssao-thickness " << s.ssao.thickness;
     if (s.ssao.seed != d.ssao.seed) o << " --seed " << s.ssao.seed;
     if (s.blur == BlurMode::None) o << " --blur none";
     if (s.blur == BlurMode::Bilateral) o << " --blur bilateral";

@@ -12,6 +12,10 @@
 
 namespace tessera {
 
+const char* ao_method_name(AoMethod method) {
+    return method == AoMethod::Gtao ? "gtao" : (method == AoMethod::RayMarch ? "raymarch" : "kernel");
+}
+
 const std::vector<std::string>& all_output_names() {
     static const std::vector<std::string> names = {"depth", "position", "normal", "albedo", "emissive", "occlusion", "material", "ssao",
                                                    "ssao_blur", "lighting", "final"};

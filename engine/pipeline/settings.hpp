@@ -17,8 +17,12 @@ enum class DepthMode { Standard, Reversed };
 
 // Kernel: the lecture's SSAO (a sample kernel compared with the depth buffer). Gtao: the
 // horizon-based method of Jimenez et al. 2016, "Practical Realtime Strategies for Accurate
-// Indirect Occlusion", as the state-of-the-art comparison.
-enum class AoMethod { Kernel, Gtao };
+// Indirect Occlusion", as the state-of-the-art comparison. RayMarch: cosine-distributed rays
+// marched through the depth buffer (shaders_cpp/ssao_raymarch.hpp), built to converge to the
+// ray-traced AO as far as a depth buffer allows (docs/error-vs-runtime.md).
+enum class AoMethod { Kernel, Gtao, RayMarch };
+// Its name on the command line and in reports: "kernel", "gtao", "raymarch".
+const char* ao_method_name(AoMethod method);
 
 // What textures are read with: each texture's own sampler (the file's minFilter and
 // magFilter), or one filter for every texture, to compare them (docs/error-vs-runtime.md,
@@ -33,7 +37,7 @@ enum class BrdfChoice { Auto, BlinnPhong, MetallicRoughness };
 struct SsaoSettings {
     bool enabled = true;
     AoMethod method = AoMethod::Kernel;
-    int samples = 16;       // kernel samples; for GTAO the depth taps (slices x 2 x steps)
+    int samples = 16;       // kernel samples; for GTAO and the ray march the depth taps (slices x 2 x steps, rays x steps)
     bool noise = true;      // the 4x4 rotation noise texture; false = one fixed rotation
     bool half_resolution = false;  // AO at every other pixel, then upsampled by depth
     // Scene units (metres). 0.1 m suits room-sized scenes such as the Cornell box (0.56 m)
@@ -44,6 +48,9 @@ struct SsaoSettings {
     // Moves the centre point toward the camera by this fraction of its distance before
     // sampling (XeGTAO's fix for self-occlusion at grazing angles). 0 = the lecture's SSAO.
     float center_offset = 0.0f;
+    // The ray march's thickness model: how deep, behind what the depth buffer shows, a surface
+    // is taken to be, in scene units; 0 = the radius.
+    float thickness = 0.0f;
     std::uint64_t seed = 1;
 };
 

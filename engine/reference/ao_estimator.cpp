@@ -20,7 +20,7 @@ glm::vec3 uniform_hemisphere(float u1, float u2) {
     return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-AoEstimate estimate_ao(const RayScene& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
+AoEstimate estimate_ao(const Occluders& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
                        const glm::vec3& geometric_normal, const ReferenceAoSettings& s, Pcg32& rng) {
     const Frame frame(shading_normal);
     int open = 0;

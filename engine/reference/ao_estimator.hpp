@@ -23,7 +23,7 @@ struct AoEstimate {
 // `settings.rays` rays from `origin` (already lifted off the surface) over the hemisphere of
 // the shading normal, bounded by `settings.radius`, drawing from `rng`. A direction below the
 // geometric surface counts as blocked.
-AoEstimate estimate_ao(const RayScene& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
+AoEstimate estimate_ao(const Occluders& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
                        const glm::vec3& geometric_normal, const ReferenceAoSettings& settings, Pcg32& rng);
 
 }  // namespace tessera::reference

@@ -40,7 +40,16 @@ struct WorldMesh {
     int material = -1;
 };
 
-class RayScene {
+// What can block an ambient-occlusion ray: the whole scene (RayScene), or only the part of it a
+// depth buffer sees (reference/visible_occluders.hpp), so one estimator measures both.
+class Occluders {
+public:
+    virtual ~Occluders() = default;
+    // Whether anything that counts lies along origin + t dir, t in (tnear, tfar). Thread-safe.
+    virtual bool occluded(const glm::vec3& origin, const glm::vec3& dir, float tnear, float tfar) const = 0;
+};
+
+class RayScene : public Occluders {
 public:
     explicit RayScene(const Scene& scene);
     ~RayScene();
@@ -50,7 +59,7 @@ public:
     // The closest hit along origin + t dir, t in (tnear, tfar). Thread-safe.
     RayHit intersect(const glm::vec3& origin, const glm::vec3& dir, float tnear, float tfar) const;
     // Whether anything lies along origin + t dir, t in (tnear, tfar). Thread-safe.
-    bool occluded(const glm::vec3& origin, const glm::vec3& dir, float tnear, float tfar) const;
+    bool occluded(const glm::vec3& origin, const glm::vec3& dir, float tnear, float tfar) const override;
 
     const std::vector<WorldMesh>& meshes() const { return meshes_; }
     const Scene& scene() const { return scene_; }

@@ -8,6 +8,7 @@
 
 #include "reference/ao_estimator.hpp"
 #include "reference/sampling.hpp"
+#include "reference/visible_occluders.hpp"
 
 namespace tessera::reference {
 namespace {
@@ -46,8 +47,10 @@ SurfacePoint surface_point(const RayScene& rays, const glm::vec3& view_position,
 }
 
 AoImage reference_ao(const RayScene& rays, const ImageRGBA32F& view_position, const ImageRGB32F& view_normal,
-                     const FrameCamera& camera, const ReferenceAoSettings& s, ThreadPool& pool) {
+                     const FrameCamera& camera, const ReferenceAoSettings& s, ThreadPool& pool, AoOccluders occluders) {
     const int w = view_position.width(), h = view_position.height();
+    const VisibleOccluders visible(rays, camera);
+    const Occluders& blockers = occluders == AoOccluders::Visible ? static_cast<const Occluders&>(visible) : rays;
     AoImage out(w, h, glm::vec2(1.0f, 0.0f));
     for_each_pixel(pool, w, h, [&](int x, int y) {
         const glm::vec4 vp = view_position.at(x, y);
@@ -55,7 +58,7 @@ AoImage reference_ao(const RayScene& rays, const ImageRGBA32F& view_position, co
         const SurfacePoint sp = surface_point(rays, glm::vec3(vp), view_normal.at(x, y), camera);
         const glm::vec3 origin = sp.position + sp.geometric_normal * origin_offset(sp.position, s.radius);
         Pcg32 rng = pixel_rng(s.seed, x, y, w);
-        const AoEstimate e = estimate_ao(rays, origin, sp.shading_normal, sp.geometric_normal, s, rng);
+        const AoEstimate e = estimate_ao(blockers, origin, sp.shading_normal, sp.geometric_normal, s, rng);
         out.at(x, y) = glm::vec2(e.ao, e.stderr_);
     });
     return out;

@@ -21,6 +21,10 @@ namespace tessera::reference {
 
 enum class AoWeighting { Cosine, Uniform };
 
+// Which surfaces block a ray: all of the scene (the ground truth), or only those the camera
+// sees inside its image (reference/visible_occluders.hpp: what any depth buffer could hold).
+enum class AoOccluders { All, Visible };
+
 struct ReferenceAoSettings {
     int rays = 256;
     float radius = 0.1f;  // scene units, as SsaoSettings::radius
@@ -32,9 +36,10 @@ struct ReferenceAoSettings {
 using AoImage = Image<glm::vec2>;
 
 // For every pixel the G-buffer covers: from the surface point, offset along the geometric
-// normal, `rays` rays bounded by the radius.
+// normal, `rays` rays bounded by the radius, blocked by `occluders`.
 AoImage reference_ao(const RayScene& rays, const ImageRGBA32F& view_position, const ImageRGB32F& view_normal,
-                     const FrameCamera& camera, const ReferenceAoSettings& settings, ThreadPool& pool);
+                     const FrameCamera& camera, const ReferenceAoSettings& settings, ThreadPool& pool,
+                     AoOccluders occluders = AoOccluders::All);
 
 // The world-space surface point behind one G-buffer pixel and its normals, from the view-space
 // G-buffer and the camera (in double, so far-from-origin scenes keep their precision).

@@ -10,43 +10,22 @@
 #include "shaders_cpp/lib/math.hpp"
 #include "shaders_cpp/lib/texture.hpp"
 #include "shaders_cpp/lib/vec.hpp"
+#include "shaders_cpp/lib/window.hpp"
 
 namespace tessera::shaders {
-namespace {
-
-// Given: a unit vector perpendicular to unit n (Duff et al. 2017, JCGT 6(1)), for when the
-// noise vector is parallel to the normal and Gram-Schmidt has nothing left.
-template <class Float>
-vec3<Float> any_perpendicular(const vec3<Float>& n) {
-    const Float sign = simd::sign_of(n.z);
-    const Float a = -1.0f / (sign + n.z);
-    const Float b = n.x * n.y * a;
-    return {1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x};
-}
-
-}  // namespace
 
 template <class Float>
 mat3<Float> ssao_tbn(const vec3<Float>& normal, const vec3<Float>& noise) {
     // TODO 1: an orthonormal, right-handed basis whose third axis is `normal` and whose first
     // is `noise` made perpendicular to it (the lecture's Gram-Schmidt; README, step 1), as the
     // columns (tangent, bitangent, normal). Invariant: never NaN. Where `noise` has (almost)
-    // nothing left once made perpendicular, the tangent is any_perpendicular(normal).
+    // nothing left once made perpendicular, the tangent is any_perpendicular(normal)
+    // (given, in shaders_cpp/lib/vec.hpp).
     (void)noise, (void)any_perpendicular<Float>;
     return mat3<Float>(vec3<Float>(glm::vec3(1, 0, 0)), vec3<Float>(glm::vec3(0, 1, 0)), normal);
 }
 
 TESSERA_SCALAR_ONLY(template mat3<float> ssao_tbn<float>(const vec3<float>&, const vec3<float>&);)
-
-namespace {
-
-// Given: a sample's pixel coordinate, floor(clamp(v, 0, last)), and 0 for NaN.
-template <class Float>
-IntOf<Float> pixel_of(Float v, float last) {
-    return simd::to_int(min(select(v > 0.0f, v, Float{} + 0.0f), Float{} + last));
-}
-
-}  // namespace
 
 template <class Float>
 Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const SsaoUniforms& u, SsaoTrace* trace) {
@@ -64,7 +43,8 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
     // TODO 2: the lecture's SSAO estimate at frag_pos from the samples of *u.kernel, oriented
     // by the TBN and scaled by u.radius (README, steps 2-6). What the engine gives you:
     //   - u.projection takes view space to clip space (transform_point); Tessera's images have
-    //     row 0 at the top, and pixel_of() turns a coordinate into a pixel inside the image;
+    //     row 0 at the top, and pixel_of() (shaders_cpp/lib/window.hpp) turns a coordinate into a
+    //     pixel inside the image;
     //   - texel_at<Float>(in.view_depth, x, y) is the view-space z seen at a pixel, -infinity
     //     where nothing was drawn; u.bias is the depth tolerance, smoothstep01 is given.
     // Invariants: a sample behind the camera, or whose projection is not finite, occludes

@@ -27,7 +27,7 @@ glm::vec3 uniform_hemisphere(float u1, float u2) {
     return {0.0f, 0.0f, 1.0f};
 }
 
-AoEstimate estimate_ao(const RayScene& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
+AoEstimate estimate_ao(const Occluders& rays, const glm::vec3& origin, const glm::vec3& shading_normal,
                        const glm::vec3& geometric_normal, const ReferenceAoSettings& s, Pcg32& rng) {
     // TODO 3: the Monte Carlo estimate of the AO integral (README, "Background") with s.rays
     // directions drawn by s.weighting about the shading normal (Frame, in sampling.hpp, turns

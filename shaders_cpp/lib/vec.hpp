@@ -106,5 +106,15 @@ inline vec4<T> transform_point(const glm::mat4& m, const vec3<T>& p) {
     return {row(0), row(1), row(2), row(3)};
 }
 
+// A unit vector perpendicular to unit n (Duff et al. 2017, "Building an Orthonormal Basis,
+// Revisited", JCGT 6(1)): continuous and branch-free for every n.
+template <class Float>
+vec3<Float> any_perpendicular(const vec3<Float>& n) {
+    const Float sign = simd::sign_of(n.z);
+    const Float a = -1.0f / (sign + n.z);
+    const Float b = n.x * n.y * a;
+    return {1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x};
+}
+
 }  // namespace TESSERA_ISA_NAMESPACE
 }  // namespace tessera::shaders

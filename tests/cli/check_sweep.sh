@@ -12,7 +12,7 @@ done
 rows=$(($(wc -l <"$dir/sweep.csv") - 1))
 [[ $rows -eq $configs ]] || { echo "FAIL: $rows rows in sweep.csv, expected $configs"; fail=1; }
 # Every field after the quoted name is a number (PSNR may be inf for a perfect match).
-bad=$(tail -n +2 "$dir/sweep.csv" | sed 's/^"[^"]*",//' | tr ',' '\n' | grep -cvE '^(-?[0-9.e+-]+|inf|kernel|gtao|biased|unbiased|sphere|-|4x4|none|box4|bilateral|full|half)$')
+bad=$(tail -n +2 "$dir/sweep.csv" | sed 's/^"[^"]*",//' | tr ',' '\n' | grep -cvE '^(-?[0-9.e+-]+|inf|kernel|gtao|raymarch|biased|unbiased|sphere|-|4x4|none|box4|bilateral|full|half)$')
 [[ $bad -eq 0 ]] || { echo "FAIL: $bad malformed fields in sweep.csv"; fail=1; }
 grep -qE ',1$' "$dir/sweep.csv" || { echo "FAIL: no configuration on the Pareto front"; fail=1; }
 grep -q '</svg>' "$dir/error_vs_time.svg" || { echo "FAIL: error_vs_time.svg is not a complete SVG"; fail=1; }

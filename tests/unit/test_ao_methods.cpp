@@ -9,6 +9,7 @@
 #include "reference/ray_scene.hpp"
 #include "reference/reference_ao.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
+#include "shaders_cpp/ssao_raymarch.hpp"
 
 namespace tessera {
 namespace {
@@ -90,6 +91,64 @@ TEST(Gtao, TracksTheClosedFormInACorner) {
     const double kernel = corner_error(render_frame(s, ks), s, resolve_camera(s, ks), 0.5f);
     EXPECT_LT(gtao, 0.05) << "GTAO mean error against the closed form; kernel " << kernel;
     EXPECT_LT(gtao, kernel) << "GTAO " << gtao << " vs kernel " << kernel;
+}
+
+// Nothing within the radius of an open plane: every ray gets through, at every pixel (no
+// self-occlusion by the plane's own depth, at any angle the camera sees it at).
+TEST(RayMarch, AnOpenPlaneIsUnoccluded) {
+    Scene s;
+    s.source = "plane";
+    test::add_quad(s, {-50, 0, 50}, {100, 0, 0}, {0, 0, -100});
+    s.cameras.push_back(test::look_at({0.0f, 2.0f, 3.0f}, {0.0f, 0.0f, 0.0f}));
+    for (bool half : {false, true}) {
+        const FrameResult f = render_frame(s, ao_settings(AoMethod::RayMarch, half));
+        int covered = 0, darkened = 0;
+        for (int y = 0; y < f.buffers.ssao->height(); ++y)
+            for (int x = 0; x < f.buffers.ssao->width(); ++x) {
+                if (f.buffers.position->at(x, y).w == 0.0f) continue;
+                ++covered;
+                darkened += f.buffers.ssao->at(x, y) < 1.0f;
+            }
+        EXPECT_GT(covered, 1000);
+        EXPECT_LE(darkened, covered / 100) << (half ? "half" : "full") << ": pixels darkened on an open plane";
+    }
+}
+
+// The ray march estimates the cosine-weighted AO within the radius, the closed form of the
+// corner, at least as closely as GTAO and far more closely than the lecture's kernel.
+TEST(RayMarch, TracksTheClosedFormInACorner) {
+    const Scene s = test::floor_and_wall();
+    const RenderSettings rs = ao_settings(AoMethod::RayMarch), ks = ao_settings(AoMethod::Kernel);
+    const double march = corner_error(render_frame(s, rs), s, resolve_camera(s, rs), 0.5f);
+    const double kernel = corner_error(render_frame(s, ks), s, resolve_camera(s, ks), 0.5f);
+    EXPECT_LT(march, 0.04) << "ray march mean error against the closed form; kernel " << kernel;
+    EXPECT_LT(march, 0.5 * kernel) << "ray march " << march << " vs kernel " << kernel;
+}
+
+TEST(RayMarch, BudgetSplitsSamplesIntoRaysAndSteps) {
+    for (int samples : {1, 4, 8, 16, 32, 64, 256, 1024}) {
+        int rays = 0, steps = 0;
+        shaders::raymarch_budget(samples, rays, steps);
+        EXPECT_GE(rays, steps) << samples;
+        EXPECT_EQ(rays * steps, samples) << samples;
+    }
+    // Equal cosine-weighted solid angles: the directions' mean cos(theta) is 2/3, as the
+    // cosine density's is, and each is a unit vector above the surface.
+    const auto d = shaders::make_raymarch_directions(256);
+    double mean_z = 0.0;
+    for (const glm::vec3& v : d) {
+        EXPECT_NEAR(glm::length(v), 1.0f, 1e-5f);
+        EXPECT_GT(v.z, 0.0f);
+        mean_z += v.z / 256.0;
+    }
+    EXPECT_NEAR(mean_z, 2.0 / 3.0, 2e-3);
+}
+
+TEST(RayMarch, LeavesOutTheKernel) {
+    const Scene s = test::floor_and_wall();
+    const FrameResult f = render_frame(s, ao_settings(AoMethod::RayMarch));
+    EXPECT_FALSE(f.buffers.ssao_kernel.has_value());
+    EXPECT_TRUE(f.buffers.ssao_view_z.has_value());
 }
 
 TEST(HalfResolution, StaysCloseToFullResolution) {

@@ -12,6 +12,7 @@
 #include "pipeline/renderer.hpp"
 #include "reference/path_tracer.hpp"
 #include "reference/reference_ao.hpp"
+#include "reference/visible_occluders.hpp"
 #include "scene/cornell.hpp"
 
 namespace tessera {
@@ -36,6 +37,59 @@ reference::AoImage trace_ao(const Scene& scene, const GBuffer& g, reference::Ref
     ThreadPool pool(threads);
     const reference::RayScene rays(scene);
     return reference::reference_ao(rays, *g.frame.buffers.position, *g.frame.buffers.normal, g.camera, settings, pool);
+}
+
+// A wall in front of the left half of a back plane, and a plane far outside the image: the
+// camera sees the back plane's right half only.
+Scene hidden_and_visible() {
+    Scene s;
+    s.source = "hidden_and_visible";
+    test::add_quad(s, {-1, -1, 0}, {1, 0, 0}, {0, 2, 0});     // the wall, x in [-1, 0]
+    test::add_quad(s, {-1, -1, -1}, {2, 0, 0}, {0, 2, 0});    // the back plane, x in [-1, 1]
+    test::add_quad(s, {50, -1, -1}, {1, 0, 0}, {0, 2, 0});    // off the screen
+    s.cameras.push_back(test::look_at({0.0f, 0.0f, 5.0f}, {0.0f, 0.0f, 0.0f}, 40.0f));
+    return s;
+}
+
+TEST(VisibleOccluders, CountOnlyWhatTheCameraSees) {
+    const Scene s = hidden_and_visible();
+    RenderSettings settings;
+    settings.width = 64;
+    settings.height = 48;
+    const reference::RayScene rays(s);
+    const reference::VisibleOccluders visible(rays, resolve_camera(s, settings));
+    EXPECT_TRUE(visible.seen({0.5f, 0.0f, -1.0f}));    // the back plane's right half
+    EXPECT_FALSE(visible.seen({-0.5f, 0.0f, -1.0f}));  // behind the wall
+    EXPECT_TRUE(visible.seen({-0.5f, 0.0f, 0.0f}));    // the wall itself
+    EXPECT_FALSE(visible.seen({50.5f, 0.0f, -1.0f}));  // outside the image
+    const glm::vec3 back(0.0f, 0.0f, -1.0f);
+    for (float x : {-0.5f, 0.5f, 50.5f}) EXPECT_TRUE(rays.occluded({x, 0.0f, -0.5f}, back, 0.0f, 1.0f)) << x;
+    EXPECT_TRUE(visible.occluded({0.5f, 0.0f, -0.5f}, back, 0.0f, 1.0f));
+    EXPECT_FALSE(visible.occluded({-0.5f, 0.0f, -0.5f}, back, 0.0f, 1.0f)) << "a hidden surface blocked the ray";
+    EXPECT_FALSE(visible.occluded({50.5f, 0.0f, -0.5f}, back, 0.0f, 1.0f)) << "a surface outside the image blocked the ray";
+    // A ray that meets the wall first is blocked by it.
+    EXPECT_TRUE(visible.occluded({-0.5f, 0.0f, 0.5f}, back, 0.0f, 2.0f)) << "the wall is seen";
+}
+
+// The same rays against fewer occluders: no pixel of the restricted truth is darker than the
+// truth, and in the Cornell box (whose blocks hide parts of the floor and walls) some are lighter.
+TEST(VisibleOccluders, TheRestrictedTruthIsNowhereDarker) {
+    const Scene s = make_cornell_box();
+    const GBuffer g = gbuffer(s, 80, 60);
+    ThreadPool pool(2);
+    const reference::RayScene rays(s);
+    const reference::ReferenceAoSettings ref{64, 0.1f, reference::AoWeighting::Cosine, 1};
+    const auto all = reference::reference_ao(rays, *g.frame.buffers.position, *g.frame.buffers.normal, g.camera, ref, pool);
+    const auto seen = reference::reference_ao(rays, *g.frame.buffers.position, *g.frame.buffers.normal, g.camera, ref, pool,
+                                              reference::AoOccluders::Visible);
+    int lighter = 0;
+    for (int y = 0; y < all.height(); ++y)
+        for (int x = 0; x < all.width(); ++x) {
+            ASSERT_GE(seen.at(x, y).x, all.at(x, y).x) << "pixel " << x << "," << y;
+            lighter += seen.at(x, y).x > all.at(x, y).x;
+        }
+    EXPECT_GT(lighter, 0);
+    EXPECT_LT(lighter, all.width() * all.height() / 4);
 }
 
 TEST(ReferenceAo, AnOpenPlaneIsUnoccluded) {

@@ -18,6 +18,7 @@
 #include "scene/cornell.hpp"
 #include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
+#include "shaders_cpp/ssao_raymarch.hpp"
 #include "simd/dispatch.hpp"
 
 namespace tessera {
@@ -127,7 +128,42 @@ void expect_gtao_same_as_scalar(const Case& c, simd::Isa isa) {
     EXPECT_GT(occluded, out.width() * out.height() / 10);
 }
 
+// The ray march's lanes against its scalar instantiation (rays blocked at different steps in
+// different lanes, the early stop once all are, background and off-screen steps).
+void expect_raymarch_same_as_scalar(const Case& c, simd::Isa isa) {
+    SCOPED_TRACE(std::string(c.name) + " ray march on " + simd::isa_name(isa));
+    const GBuffer g(c.width, c.height, 7);
+    const shaders::NoiseTexture noise = c.constant_noise ? shaders::make_constant_noise() : shaders::make_ssao_noise(c.samples, 3);
+    int rays = 0;
+    shaders::RayMarchUniforms u;
+    shaders::raymarch_budget(c.samples, rays, u.steps);
+    const std::vector<glm::vec3> directions = shaders::make_raymarch_directions(rays);
+    u.directions = &directions;
+    u.noise = &noise;
+    u.projection = glm::perspective(glm::radians(60.0f), static_cast<float>(c.width) / c.height, 0.1f, 100.0f);
+    u.radius = 0.3f;
+    u.thickness = 0.3f;
+    const ImageR32F view_depth = shaders::view_depth_of(g.position);
+    const shaders::SsaoInputs in{g.position, g.normal, view_depth};
+    ImageR32F out((c.width + c.step - 1) / c.step, (c.height + c.step - 1) / c.step, -7.0f);
+    simd::with_lane_type(isa, [&]<class Float>() { shaders::raymarch_block<Float>({0, out.width(), 0, out.height(), c.step}, in, u, out); });
+    int differing = 0, occluded = 0;
+    for (int j = 0; j < out.height(); ++j)
+        for (int i = 0; i < out.width(); ++i) {
+            const float scalar = shaders::raymarch_at(i, j, in, u, c.step);
+            occluded += scalar < 1.0f;
+            if (std::memcmp(&scalar, &out.at(i, j), sizeof(float)) != 0 && ++differing <= 5)
+                ADD_FAILURE() << "pixel (" << i * c.step << ", " << j * c.step << "): scalar " << scalar << ", lanes " << out.at(i, j);
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(occluded, out.width() * out.height() / 20) << "the scene should be occluded in places, or it tests little";
+}
+
 class SsaoWide : public testing::TestWithParam<Case> {};
+
+TEST_P(SsaoWide, RayMarchEqualsItsScalarInstantiationBitForBit) {
+    for (simd::Isa isa : simd::available_isas()) expect_raymarch_same_as_scalar(GetParam(), isa);
+}
 
 TEST_P(SsaoWide, GtaoEqualsItsScalarInstantiationBitForBit) {
     for (simd::Isa isa : simd::available_isas()) expect_gtao_same_as_scalar(GetParam(), isa);

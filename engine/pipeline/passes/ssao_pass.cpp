@@ -14,6 +14,7 @@
 #include "pipeline/passes/vector_path.hpp"
 #include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
+#include "shaders_cpp/ssao_raymarch.hpp"
 #include "simd/dispatch.hpp"
 
 namespace tessera {
@@ -47,6 +48,16 @@ std::optional<simd::Isa> ssao_isa(const RenderSettings& s) {
     return vector_isa(s, "ssao");
 }
 
+// The lane type this frame's SSAO shader runs on, as the frame report records it (none: one
+// pixel at a time, where --break-pixel can stop). Each method's run_* below calls its scalar
+// instantiation on the line with TESSERA_BREAK itself, not through a shared helper, so that
+// one `step` in gdb from the stop enters the shader (docs/debugging.md; debugger.break_in_ssao).
+std::optional<simd::Isa> ssao_path(FrameContext& frame) {
+    const std::optional<simd::Isa> isa = ssao_isa(frame.settings);
+    frame.report.shader_paths.emplace_back("ssao", simd::path_name(isa));
+    return isa;
+}
+
 // fn(block) for every block of 64 x 16 cells of the AO grid `out`, in parallel. Blocks keep the
 // depth their samples read (a radius around the block) in the core's cache, where whole rows
 // of the screen would not.
@@ -75,8 +86,8 @@ class SsaoPass final : public Pass {
 public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"ssao", {"position", "normal", "ssao_noise"}, {{"ssao", "r32f"}}, {}};
-        if (frame.settings.ssao.method == AoMethod::Kernel) {
-            d.inputs.emplace_back("ssao_kernel");
+        if (frame.settings.ssao.method == AoMethod::Kernel) d.inputs.emplace_back("ssao_kernel");
+        if (frame.settings.ssao.method != AoMethod::Gtao) {  // GTAO reads positions, the others depth
             d.outputs.push_back({"ssao_view_z", "r32f"});
             d.always_written.emplace_back("ssao_view_z");
         }
@@ -96,6 +107,7 @@ public:
         if (step == 2) low = ImageR32F((w + 1) / 2, (h + 1) / 2, Uninitialized{});
         ImageR32F& grid = step == 2 ? low : ao;
         if (s.method == AoMethod::Gtao) run_gtao(frame, grid, step);
+        else if (s.method == AoMethod::RayMarch) run_raymarch(frame, grid, step);
         else run_kernel(frame, grid, step);
         if (step == 2)
             for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = upsample_nearest_depth(x, y, low, *b.position); });
@@ -107,8 +119,7 @@ private:
         make_view_depth(frame);
         const shaders::SsaoUniforms u = ssao_uniforms(b, frame.camera, frame.settings);
         const shaders::SsaoInputs in{*b.position, *b.normal, *b.ssao_view_z};
-        const std::optional<simd::Isa> isa = ssao_isa(frame.settings);
-        frame.report.shader_paths.emplace_back("ssao", simd::path_name(isa));
+        const std::optional<simd::Isa> isa = ssao_path(frame);
         if (!isa) {
             const BreakAt stop = break_at(frame.settings, "ssao");
             for_each_pixel(frame.pool, out.width(), out.height(), [&](int i, int j) {
@@ -123,6 +134,31 @@ private:
         });
     }
 
+    static void run_raymarch(FrameContext& frame, ImageR32F& out, int step) {
+        FrameBuffers& b = frame.buffers;
+        const SsaoSettings& s = frame.settings.ssao;
+        make_view_depth(frame);
+        int rays = 1;
+        shaders::RayMarchUniforms u{nullptr, &*b.ssao_noise, frame.camera.projection, s.radius, s.bias,
+                                    s.thickness > 0.0f ? s.thickness : s.radius, 1};
+        shaders::raymarch_budget(s.samples, rays, u.steps);
+        const std::vector<glm::vec3> directions = shaders::make_raymarch_directions(rays);
+        u.directions = &directions;
+        const shaders::SsaoInputs in{*b.position, *b.normal, *b.ssao_view_z};
+        const std::optional<simd::Isa> isa = ssao_path(frame);
+        if (!isa) {
+            const BreakAt stop = break_at(frame.settings, "ssao");
+            for_each_pixel(frame.pool, out.width(), out.height(), [&](int i, int j) {
+                const shaders::Invocation<float> pixel{i, j, step, 1};
+                out.at(i, j) = (TESSERA_BREAK(stop, i * step, j * step), shaders::raymarch_fragment<float>(pixel, in, u));
+            });
+            return;
+        }
+        simd::with_lane_type(isa, [&]<class Float>() {
+            for_each_block(frame, out, step, [&](const shaders::Block& block) { shaders::raymarch_block<Float>(block, in, u, out); });
+        });
+    }
+
     static void run_gtao(FrameContext& frame, ImageR32F& out, int step) {
         FrameBuffers& b = frame.buffers;
         const SsaoSettings& s = frame.settings.ssao;
@@ -132,8 +168,7 @@ private:
         g.radius = s.radius;
         shaders::gtao_budget(s.samples, g.slices, g.steps);
         const shaders::GtaoInputs in{*b.position, *b.normal};
-        const std::optional<simd::Isa> isa = ssao_isa(frame.settings);
-        frame.report.shader_paths.emplace_back("ssao", simd::path_name(isa));
+        const std::optional<simd::Isa> isa = ssao_path(frame);
         if (!isa) {
             const BreakAt stop = break_at(frame.settings, "ssao");
             for_each_pixel(frame.pool, out.width(), out.height(), [&](int i, int j) {
