@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Regenerates the charts and tables of docs/error-vs-runtime.md: `tessera sweep` on the Cornell
-# box, the procedural crevice scene, and two Khronos samples (Suzanne and DamagedHelmet, lit by
-# glTF's metallic-roughness BRDF, from ../shared/assets/khronos when it is there, or the folder
-# given as the last argument), at 320x240, and the Cornell box again at 1280x720; and `tessera
-# filter-sweep` on the texture-filtering plane at 1280x720. Takes about half an hour on 2 cores;
+# box, the procedural crevice and thin-geometry scenes, and two Khronos samples (Suzanne and
+# DamagedHelmet, lit by glTF's metallic-roughness BRDF, from ../shared/assets/khronos when it is
+# there, or the folder given as the last argument), at 320x240, and the Cornell box, the
+# crevices, the thin geometry and Suzanne again at 1280x720; and `tessera filter-sweep` on the
+# texture-filtering plane at 1280x720. Takes about 10 minutes on 2 cores;
 # --filters runs only the texture-filtering table (under a minute), --khronos only the samples,
-# --only NAME only one of the sweeps (cornell, crevices or cornell_720p: a few minutes).
+# --only NAME only one of the sweeps (cornell, crevices, thin, or one of them with _720p: a few
+# minutes each).
 #   scripts/error-vs-runtime.sh [--filters | --khronos | --only NAME] [KHRONOS_DIR]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -57,7 +59,7 @@ filters() {
 # The tables in docs/error-vs-runtime.md, between <!-- sweep:NAME --> and <!-- /sweep:NAME -->.
 tables() {
   mkdir -p out/sweep
-  for name in cornell crevices cornell_720p suzanne helmet; do
+  for name in cornell crevices thin cornell_720p crevices_720p thin_720p suzanne_720p suzanne helmet; do
     [[ -f "$docs/$name/report.md" ]] || continue
     awk '/^\| configuration/{t=1} t&&/^$/{exit} t' "$docs/$name/report.md" >out/sweep/table.md
     awk -v name="$name" -v table=out/sweep/table.md '
@@ -70,6 +72,7 @@ khronos_samples() {
   if [[ -f "$suzanne" && -f "$helmet" ]]; then
     run suzanne "$suzanne" --ssao-radius 0.25 "${small[@]}"
     run helmet "$helmet" --ssao-radius 0.1 "${small[@]}"
+    run suzanne_720p "$suzanne" --ssao-radius 0.25 "${large[@]}"
   else
     echo "error-vs-runtime: the Khronos samples are not in $khronos; skipping them" >&2
   fi
@@ -79,8 +82,11 @@ case $only in
   '') ;;
   cornell) run cornell cornell "${small[@]}" ;;
   crevices) run crevices tests/scenes/crevices.gltf "${small[@]}" ;;
+  thin) run thin tests/scenes/thin.gltf "${small[@]}" ;;
   cornell_720p) run cornell_720p cornell "${large[@]}" ;;
-  *) echo "error-vs-runtime: --only $only: must be cornell, crevices or cornell_720p" >&2; exit 2 ;;
+  crevices_720p) run crevices_720p tests/scenes/crevices.gltf "${large[@]}" ;;
+  thin_720p) run thin_720p tests/scenes/thin.gltf "${large[@]}" ;;
+  *) echo "error-vs-runtime: --only $only: must be cornell, crevices, thin or one of them with _720p" >&2; exit 2 ;;
 esac
 if [[ -n $only ]]; then tables; echo "wrote $docs/$only/"; exit 0; fi
 filters
@@ -88,7 +94,10 @@ if ((filters_only)); then echo "wrote $docs/texture_filtering/"; exit 0; fi
 
 run cornell cornell "${small[@]}"
 run crevices tests/scenes/crevices.gltf "${small[@]}"
+run thin tests/scenes/thin.gltf "${small[@]}"
 run cornell_720p cornell "${large[@]}"
+run crevices_720p tests/scenes/crevices.gltf "${large[@]}"
+run thin_720p tests/scenes/thin.gltf "${large[@]}"
 khronos_samples
 # The path tracer's own convergence, with the Cornell light quad as the area light (as the Mitsuba
 # reference): RMS error of linear radiance against 4096 spp with another seed, per spp.

@@ -122,6 +122,10 @@ std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
         out.push_back({AoMethod::Kernel, K::Biased, n, true, BlurMode::None, false});
         out.push_back({AoMethod::Kernel, K::Biased, n, true, BlurMode::Bilateral, false});
         out.push_back({AoMethod::Kernel, K::Biased, n, true, BlurMode::Box4, true});
+        // The ray march's blur variants too: where the truth has detail at the pixel (a normal
+        // map's), the box blur's 4x4 average is an error of its own.
+        out.push_back({AoMethod::RayMarch, K::Biased, n, true, BlurMode::None, false});
+        out.push_back({AoMethod::RayMarch, K::Biased, n, true, BlurMode::Bilateral, false});
     }
     return out;
 }

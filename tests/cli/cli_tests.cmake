@@ -73,7 +73,7 @@ tessera_cli_test(pathtrace_missing_scene 2 "nonexistent.gltf: no such file" ${cl
 tessera_cli_test(sweep_missing_scene 2 "nonexistent.gltf: no such file" ${cli_out}/sweep_missing sweep nonexistent.gltf --out ${cli_out}/sweep_missing)
 tessera_cli_test(sweep_tiny 0 "Pareto:" - sweep cornell --width 40 --height 30 --threads 2 --samples 4,16 --runs 5
                  --reference-rays 16 --converged-samples 64 --path-spp 1,4 --path-reference-spp 16 --out ${cli_out}/sweep)
-add_test(NAME cli.sweep_tiny_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep.sh ${cli_out}/sweep 16)
+add_test(NAME cli.sweep_tiny_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sweep.sh ${cli_out}/sweep 18)
 set_tests_properties(cli.sweep_tiny_outputs PROPERTIES DEPENDS cli.sweep_tiny LABELS cli)
 # tessera filter-sweep: the texture-filtering table, small; an untextured scene is refused by name.
 tessera_cli_test(filter_sweep_tiny 0 "anisotropic 16x" - filter-sweep plane --width 64 --height 36 --threads 2 --rays-per-axis 4 --runs 1

@@ -11,6 +11,9 @@
   crevices.gltf        the AO test scene of docs/error-vs-runtime.md: slabs with gaps of
                        1 to 8 cm, a staircase, a box against a wall, on a floor in a corner;
                        everything in metres at the scale of the 0.1 m SSAO radius.
+  thin.gltf            thin geometry for AO's thickness errors: fins 2 mm thick, a shelf
+                       2 mm thick floating 4 cm above the floor, poles 1 cm across, and a
+                       sheet leaning on the wall, on a floor in a corner.
 
 Standard library only. Run: python3 tests/scenes/make_scenes.py
 """
@@ -134,7 +137,7 @@ def textured_ortho():
     b.gltf["samplers"] = [{"magFilter": 9728, "minFilter": 9728, "wrapS": 10497, "wrapT": 33071}]
     b.gltf["textures"] = [{"source": 0, "sampler": 0}]
     tex = b.material("checker", [1, 1, 1, 1], pbrMetallicRoughness={"baseColorFactor": [1, 1, 1, 1],
-                                                                   "baseColorTexture": {"index": 0}})
+                                                                   "baseColorTexture": {"index": 0}, "metallicFactor": 0.0})
     grey = b.material("grey", [0.5, 0.5, 0.5, 1.0], doubleSided=True)
     qp = b.vec3([(-1, -1, 0), (1, -1, 0), (1, 1, 0), (-1, 1, 0)], True)
     qn = b.vec3([(0, 0, 1)] * 4)
@@ -170,8 +173,8 @@ def textured_ortho():
     b.write("textured_ortho.gltf")
 
 
-def crevices():
-    b = Builder()
+def corner_room(b):
+    """The floor and back wall of the AO scenes, with their two materials (white, clay)."""
     white = b.material("white", [0.75, 0.75, 0.75, 1.0])
     clay = b.material("clay", [0.7, 0.45, 0.3, 1.0])
     fp = b.vec3([(-0.8, 0, -0.6), (0.8, 0, -0.6), (0.8, 0, 0.8), (-0.8, 0, 0.8)], True)
@@ -182,6 +185,22 @@ def crevices():
                                  "indices": b.indices([0, 1, 2, 0, 2, 3]), "material": white}])
     b.node(name="floor", mesh=floor)
     b.node(name="back_wall", mesh=wall)
+    return white, clay
+
+
+def camera_and_lamp(b, eye, pitch):
+    """A perspective camera at `eye`, pitched down by -`pitch` radians, and the AO scenes' lamp."""
+    b.gltf["cameras"] = [{"name": "main", "type": "perspective", "perspective": {"yfov": 0.9, "znear": 0.05, "zfar": 20.0}}]
+    b.node(name="camera", camera=0, translation=eye, rotation=[math.sin(pitch / 2), 0, 0, math.cos(pitch / 2)])
+    b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
+    b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"name": "lamp", "type": "point", "color": [1.0, 0.95, 0.85], "intensity": 3000.0}]}}
+    b.node(name="lamp", translation=[-0.6, 1.0, 0.8], extensions={"KHR_lights_punctual": {"light": 0}})
+
+
+def crevices():
+    b = Builder()
+    white, clay = corner_room(b)
     sp, sn, si = box(b, (0.03, 0.15, 0.2))
     slab = b.mesh("slab", [{"attributes": {"POSITION": sp, "NORMAL": sn}, "indices": si, "material": clay}])
     x = -0.7
@@ -196,17 +215,42 @@ def crevices():
     cp, cn, ci = box(b, (0.1, 0.1, 0.1))
     cube = b.mesh("cube", [{"attributes": {"POSITION": cp, "NORMAL": cn}, "indices": ci, "material": clay}])
     b.node(name="cube_in_corner", mesh=cube, translation=[0.45, 0.1, -0.495], rotation=[0, math.sin(0.2), 0, math.cos(0.2)])
-    b.gltf["cameras"] = [{"name": "main", "type": "perspective", "perspective": {"yfov": 0.9, "znear": 0.05, "zfar": 20.0}}]
-    a = -math.atan2(0.8, 1.6)
-    b.node(name="camera", camera=0, translation=[0.05, 0.95, 1.75], rotation=[math.sin(a / 2), 0, 0, math.cos(a / 2)])
-    b.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
-    b.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
-        {"name": "lamp", "type": "point", "color": [1.0, 0.95, 0.85], "intensity": 3000.0}]}}
-    b.node(name="lamp", translation=[-0.6, 1.0, 0.8], extensions={"KHR_lights_punctual": {"light": 0}})
+    camera_and_lamp(b, [0.05, 0.95, 1.75], -math.atan2(0.8, 1.6))
     b.write("crevices.gltf")
+
+
+def thin():
+    b = Builder()
+    white, clay = corner_room(b)
+    # Fins seen edge-on and at an angle: a depth buffer sees a sliver of each, and a thick
+    # surface model takes the space behind it for solid.
+    fin_p, fin_n, fin_i = box(b, (0.001, 0.06, 0.1))
+    fin = b.mesh("fin", [{"attributes": {"POSITION": fin_p, "NORMAL": fin_n}, "indices": fin_i, "material": clay}])
+    for i in range(6):
+        b.node(name="fin_%d" % i, mesh=fin, translation=[-0.65 + 0.05 * i, 0.06, 0.05],
+               rotation=[0, math.sin(0.3), 0, math.cos(0.3)])
+    # A shelf 2 mm thick floating 4 cm above the floor: the floor under it is occluded by a
+    # surface the camera cannot see (its underside).
+    shelf_p, shelf_n, shelf_i = box(b, (0.15, 0.001, 0.1))
+    shelf = b.mesh("shelf", [{"attributes": {"POSITION": shelf_p, "NORMAL": shelf_n}, "indices": shelf_i, "material": white}])
+    b.node(name="shelf", mesh=shelf, translation=[0.0, 0.041, 0.1])
+    # Poles 1 cm across: thin occluders that a thickness model fattens into walls.
+    pole_p, pole_n, pole_i = box(b, (0.005, 0.15, 0.005))
+    pole = b.mesh("pole", [{"attributes": {"POSITION": pole_p, "NORMAL": pole_n}, "indices": pole_i, "material": clay}])
+    for i in range(4):
+        b.node(name="pole_%d" % i, mesh=pole, translation=[0.12 + 0.08 * i, 0.15, 0.25 - 0.1 * i])
+    # A sheet 2 mm thick leaning on the back wall: a narrow wedge of space behind it.
+    sheet_p, sheet_n, sheet_i = box(b, (0.12, 0.2, 0.001))
+    sheet = b.mesh("sheet", [{"attributes": {"POSITION": sheet_p, "NORMAL": sheet_n}, "indices": sheet_i, "material": clay}])
+    tilt = 0.25
+    b.node(name="sheet", mesh=sheet, translation=[-0.35, 0.2 * math.cos(tilt), -0.6 + 0.2 * math.sin(tilt) + 0.002],
+           rotation=[math.sin(tilt / 2), 0, 0, math.cos(tilt / 2)])
+    camera_and_lamp(b, [-0.1, 0.5, 0.95], -math.atan2(0.45, 0.95))
+    b.write("thin.gltf")
 
 
 if __name__ == "__main__":
     blocks()
     textured_ortho()
     crevices()
+    thin()
