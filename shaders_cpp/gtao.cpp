@@ -11,9 +11,6 @@
 namespace tessera::shaders {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-constexpr float kHalfPi = 1.57079632679490f;
-
 template <class Float>
 Float saturate(Float v) {
     return clamp(v, Float{} + 0.0f, Float{} + 1.0f);

@@ -13,7 +13,6 @@
 namespace tessera::shaders {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 // The closest a light is taken to be (1 mm): inverse-square falloff is infinite at d = 0.
 constexpr float kMinLightDistance = 1e-3f;
 constexpr float kMaxRadiance = 1e30f;

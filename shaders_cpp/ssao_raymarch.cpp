@@ -34,6 +34,15 @@ TESSERA_SCALAR_ONLY(std::vector<glm::vec3> make_raymarch_directions(int rays) {
     return out;
 })
 
+TESSERA_SCALAR_ONLY(RotationTexture make_raymarch_rotations(const NoiseTexture& noise) {
+    RotationTexture out;
+    for (std::size_t i = 0; i < noise.size(); ++i) {
+        const float x = noise[i].x, y = noise[i].y, len = std::sqrt(x * x + y * y);
+        out[i] = len > 0.0f ? glm::vec2(x / len, y / len) : glm::vec2(1.0f, 0.0f);
+    }
+    return out;
+})
+
 namespace {
 
 // A 4x4 ordered-dither (Bayer) matrix: where along its steps each pixel of a 4x4 block starts
@@ -64,15 +73,11 @@ Float raymarch_fragment(const Invocation<Float>& inv, const SsaoInputs& in, cons
     const Float lift = u.bias + min(0.5f * footprint * tan_a, Float{} + 0.1f * u.radius);
     const vec3 origin = p + normal * lift;
 
-    // The pixel's frame: any tangent, turned about the normal by the noise texture's rotation
-    // (its (x, y) as a cosine and sine), so each pixel of a 4x4 block gets the directions at
-    // a different angle.
+    // The pixel's frame: any tangent, turned about the normal by the noise texture's rotation,
+    // so each pixel of a 4x4 block gets the directions at a different angle.
     const IntOf<Float> cell = (inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3);
-    const float* noise = &u.noise->front().x;
-    const Float nx = simd::gather<Float>(noise, cell * 3), ny = simd::gather<Float>(noise + 1, cell * 3);
-    const Float nlen = sqrt(nx * nx + ny * ny);
-    const MaskOf<Float> turns = nlen > 0.0f;
-    const Float c = select(turns, nx / nlen, Float{} + 1.0f), s = select(turns, ny / nlen, Float{} + 0.0f);
+    const float* rotation = &u.rotations->front().x;
+    const Float c = simd::gather<Float>(rotation, cell * 2), s = simd::gather<Float>(rotation + 1, cell * 2);
     const vec3 t0 = any_perpendicular(normal), b0 = cross(normal, t0);
     const vec3 tangent = t0 * c + b0 * s, bitangent = b0 * c - t0 * s;
     const Float start = simd::gather<Float>(kBayer4, cell);

@@ -9,9 +9,11 @@
 // rays that get through is the AO. With enough rays and steps it converges to the cosine-
 // weighted AO within the radius of what the depth buffer sees (each visible surface taken to
 // be `thickness` deep): the visible-occluder truth, up to the thickness model.
+#include <array>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/image.hpp"
@@ -21,9 +23,14 @@
 
 namespace tessera::shaders {
 
+// The noise texture's rotations as (cos, sin) about the normal, one per texel: (x, y) / |(x, y)|,
+// and no turn, (1, 0), for a zero vector. Made once per frame, not once per pixel.
+using RotationTexture = std::array<glm::vec2, kNoiseSize * kNoiseSize>;
+RotationTexture make_raymarch_rotations(const NoiseTexture& noise);
+
 struct RayMarchUniforms {
     const std::vector<glm::vec3>* directions = nullptr;  // unit, tangent space, cosine-distributed
-    const NoiseTexture* noise = nullptr;                 // rotates the directions per pixel
+    const RotationTexture* rotations = nullptr;          // turns the directions per pixel
     glm::mat4 projection{1.0f};
     float radius = 0.1f;     // scene units: how far each ray is marched (the truth's radius)
     float bias = 0.0025f;    // scene units: the origin's lift off the surface, and the depth test's margin

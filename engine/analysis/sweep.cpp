@@ -170,10 +170,9 @@ SweepResult run_sweep(const Scene& scene, const SweepSettings& s, const SweepPro
     other.weighting = s.weighting == reference::AoWeighting::Cosine ? reference::AoWeighting::Uniform : reference::AoWeighting::Cosine;
     res.other_ground_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, other, pool);
     // And what a depth buffer could know of the same estimand: where the bias splits.
-    res.visible_truth = reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, ref, pool,
-                                                reference::AoOccluders::Visible);
     const ImageR32F truth = channel0(res.ground_truth), other_truth = channel0(res.other_ground_truth),
-                    visible_truth = channel0(res.visible_truth);
+                    visible_truth = channel0(reference::reference_ao(rays, res.position, *gbuffer.buffers.normal, camera, ref,
+                                                                     pool, reference::AoOccluders::Visible));
     const Mask covered = coverage_mask(res.position), edges = depth_edge_mask(res.position);
     const ErrorMetrics blindness = compare(visible_truth, truth, covered);
     res.blindness_rmse = blindness.rmse;

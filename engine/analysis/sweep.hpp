@@ -98,9 +98,8 @@ struct SweepResult {
     std::size_t covered = 0, edge_pixels = 0;
     reference::AoImage ground_truth;
     reference::AoImage other_ground_truth;  // the other weighting (uniform if the truth is cosine)
-    // The same estimand with only the occluders the camera sees (reference/visible_occluders.hpp),
-    // and its RMSE against the ground truth: the screen-space blindness no method can remove.
-    reference::AoImage visible_truth;
+    // The same estimand with only the occluders the camera sees (reference/visible_occluders.hpp)
+    // against the ground truth: the screen-space blindness no method can remove.
     double blindness_rmse = 0.0, blindness_bias = 0.0;
     ImageRGBA32F position;
     std::vector<SweepRow> rows;

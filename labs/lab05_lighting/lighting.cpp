@@ -14,7 +14,6 @@
 namespace tessera::shaders {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 constexpr float kMinLightDistance = 1e-3f;  // inverse-square falloff is infinite at d = 0
 constexpr float kMaxRadiance = 1e30f;
 
@@ -45,7 +44,7 @@ vec3<Float> lighting_fragment(const SurfaceInputs<Float>& in, const LightingUnif
         // specular BRDFs (u.specular, u.shininess) under the cosine law; nothing from behind
         // the surface, decided per lane. The eye is at the view-space origin, or along +Z from
         // everywhere when u.orthographic. pow() is given.
-        (void)light, (void)range_window<Float>, (void)kPi, (void)kMinLightDistance;
+        (void)light, (void)range_window<Float>, (void)kMinLightDistance;
     }
     // TODO 4: add the emission.
     // TODO 5: under AoApply::All, the lecture's last step: the final AO multiplies the final

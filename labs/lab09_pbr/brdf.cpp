@@ -7,14 +7,9 @@
 #include "shaders_cpp/brdf.hpp"
 
 #include "shaders_cpp/lib/invocation.hpp"
+#include "shaders_cpp/lib/math.hpp"
 
 namespace tessera::shaders {
-namespace {
-
-constexpr float kPi = 3.14159265358979f;
-
-}  // namespace
-
 // TODO 1: the Trowbridge-Reitz (GGX) distribution D of the half vector (README, "D").
 template <class Float>
 Float distribution_ggx(Float n_dot_h, Float alpha) {

@@ -13,6 +13,10 @@
 namespace tessera::shaders {
 inline namespace TESSERA_ISA_NAMESPACE {
 
+// pi and pi/2, rounded to float once, for every shader.
+inline constexpr float kPi = 3.14159265358979f;
+inline constexpr float kHalfPi = 1.57079632679490f;
+
 // 2^x. Split x = n + f with n an integer and f in [-1/2, 1/2]; 2^f by its Taylor series in
 // f ln 2 to degree 7 (truncation error < 3e-9); 2^n by writing n into the exponent field.
 // Underflows to 0 below -126 (no denormals) and overflows to +infinity above 128; NaN gives NaN.
@@ -143,8 +147,8 @@ inline Float atan2(Float y, Float x) {
     const Float ax = abs(x), ay = abs(y);
     const Float hi = max(ax, ay), lo = min(ax, ay);
     Float a = atan_unit(select(hi > 0.0f, lo / hi, Float{} + 0.0f));
-    a = select(ay > ax, 1.57079633f - a, a);
-    a = select(x < 0.0f, 3.14159265f - a, a);
+    a = select(ay > ax, kHalfPi - a, a);
+    a = select(x < 0.0f, kPi - a, a);
     return simd::sign_of(y) * a;
 }
 

@@ -138,8 +138,9 @@ void expect_raymarch_same_as_scalar(const Case& c, simd::Isa isa) {
     shaders::RayMarchUniforms u;
     shaders::raymarch_budget(c.samples, rays, u.steps);
     const std::vector<glm::vec3> directions = shaders::make_raymarch_directions(rays);
+    const shaders::RotationTexture rotations = shaders::make_raymarch_rotations(noise);
     u.directions = &directions;
-    u.noise = &noise;
+    u.rotations = &rotations;
     u.projection = glm::perspective(glm::radians(60.0f), static_cast<float>(c.width) / c.height, 0.1f, 100.0f);
     u.radius = 0.3f;
     u.thickness = 0.3f;

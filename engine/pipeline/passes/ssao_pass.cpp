@@ -139,7 +139,8 @@ private:
         const SsaoSettings& s = frame.settings.ssao;
         make_view_depth(frame);
         int rays = 1;
-        shaders::RayMarchUniforms u{nullptr, &*b.ssao_noise, frame.camera.projection, s.radius, s.bias,
+        const shaders::RotationTexture rotations = shaders::make_raymarch_rotations(*b.ssao_noise);
+        shaders::RayMarchUniforms u{nullptr, &rotations, frame.camera.projection, s.radius, s.bias,
                                     s.thickness > 0.0f ? s.thickness : s.radius, 1};
         shaders::raymarch_budget(s.samples, rays, u.steps);
         const std::vector<glm::vec3> directions = shaders::make_raymarch_directions(rays);
