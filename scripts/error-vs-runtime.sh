@@ -2,8 +2,8 @@
 # Regenerates the charts and tables of docs/error-vs-runtime.md: `tessera sweep` on the Cornell
 # box, the procedural crevice and thin-geometry scenes, and two Khronos samples (Suzanne and
 # DamagedHelmet, lit by glTF's metallic-roughness BRDF, from ../shared/assets/khronos when it is
-# there, or the folder given as the last argument), at 320x240, and the Cornell box, the
-# crevices, the thin geometry and Suzanne again at 1280x720; and `tessera filter-sweep` on the
+# there, or the folder given as the last argument), at 320x240, and all five again at
+# 1280x720; and `tessera filter-sweep` on the
 # texture-filtering plane at 1280x720. Takes about 10 minutes on 2 cores;
 # --filters runs only the texture-filtering table (under a minute), --khronos only the samples,
 # --only NAME only one of the sweeps (cornell, crevices, thin, or one of them with _720p: a few
@@ -59,9 +59,11 @@ filters() {
 # The tables in docs/error-vs-runtime.md, between <!-- sweep:NAME --> and <!-- /sweep:NAME -->.
 tables() {
   mkdir -p out/sweep
-  for name in cornell crevices thin cornell_720p crevices_720p thin_720p suzanne_720p suzanne helmet; do
+  for name in cornell crevices thin cornell_720p crevices_720p thin_720p suzanne_720p helmet_720p suzanne helmet; do
     [[ -f "$docs/$name/report.md" ]] || continue
-    awk '/^\| configuration/{t=1} t&&/^$/{exit} t' "$docs/$name/report.md" >out/sweep/table.md
+    # The table, and the list of what the fronts show right below it.
+    awk '/^\| configuration/{t=1} !t{next} /^$/{if (blank) exit; blank=1; print; next}
+         blank && !/^- Pareto fronts/{exit} {print}' "$docs/$name/report.md" >out/sweep/table.md
     awk -v name="$name" -v table=out/sweep/table.md '
       $0 == "<!-- sweep:" name " -->" { print; while ((getline line < table) > 0) print line; skip = 1; next }
       $0 == "<!-- /sweep:" name " -->" { skip = 0 }
@@ -73,6 +75,7 @@ khronos_samples() {
     run suzanne "$suzanne" --ssao-radius 0.25 "${small[@]}"
     run helmet "$helmet" --ssao-radius 0.1 "${small[@]}"
     run suzanne_720p "$suzanne" --ssao-radius 0.25 "${large[@]}"
+    run helmet_720p "$helmet" --ssao-radius 0.1 "${large[@]}"
   else
     echo "error-vs-runtime: the Khronos samples are not in $khronos; skipping them" >&2
   fi

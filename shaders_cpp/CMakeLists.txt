@@ -9,9 +9,9 @@
 # (emitted by every object that uses one), the linker keeps the base one, which every CPU
 # runs. Our own inline code is kept apart per instruction set by name
 # (engine/simd/isa_namespace.hpp).
-set(tessera_shader_sources gbuffer.cpp texture.cpp brdf.cpp ssao_kernel.cpp ssao.cpp gtao.cpp ssao_raymarch.cpp blur.cpp lighting.cpp composite.cpp)
+set(tessera_shader_sources gbuffer.cpp texture.cpp brdf.cpp ssao_kernel.cpp ssao.cpp gtao.cpp ssao_raymarch.cpp ssao_upsample.cpp blur.cpp lighting.cpp composite.cpp)
 # The shaders the engine also runs on lanes.
-set(tessera_lane_shader_sources gbuffer.cpp ssao.cpp gtao.cpp ssao_raymarch.cpp blur.cpp brdf.cpp lighting.cpp composite.cpp)
+set(tessera_lane_shader_sources gbuffer.cpp ssao.cpp gtao.cpp ssao_raymarch.cpp ssao_upsample.cpp blur.cpp brdf.cpp lighting.cpp composite.cpp)
 list(TRANSFORM tessera_lane_shader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(tessera_lane_shader_sources ${tessera_lane_shader_sources} PARENT_SCOPE)
 

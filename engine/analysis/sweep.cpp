@@ -130,6 +130,32 @@ std::vector<SweepConfig> standard_configs(const std::vector<int>& counts) {
     return out;
 }
 
+FrontComparison compare_fronts(const std::vector<SweepRow>& rows, AoMethod method, AoMethod other) {
+    // The best configuration of method m among those that fit budget t (nullptr: none does).
+    auto best_within = [&](AoMethod m, double t) {
+        const SweepRow* best = nullptr;
+        for (const SweepRow& row : rows)
+            if (row.config.method == m && row.time.median_ms <= t && (!best || row.all.rmse < best->all.rmse)) best = &row;
+        return best;
+    };
+    std::vector<double> budgets;
+    for (const SweepRow& row : rows) budgets.push_back(row.time.median_ms);
+    std::sort(budgets.begin(), budgets.end());
+    FrontComparison c;
+    for (double t : budgets) {
+        const SweepRow* theirs = best_within(other, t);
+        if (!theirs) continue;
+        const SweepRow* ours = best_within(method, t);
+        if (ours && ours->all.rmse < theirs->all.rmse) continue;
+        c.below_everywhere = false;
+        c.budget_ms = t;
+        c.other_best = theirs->config.name(), c.other_best_rmse = theirs->all.rmse;
+        if (ours) c.best = ours->config.name(), c.best_rmse = ours->all.rmse;
+        break;
+    }
+    return c;
+}
+
 std::vector<DeferredVariant> deferred_variants() {
     std::vector<DeferredVariant> v(3);
     v[0].name = "deferred, AO on ambient", v[0].image = "deferred_final.png", v[0].error_map = "final_error.png";

@@ -107,6 +107,23 @@ struct SweepResult {
     WholeImage whole;
 };
 
+// Whether one method's Pareto front lies below another's at every time budget: for every t at
+// which `other` has some configuration (median time <= t), `method` has one at most as slow
+// with a lower RMSE. The fronts are step functions that change only at the rows' times, so
+// those are the budgets checked. Where it does not hold, the first (smallest) budget where it
+// fails, with each method's best configuration there (`best` is empty when `method` has none
+// yet).
+struct FrontComparison {
+    bool below_everywhere = true;
+    double budget_ms = 0.0;
+    std::string best, other_best;
+    double best_rmse = 0.0, other_best_rmse = 0.0;
+};
+FrontComparison compare_fronts(const std::vector<SweepRow>& rows, AoMethod method, AoMethod other);
+// The ray march's front against the kernels' (every shape and variant) and GTAO's, in words:
+// a line each, for the report and the command's output.
+std::string describe_fronts(const SweepResult& result);
+
 // Called as work completes: what was just done, steps done, steps in all.
 using SweepProgress = std::function<void(const std::string& what, int done, int total)>;
 

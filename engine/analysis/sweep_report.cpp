@@ -123,6 +123,13 @@ std::string report(const SweepResult& r, const SweepSettings& s) {
              fmt("%.1f %%", 100.0 * row.edges.over_threshold) + " | " + fmt("%.4f", row.bias_rmse) + " | " +
              fmt("%.4f", row.mismatch_rmse) + " | " + fmt("%.4f", row.variance_rmse) + " | " + fmt("%.4f", row.other_weighting_rmse) + " | " + (row.pareto ? "yes" : "") + " |\n";
     }
+    // The fronts, as a list right below the table (scripts/error-vs-runtime.sh copies both).
+    m += "\n";
+    const std::string fronts = describe_fronts(r);
+    for (std::size_t a = 0, b; a < fronts.size(); a = b + 1) {
+        b = fronts.find('\n', a);
+        m += "- " + fronts.substr(a, b - a) + "\n";
+    }
     if (!r.has_whole_image) return m;
     const WholeImage& w = r.whole;
     m += "\n## The whole image\n\n";
@@ -159,6 +166,23 @@ std::string report(const SweepResult& r, const SweepSettings& s) {
 }
 
 }  // namespace
+
+std::string describe_fronts(const SweepResult& r) {
+    std::string m;
+    for (AoMethod other : {AoMethod::Kernel, AoMethod::Gtao}) {
+        const FrontComparison c = compare_fronts(r.rows, AoMethod::RayMarch, other);
+        m += "Pareto fronts: the ray march's against " + std::string(other == AoMethod::Kernel ? "the kernels'" : "GTAO's") + ": ";
+        if (c.below_everywhere) {
+            m += "below at every time budget.\n";
+            continue;
+        }
+        m += "not below at " + fmt("%.2f", c.budget_ms) + " ms, where the best of " + ao_method_name(other) + " is " + c.other_best +
+             " (RMSE " + fmt("%.4f", c.other_best_rmse) + ") and " +
+             (c.best.empty() ? std::string("no ray march is that fast") : "the ray march's " + c.best + " (RMSE " + fmt("%.4f", c.best_rmse) + ")") +
+             ".\n";
+    }
+    return m;
+}
 
 std::vector<std::filesystem::path> write_sweep(const std::filesystem::path& dir, const SweepResult& r,
                                                const SweepSettings& s) {

@@ -69,6 +69,7 @@ int run_sweep(SweepOptions& o) {
     std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->time.median_ms < b->time.median_ms; });
     for (const analysis::SweepRow* row : front)
         std::printf("  Pareto: %-48s %8.2f ms  RMSE %.4f\n", row->config.name().c_str(), row->time.median_ms, row->all.rmse);
+    std::printf("%s", analysis::describe_fronts(result).c_str());
     std::printf("wrote %zu files to %s/\n", written.size(), o.out.c_str());
     return 0;
 }

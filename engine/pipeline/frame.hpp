@@ -16,6 +16,7 @@
 #include "core/thread_pool.hpp"
 #include "pipeline/settings.hpp"
 #include "scene/scene.hpp"
+#include "shaders_cpp/lib/invocation.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
 
 namespace tessera {
@@ -115,15 +116,24 @@ inline BreakAt break_at(const RenderSettings& s, const char* stage) {
     return {s.break_x, s.break_y};
 }
 
-// Runs fn(x, y) for every pixel, in parallel over bands of rows. Each pixel's value must
-// depend only on its inputs, never on which band or thread computes it.
+// Runs fn(block) for bands of 8 full rows of a width x height grid (block.step 1), in
+// parallel: how a screen pass hands its pixels to a shader's block entry point. Each pixel's
+// value must depend only on its inputs, never on which band or thread computes it.
 template <class Fn>
-void for_each_pixel(ThreadPool& pool, int width, int height, const Fn& fn) {
+void for_each_band(ThreadPool& pool, int width, int height, const Fn& fn) {
     constexpr int kBand = 8;
     const int bands = (height + kBand - 1) / kBand;
     pool.parallel_for(static_cast<std::size_t>(bands), [&](std::size_t b) {
-        const int y0 = static_cast<int>(b) * kBand, y1 = std::min(y0 + kBand, height);
-        for (int y = y0; y < y1; ++y)
+        const int y0 = static_cast<int>(b) * kBand;
+        fn(shaders::Block{0, width, y0, std::min(y0 + kBand, height), 1});
+    });
+}
+
+// Runs fn(x, y) for every pixel, in parallel over the same bands.
+template <class Fn>
+void for_each_pixel(ThreadPool& pool, int width, int height, const Fn& fn) {
+    for_each_band(pool, width, height, [&](const shaders::Block& band) {
+        for (int y = band.j_begin; y < band.j_end; ++y)
             for (int x = 0; x < width; ++x) fn(x, y);
     });
 }

@@ -1,6 +1,7 @@
 // The SSAO variants the sweep compares: full-sphere kernel, no noise, half resolution and
 // GTAO, checked on planes whose AO is known in closed form.
 #include <cmath>
+#include <cstring>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include "reference/reference_ao.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
 #include "shaders_cpp/ssao_raymarch.hpp"
+#include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
@@ -165,6 +167,25 @@ TEST(HalfResolution, StaysCloseToFullResolution) {
     for (std::size_t i = 0; i < full.buffers.ssao->texels().size(); ++i)
         diff += std::fabs(full.buffers.ssao->texels()[i] - half.buffers.ssao->texels()[i]);
     EXPECT_GT(diff, 0.0) << "half resolution gave exactly the full-resolution image";
+}
+
+// Every method's half-resolution frame upsamples on the lanes, to the bits of the scalar
+// instantiation (--scalar-shaders), with the grid's depth buffer reported.
+TEST(HalfResolution, UpsamplesOnTheLanesToTheScalarBits) {
+    const Scene s = test::floor_and_wall();
+    for (AoMethod m : {AoMethod::Kernel, AoMethod::Gtao, AoMethod::RayMarch}) {
+        SCOPED_TRACE(ao_method_name(m));
+        RenderSettings rs = ao_settings(m, true);
+        rs.width = 97, rs.height = 71;  // odd: the grid's last column and row stand alone
+        const FrameResult wide = render_frame(s, rs);
+        rs.scalar_shaders = true;
+        const FrameResult scalar = render_frame(s, rs);
+        EXPECT_EQ(wide.report.shader_path("ssao_upsample"), simd::isa_name(simd::available_isas().front()));
+        EXPECT_EQ(scalar.report.shader_path("ssao_upsample"), "scalar");
+        EXPECT_TRUE(wide.buffers.ssao_view_z.has_value()) << "the upsampling reads the depth buffer";
+        ASSERT_EQ(wide.buffers.ssao->bytes(), scalar.buffers.ssao->bytes());
+        EXPECT_EQ(std::memcmp(wide.buffers.ssao->data(), scalar.buffers.ssao->data(), wide.buffers.ssao->bytes()), 0);
+    }
 }
 
 TEST(Gtao, LeavesOutTheKernel) {

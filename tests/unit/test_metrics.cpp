@@ -6,6 +6,7 @@
 
 #include "analysis/chart.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/sweep.hpp"
 
 namespace tessera {
 namespace {
@@ -101,6 +102,43 @@ TEST(Chart, ParetoFrontKeepsOnlyUnbeatenPoints) {
     EXPECT_EQ(front[0], 0u);
     EXPECT_EQ(front[1], 1u);
     EXPECT_EQ(front[2], 3u);
+}
+
+analysis::SweepRow row(AoMethod method, int samples, double ms, double rmse) {
+    analysis::SweepRow r;
+    r.config.method = method, r.config.samples = samples;
+    r.time.median_ms = ms, r.all.rmse = rmse;
+    return r;
+}
+
+TEST(Sweep, AFrontIsBelowOnlyWhereEveryBudgetHasABetterPoint) {
+    using analysis::compare_fronts;
+    const AoMethod K = AoMethod::Kernel, R = AoMethod::RayMarch;
+    // The ray march better at every kernel point's time, and first: below everywhere.
+    std::vector<analysis::SweepRow> rows = {row(K, 4, 2.0, 0.20), row(K, 16, 5.0, 0.15), row(R, 4, 1.5, 0.12), row(R, 16, 4.0, 0.05)};
+    EXPECT_TRUE(compare_fronts(rows, R, K).below_everywhere);
+    EXPECT_FALSE(compare_fronts(rows, K, R).below_everywhere);
+    // A faster kernel point than any ray march: fails at that budget, with no ray march yet.
+    rows.push_back(row(K, 1, 1.0, 0.30));
+    analysis::FrontComparison c = compare_fronts(rows, R, K);
+    EXPECT_FALSE(c.below_everywhere);
+    EXPECT_EQ(c.budget_ms, 1.0);
+    EXPECT_TRUE(c.best.empty());
+    EXPECT_EQ(c.other_best_rmse, 0.30);
+    // A ray march point as fast with as much error is not below: equal is not better.
+    rows.push_back(row(R, 1, 1.0, 0.30));
+    c = compare_fronts(rows, R, K);
+    EXPECT_FALSE(c.below_everywhere);
+    EXPECT_EQ(c.best_rmse, 0.30);
+    rows.back().all.rmse = 0.29;
+    EXPECT_TRUE(compare_fronts(rows, R, K).below_everywhere);
+    // A kernel point that beats the ray march's best at its own time, later on.
+    rows.push_back(row(K, 64, 4.5, 0.04));
+    c = compare_fronts(rows, R, K);
+    EXPECT_FALSE(c.below_everywhere);
+    EXPECT_EQ(c.budget_ms, 4.5);
+    EXPECT_EQ(c.best_rmse, 0.05);
+    EXPECT_EQ(c.other_best_rmse, 0.04);
 }
 
 TEST(Chart, SvgHasEverySeriesAndPoint) {

@@ -19,6 +19,7 @@
 #include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
 #include "shaders_cpp/ssao_raymarch.hpp"
+#include "shaders_cpp/ssao_upsample.hpp"
 #include "simd/dispatch.hpp"
 
 namespace tessera {
@@ -182,6 +183,57 @@ INSTANTIATE_TEST_SUITE_P(Cases, SsaoWide,
                                          Case{"center_offset", 45, 29, 32, 1, 0.02f, false},
                                          Case{"constant_noise", 40, 25, 16, 1, 0.0f, true}),
                          [](const testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+// The half-resolution upsampling's lanes against its scalar instantiation: odd and even
+// sizes (the last grid cell alone at an odd edge), holes, and rows whose tails are shorter
+// than the lane count.
+TEST(SsaoUpsample, LanesEqualTheScalarInstantiationBitForBit) {
+    for (const auto& [w, h] : {std::pair{61, 37}, std::pair{64, 30}, std::pair{3, 5}}) {
+        const GBuffer g(w, h, 11);
+        const ImageR32F view_depth = shaders::view_depth_of(g.position);
+        ImageR32F low((w + 1) / 2, (h + 1) / 2);
+        Pcg32 rng(5);
+        for (int j = 0; j < low.height(); ++j)
+            for (int i = 0; i < low.width(); ++i) low.at(i, j) = rng.next_float();
+        const shaders::UpsampleInputs in{low, view_depth};
+        for (simd::Isa isa : simd::available_isas()) {
+            SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " on " + simd::isa_name(isa));
+            ImageR32F out(w, h, -7.0f);
+            simd::with_lane_type(isa, [&]<class Float>() { shaders::upsample_block<Float>({0, w, 0, h, 1}, in, out); });
+            int differing = 0;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const float scalar = shaders::upsample_nearest_depth(x, y, in);
+                    if (std::memcmp(&scalar, &out.at(x, y), sizeof(float)) != 0 && ++differing <= 5)
+                        ADD_FAILURE() << "pixel (" << x << ", " << y << "): scalar " << scalar << ", lanes " << out.at(x, y);
+                }
+            EXPECT_EQ(differing, 0);
+        }
+    }
+}
+
+// Nearest depth, not nearest position: across a silhouette a pixel takes the AO of the grid
+// cell on its own surface, even where the cell it lies on belongs to the other one.
+TEST(SsaoUpsample, TakesTheCellNearestInDepth) {
+    // 6x2 pixels: columns 0-2 a near surface (z = -1), 3-5 a far one (z = -5), column 5 of
+    // row 0 nothing. The grid (3x1) holds AO 0.1, 0.5 and 0.9 at columns 0, 2 and 4.
+    ImageR32F view_depth(6, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 6; ++x) view_depth.at(x, y) = x < 3 ? -1.0f : -5.0f;
+    view_depth.at(5, 0) = -std::numeric_limits<float>::infinity();
+    ImageR32F low(3, 1);
+    low.at(0, 0) = 0.1f, low.at(1, 0) = 0.5f, low.at(2, 0) = 0.9f;
+    const shaders::UpsampleInputs in{low, view_depth};
+    EXPECT_EQ(shaders::upsample_nearest_depth(0, 0, in), 0.1f);
+    EXPECT_EQ(shaders::upsample_nearest_depth(2, 1, in), 0.5f);
+    // Pixel 3 lies between cells 1 (column 2, near) and 2 (column 4, far): it is far.
+    EXPECT_EQ(shaders::upsample_nearest_depth(3, 0, in), 0.9f);
+    EXPECT_EQ(shaders::upsample_nearest_depth(3, 1, in), 0.9f);
+    // Pixel 4 is on cell 2 but would look at cell 1 too: its own depth wins.
+    EXPECT_EQ(shaders::upsample_nearest_depth(4, 1, in), 0.9f);
+    // Where nothing was drawn, nothing is occluded.
+    EXPECT_EQ(shaders::upsample_nearest_depth(5, 0, in), 1.0f);
+}
 
 TEST(SsaoWidePath, TheBaselineIsAlwaysAvailable) {
     const auto isas = simd::available_isas();

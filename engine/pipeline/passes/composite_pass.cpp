@@ -33,12 +33,8 @@ public:
             });
             return;
         }
-        constexpr int kBand = 8;
         simd::with_lane_type(isa, [&]<class Float>() {
-            frame.pool.parallel_for(static_cast<std::size_t>((h + kBand - 1) / kBand), [&](std::size_t band) {
-                const int y0 = static_cast<int>(band) * kBand;
-                shaders::composite_block<Float>({0, w, y0, std::min(h, y0 + kBand), 1}, hdr, u, out);
-            });
+            for_each_band(frame.pool, w, h, [&](const shaders::Block& band) { shaders::composite_block<Float>(band, hdr, u, out); });
         });
     }
 };

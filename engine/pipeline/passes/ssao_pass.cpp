@@ -15,30 +15,11 @@
 #include "shaders_cpp/gtao.hpp"
 #include "shaders_cpp/ssao.hpp"
 #include "shaders_cpp/ssao_raymarch.hpp"
+#include "shaders_cpp/ssao_upsample.hpp"
 #include "simd/dispatch.hpp"
 
 namespace tessera {
 namespace {
-
-// Of the (up to) four half-resolution samples around full-resolution pixel (x, y), the one
-// whose surface depth is closest to the pixel's own: "nearest-depth upsampling", which keeps
-// AO from bleeding across silhouettes as bilinear upsampling would.
-float upsample_nearest_depth(int x, int y, const ImageR32F& low, const ImageRGBA32F& position) {
-    const glm::vec4 p = position.at(x, y);
-    if (p.w == 0.0f) return 1.0f;
-    const int i0 = x / 2, j0 = y / 2;
-    const int i1 = x % 2 == 1 ? std::min(i0 + 1, low.width() - 1) : std::max(i0 - 1, 0);
-    const int j1 = y % 2 == 1 ? std::min(j0 + 1, low.height() - 1) : std::max(j0 - 1, 0);
-    float best = low.at(i0, j0), best_dz = INFINITY;
-    for (int j : {j0, j1})
-        for (int i : {i0, i1}) {
-            const glm::vec4 s = position.at(std::min(2 * i, position.width() - 1), std::min(2 * j, position.height() - 1));
-            if (s.w == 0.0f) continue;
-            const float dz = std::fabs(s.z - p.z);
-            if (dz < best_dz) best_dz = dz, best = low.at(i, j);
-        }
-    return best;
-}
 
 // The lane type the kernel SSAO runs on this frame (none: one pixel at a time).
 std::optional<simd::Isa> ssao_isa(const RenderSettings& s) {
@@ -87,7 +68,8 @@ public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"ssao", {"position", "normal", "ssao_noise"}, {{"ssao", "r32f"}}, {}};
         if (frame.settings.ssao.method == AoMethod::Kernel) d.inputs.emplace_back("ssao_kernel");
-        if (frame.settings.ssao.method != AoMethod::Gtao) {  // GTAO reads positions, the others depth
+        // GTAO reads positions, the others depth, as does the half-resolution upsampling.
+        if (frame.settings.ssao.method != AoMethod::Gtao || frame.settings.ssao.half_resolution) {
             d.outputs.push_back({"ssao_view_z", "r32f"});
             d.always_written.emplace_back("ssao_view_z");
         }
@@ -106,17 +88,31 @@ public:
         ImageR32F low;
         if (step == 2) low = ImageR32F((w + 1) / 2, (h + 1) / 2, Uninitialized{});
         ImageR32F& grid = step == 2 ? low : ao;
+        if (s.method != AoMethod::Gtao || step == 2) make_view_depth(frame);
         if (s.method == AoMethod::Gtao) run_gtao(frame, grid, step);
         else if (s.method == AoMethod::RayMarch) run_raymarch(frame, grid, step);
         else run_kernel(frame, grid, step);
-        if (step == 2)
-            for_each_pixel(frame.pool, w, h, [&](int x, int y) { ao.at(x, y) = upsample_nearest_depth(x, y, low, *b.position); });
+        if (step == 2) upsample(frame, low, ao);
     }
 
 private:
+    // Half resolution: the AO grid to every pixel (shaders_cpp/ssao_upsample.cpp), on the same
+    // lanes as the AO itself.
+    static void upsample(FrameContext& frame, const ImageR32F& low, ImageR32F& ao) {
+        const shaders::UpsampleInputs in{low, *frame.buffers.ssao_view_z};
+        const std::optional<simd::Isa> isa = vector_isa(frame.settings, "ssao");
+        frame.report.shader_paths.emplace_back("ssao_upsample", simd::path_name(isa));
+        if (!isa) {
+            for_each_pixel(frame.pool, ao.width(), ao.height(), [&](int x, int y) { ao.at(x, y) = shaders::upsample_nearest_depth(x, y, in); });
+            return;
+        }
+        simd::with_lane_type(isa, [&]<class Float>() {
+            for_each_band(frame.pool, ao.width(), ao.height(), [&](const shaders::Block& band) { shaders::upsample_block<Float>(band, in, ao); });
+        });
+    }
+
     static void run_kernel(FrameContext& frame, ImageR32F& out, int step) {
         FrameBuffers& b = frame.buffers;
-        make_view_depth(frame);
         const shaders::SsaoUniforms u = ssao_uniforms(b, frame.camera, frame.settings);
         const shaders::SsaoInputs in{*b.position, *b.normal, *b.ssao_view_z};
         const std::optional<simd::Isa> isa = ssao_path(frame);
@@ -137,7 +133,6 @@ private:
     static void run_raymarch(FrameContext& frame, ImageR32F& out, int step) {
         FrameBuffers& b = frame.buffers;
         const SsaoSettings& s = frame.settings.ssao;
-        make_view_depth(frame);
         int rays = 1;
         const shaders::RotationTexture rotations = shaders::make_raymarch_rotations(*b.ssao_noise);
         shaders::RayMarchUniforms u{nullptr, &rotations, frame.camera.projection, s.radius, s.bias,
