@@ -8,7 +8,8 @@ add_library(tessera_core_objects OBJECT
   core/debug_break.cpp
   core/color.cpp
   core/thread_pool.cpp
-  core/allocator.cpp)
+  core/allocator.cpp
+  core/memory_ledger.cpp)
 target_include_directories(tessera_core_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(tessera_core_objects PUBLIC glm::glm Threads::Threads PRIVATE tessera_warnings)
 add_library(tessera_core STATIC $<TARGET_OBJECTS:tessera_core_objects>)
@@ -25,6 +26,7 @@ add_library(tessera_engine_objects OBJECT
   scene/mip_chain.cpp
   scene/tangents.cpp
   scene/textured_plane.cpp
+  scene/sphere_grid.cpp
   scene/scene_source.cpp
   raster/clipper.cpp
   raster/setup.cpp

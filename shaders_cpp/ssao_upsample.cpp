@@ -1,6 +1,8 @@
 // Stage 2c, nearest-depth upsampling: one source for one pixel (Float = float) and W pixels.
 #include "shaders_cpp/ssao_upsample.hpp"
 
+#include <algorithm>
+
 #include "shaders_cpp/lib/math.hpp"
 #include "shaders_cpp/lib/texture.hpp"
 
@@ -15,11 +17,15 @@ Float upsample_nearest_depth_fragment(const Invocation<Float>& inv, const Upsamp
     // (clamped at the borders, where the two are the same cell). Lanes past the invocation's
     // count, beyond the right edge, are clamped to it: never stored, they must still read
     // inside the images.
+    // (The lanes of an invocation share a row, so the rows are plain integers. x / 2 and
+    // x != 2 i0, not x >> 1 and x & 1: clang 14 crashes on the shifts' form in the fuzz build.)
     const int width = in.view_depth.width();
-    const Int x = min(inv.pixel_x(), Int{} + (width - 1)), y = inv.pixel_y();
-    const Int i0 = x >> 1, j0 = y >> 1;
-    const Int i1 = select((x & 1) != 0, min(i0 + 1, Int{} + (in.low.width() - 1)), max(i0 - 1, Int{} + 0));
-    const Int j1 = select((y & 1) != 0, min(j0 + 1, Int{} + (in.low.height() - 1)), max(j0 - 1, Int{} + 0));
+    const Int x = min(inv.pixel_x(), Int{} + (width - 1));
+    const Int i0 = x / 2;
+    const Int i1 = select(x != i0 * 2, min(i0 + 1, Int{} + (in.low.width() - 1)), max(i0 - 1, Int{} + 0));
+    const int y = inv.j * inv.step, row0 = y >> 1;
+    const int row1 = (y & 1) != 0 ? std::min(row0 + 1, in.low.height() - 1) : std::max(row0 - 1, 0);
+    const Int j0 = Int{} + row0, j1 = Int{} + row1;
     // Of the four cells, in this order (the first of equally near cells wins), the one whose
     // surface (the full-resolution pixel it was computed at) is nearest in depth. A background
     // cell (depth -infinity) is never nearer; if all four are, the first cell is used.

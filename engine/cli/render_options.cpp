@@ -53,7 +53,7 @@ const std::vector<NumberOption>& number_options() {
 
 void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) {
     o->settings.threads = std::max(1u, std::thread::hardware_concurrency());
-    cmd->add_option("scene", o->scene, "a .gltf/.glb file, or 'cornell' for the built-in Cornell box")->required();
+    cmd->add_option("scene", o->scene, "a .gltf/.glb file, or a built-in scene: 'cornell' (the Cornell box), 'plane' (texture filtering), 'spheres_grid' (1 M triangles)")->required();
     cmd->add_option("--width", o->settings.width, "image width in pixels")->capture_default_str();
     cmd->add_option("--height", o->settings.height, "image height in pixels")->capture_default_str();
     cmd->add_option("--threads", o->settings.threads, "worker threads; 0 runs everything on the calling thread")

@@ -31,6 +31,9 @@ std::string frame_report_json(const FrameReport& r) {
     }
     j["buffer_bytes_total"] = total;
     j["memory_estimate_bytes"] = r.memory_estimate;
+    // Every reservation of the frame's memory ledger, in order (a pass's are released at its end).
+    j["memory_reservations"] = nlohmann::ordered_json::array();
+    for (const auto& [what, bytes] : r.memory_parts) j["memory_reservations"].push_back({{"what", what}, {"bytes", bytes}});
     j["varyings"] = r.varyings;
     j["shader_paths"] = nlohmann::ordered_json::object();
     for (const auto& [stage, path] : r.shader_paths) j["shader_paths"][stage] = path;

@@ -13,6 +13,7 @@
 
 #include "core/debug_break.hpp"
 #include "core/image.hpp"
+#include "core/memory_ledger.hpp"
 #include "core/thread_pool.hpp"
 #include "pipeline/settings.hpp"
 #include "scene/scene.hpp"
@@ -81,7 +82,10 @@ struct FrameReport {
     std::string scene;
     std::string camera;
     std::string depth_mode = "standard";
-    std::uint64_t memory_estimate = 0;  // bytes, estimated before allocating
+    // Bytes: the peak of the frame's memory ledger, every part reserved before it was
+    // allocated (buffers, shaded vertices, set-up triangles, bins); memory_parts lists them.
+    std::uint64_t memory_estimate = 0;
+    std::vector<std::pair<std::string, std::uint64_t>> memory_parts;
 
     // The path that ran for `stage` (see shader_paths), or "none" if the frame did not run it.
     std::string shader_path(const std::string& stage) const {
@@ -108,6 +112,9 @@ struct FrameContext {
     ThreadPool& pool;
     FrameBuffers buffers;
     FrameReport report;
+    // What the frame allocates, counted before it does (core/memory_ledger.hpp): render_frame
+    // reserves the buffers, the passes their geometry and bins.
+    MemoryLedger memory;
 };
 
 // Where a pass should call tessera_debug_break() (--break-pixel), if anywhere.

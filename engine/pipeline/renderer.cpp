@@ -76,26 +76,24 @@ std::uint64_t texel_bytes(const std::string& format) {
     return 4;  // r32f, rgba8_srgb
 }
 
-// An upper bound of what the frame will allocate, computed before anything is: the planned
-// buffers, every draw's shaded vertices, and every triangle set up, binned once, with
-// the most varyings a G-buffer interpolates (16 floats per corner: view position and normal,
-// uv0, COLOR_0, tangent).
-std::uint64_t estimate_frame_bytes(const Scene& scene, const RenderSettings& s, const FramePlan& plan, std::uint64_t& triangles) {
+// What the frame holds whatever its size: the pass list, the report, each draw's uniforms and
+// draw call, the pool's tasks, each worker's tile scratch (tile_visibility.hpp). Measured by
+// tests/memory (tens of KiB for the test scenes) and rounded well up.
+constexpr std::uint64_t kBookkeepingBytes = 1u << 20;
+constexpr std::uint64_t kPerDrawBytes = 2048;
+
+// Reserves, before anything is allocated, the frame's buffers (every planned buffer at its
+// format's size; the kernel and noise at theirs) and its bookkeeping. The passes reserve the
+// rest (geometry, bins, temporaries) as they come to allocate it.
+void reserve_buffers(const Scene& scene, const RenderSettings& s, const FramePlan& plan, MemoryLedger& memory) {
     const auto pixels = static_cast<std::uint64_t>(s.width) * static_cast<std::uint64_t>(s.height);
-    std::uint64_t bytes = 0;
+    std::uint64_t bytes = kBookkeepingBytes + kPerDrawBytes * scene.instances.size();
     for (const auto& b : plan.buffers)
-        if (b.name != "ssao_kernel" && b.name != "ssao_noise") bytes += pixels * texel_bytes(b.format);
-    constexpr std::uint64_t kVaryingFloats = 16;
-    std::uint64_t vertices = 0;
-    triangles = 0;
-    for (const auto& inst : scene.instances) {
-        const Mesh& m = scene.meshes[static_cast<std::size_t>(inst.mesh)];
-        vertices += m.positions.size();
-        triangles += m.indices.size() / 3;
-    }
-    bytes += vertices * (sizeof(glm::vec4) + kVaryingFloats * sizeof(float));
-    bytes += triangles * (sizeof(raster::SetupTriangle) + sizeof(std::uint32_t) + 3 * kVaryingFloats * sizeof(float));
-    return bytes;
+        bytes += b.name == "ssao_kernel" ? static_cast<std::uint64_t>(s.ssao.samples) * sizeof(glm::vec3)
+                 : b.name == "ssao_noise" ? sizeof(shaders::NoiseTexture)
+                                          : pixels * texel_bytes(b.format);
+    // One reservation, so that a refusal names the whole of it.
+    memory.reserve(bytes, "the " + std::to_string(plan.buffers.size()) + " buffers and the bookkeeping");
 }
 
 }  // namespace
@@ -111,7 +109,7 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
     if (pool.thread_count() != settings.threads)
         throw std::invalid_argument("render_frame: a pool of " + std::to_string(pool.thread_count()) +
                                     " threads for settings.threads = " + std::to_string(settings.threads));
-    FrameContext frame{scene, settings, resolve_camera(scene, settings), pool, {}, {}};
+    FrameContext frame{scene, settings, resolve_camera(scene, settings), pool, {}, {}, {}};
     frame.report.threads = settings.threads;
     frame.report.tile = settings.tile;
     frame.report.width = settings.width;
@@ -136,17 +134,16 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
     const auto passes = make_deferred_pipeline();
     const FramePlan plan = plan_frame(passes, frame, requested);
     std::uint64_t triangles = 0;
-    const std::uint64_t estimate = estimate_frame_bytes(scene, settings, plan, triangles);
+    for (const auto& inst : scene.instances) triangles += scene.meshes[static_cast<std::size_t>(inst.mesh)].indices.size() / 3;
     if (triangles > settings.max_triangles)
         throw InputError(scene.source + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
                          std::to_string(settings.max_triangles) + " (--max-triangles)");
-    const std::uint64_t budget = effective_memory_budget(settings);
-    if (estimate > budget)
-        throw InputError(scene.source + ": this frame needs an estimated " + std::to_string(estimate >> 20) +
-                         " MiB, more than the memory budget of " + std::to_string(budget >> 20) +
-                         " MiB (--memory-budget; lower --width/--height or ask for fewer --outputs)");
-    frame.report.memory_estimate = estimate;
+    frame.memory = MemoryLedger(effective_memory_budget(settings), scene.source,
+                                "--memory-budget; lower --width/--height or ask for fewer --outputs");
+    reserve_buffers(scene, settings, plan, frame.memory);
     run_plan(plan, frame);
+    frame.report.memory_estimate = frame.memory.peak();
+    frame.report.memory_parts = frame.memory.entries();
     frame.report.buffers = allocated_buffers(frame.buffers);
     if (const auto failure = check_frame(frame.buffers, scene, settings, &pool)) warn(failure->message);
     return {std::move(frame.buffers), std::move(frame.report)};

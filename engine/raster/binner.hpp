@@ -2,9 +2,17 @@
 // Binning: every set-up triangle is appended to the list of each screen tile its bounding box
 // touches. Lists keep submission order, which with a per-pixel depth test (and nothing
 // order-dependent besides) is what makes the image independent of the thread count.
+//
+// Counted first, then filled, each in parallel over ranges of triangles: the count gives every
+// range its own slots in every tile's list, in range order, so the lists are one array of
+// exactly their total size whose contents do not depend on how many ranges or threads made
+// them; and its bytes are known, and checked against the frame's memory budget, before it
+// is allocated.
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "core/thread_pool.hpp"
 #include "raster/setup.hpp"
 
 namespace tessera::raster {
@@ -19,10 +27,33 @@ struct TileGrid {
 
 struct Bins {
     TileGrid grid;
-    std::vector<std::vector<std::uint32_t>> tiles;  // triangle indices per tile, row-major
-    std::uint64_t references = 0;                   // sum of list lengths (the binning cost)
+    std::vector<std::uint64_t> first;  // tile i's references are refs[first[i], first[i + 1]), row-major
+    std::vector<std::uint32_t> refs;   // triangle indices
+    std::uint64_t references = 0;      // refs.size(): the binning cost
+
+    std::span<const std::uint32_t> tile(std::size_t i) const {
+        return {refs.data() + first[i], static_cast<std::size_t>(first[i + 1] - first[i])};
+    }
 };
 
+// The first pass, and what the second needs: where each range's references go in each tile.
+struct BinCount {
+    std::size_t ranges = 1;
+    std::vector<std::uint64_t> slots;  // [range * tiles + tile]: that range's first slot in the tile's list
+    std::uint64_t references = 0;
+    // What the lists will allocate (the count itself is already allocated).
+    std::uint64_t bin_bytes(const TileGrid& grid) const {
+        return references * sizeof(std::uint32_t) + (static_cast<std::uint64_t>(grid.count()) + 1) * sizeof(std::uint64_t);
+    }
+};
+
+// The ranges for `triangles` triangles on a pool of `threads` workers: a few per worker, of at
+// least 4096 triangles each.
+std::size_t bin_ranges(std::size_t triangles, unsigned threads);
+BinCount count_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid, std::size_t ranges, ThreadPool* pool);
+// The second pass: the lists (consumes the count's slots).
+Bins fill_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid, BinCount&& count, ThreadPool* pool);
+// Both, on the calling thread.
 Bins bin_triangles(const std::vector<SetupTriangle>& triangles, const TileGrid& grid);
 
 }  // namespace tessera::raster

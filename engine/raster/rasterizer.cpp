@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "core/error.hpp"
 #include "raster/clipper.hpp"
 #include "raster/fixed_point.hpp"
 
@@ -33,8 +35,17 @@ struct Rasterizer::ChunkOutput {
     RasterStats stats;
 };
 
-Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool)
-    : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool) {}
+Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
+    : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool),
+      ledger_(ledger), held_(ledger) {}
+
+Bins Rasterizer::bin(Reservation& memory) const {
+    const std::size_t ranges = bin_ranges(triangles_.size(), pool_.thread_count());
+    memory.add(ranges * static_cast<std::uint64_t>(grid_.count()) * sizeof(std::uint64_t), "the bins' count");
+    BinCount count = count_bins(triangles_, grid_, ranges, &pool_);
+    memory.add(count.bin_bytes(grid_), "the tiles' bins (" + std::to_string(count.references) + " references)");
+    return fill_bins(triangles_, grid_, std::move(count), &pool_);
+}
 
 void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& in) { draw_all({{draw_id, in}}); }
 
@@ -113,8 +124,27 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         for (std::size_t c = 0; c * kChunk < tri_count; ++c) items.emplace_back(d, c);
     }
     const std::size_t chunks = items.size();
+    // Each chunk reserves room for one set-up triangle per input triangle (set_up_chunk);
+    // clipping can add more, counted once they are known.
+    const auto nv = static_cast<std::uint64_t>(varying_count_);
+    const std::uint64_t per_triangle = sizeof(SetupTriangle) + 3 * nv * sizeof(float);
+    std::uint64_t submitted = 0;
+    for (const DrawCall& call : calls) submitted += call.input.indices.size() / 3;
+    Reservation chunk_memory(ledger_, submitted * per_triangle + chunks * (sizeof(ChunkOutput) + sizeof(items[0])),
+                             "set-up triangles (" + std::to_string(submitted) + " submitted)");
     std::vector<ChunkOutput> out(chunks);
     pool_.parallel_for(chunks, [&](std::size_t k) { set_up_chunk(calls[items[k].first], items[k].second, out[k]); });
+    // A chunk's vectors outgrow their reservation only through clipping. Growing once more
+    // from capacity c/2 to c holds both for a moment: c + c/2 at most, beyond what was reserved.
+    std::uint64_t grown = 0;
+    auto growth = [](std::uint64_t reserved, std::uint64_t capacity) { return capacity > reserved ? capacity + capacity / 2 - reserved : 0; };
+    for (std::size_t k = 0; k < chunks; ++k) {
+        const std::uint64_t tri_count = calls[items[k].first].input.indices.size() / 3;
+        const std::uint64_t tris = std::min<std::uint64_t>(kChunk, tri_count - items[k].second * kChunk);
+        grown += growth(tris, out[k].triangles.capacity()) * sizeof(SetupTriangle) +
+                 growth(tris * 3 * nv, out[k].varyings.capacity()) * sizeof(float);
+    }
+    if (grown) chunk_memory.add(grown, "clipped triangles' fans");
 
     // The chunks' triangles, appended in order: the offsets first, one resize, then the copies
     // in parallel (a serial append of a million triangles cost more than setting them up).
@@ -128,6 +158,22 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         stats_.clipped += o.stats.clipped;
         stats_.nonfinite += o.stats.nonfinite;
         stats_.binned += o.triangles.size();
+    }
+    // A set-up triangle finds its corners' varyings by a 32-bit offset (SetupTriangle::varyings):
+    // refuse a frame whose offsets would wrap (a budget of tens of GiB), rather than read the
+    // wrong corners.
+    if (first_varying[chunks] > UINT32_MAX || first_triangle[chunks] > UINT32_MAX)
+        throw InputError(std::to_string(first_triangle[chunks]) + " set-up triangles with " + std::to_string(varying_count_) +
+                         " varyings each are more than one frame can address (2^32 varying floats)");
+    // The list, at its final size: the new storage is live beside the old while it moves.
+    const std::uint64_t old_bytes = triangles_.capacity() * sizeof(SetupTriangle) + varyings_.capacity() * sizeof(float);
+    const std::uint64_t new_bytes = std::max<std::uint64_t>(triangles_.capacity(), first_triangle[chunks]) * sizeof(SetupTriangle) +
+                                    std::max<std::uint64_t>(varyings_.capacity(), first_varying[chunks]) * sizeof(float);
+    if (new_bytes > old_bytes) {
+        held_.add(new_bytes, "the set-up triangle list (" + std::to_string(first_triangle[chunks]) + " triangles)");
+        triangles_.reserve(first_triangle[chunks]);
+        varyings_.reserve(first_varying[chunks]);
+        held_.release(old_bytes);
     }
     triangles_.resize(first_triangle[chunks]);
     varyings_.resize(first_varying[chunks]);

@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/image.hpp"
+#include "core/memory_ledger.hpp"
 #include "core/thread_pool.hpp"
 #include "raster/binner.hpp"
 #include "raster/setup.hpp"
@@ -53,7 +54,9 @@ struct DrawCall {
 
 class Rasterizer {
 public:
-    Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool);
+    // With a ledger, every allocation of set-up triangles and bins is reserved in it first
+    // (core/memory_ledger.hpp), and refused there if it would pass the frame's budget.
+    Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger = nullptr);
 
     void draw(std::uint32_t draw_id, const DrawInput& input);
     // Several draws at once, in this order: the same triangles as one draw() after another, but
@@ -95,8 +98,13 @@ private:
     TileGrid grid_;
     int varying_count_;
     ThreadPool& pool_;
+    // The set-up triangles and bins, counted in the frame's memory before they are allocated.
+    Bins bin(Reservation& memory) const;
+
+    MemoryLedger* ledger_;
     std::vector<SetupTriangle> triangles_;
     std::vector<float> varyings_;
+    Reservation held_;  // triangles_ and varyings_
     RasterStats stats_;
     DepthFunc depth_func_ = DepthFunc::Less;
     bool depth_write_ = true;
@@ -104,23 +112,25 @@ private:
 
 template <class Sink>
 void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
-    const Bins bins = bin_triangles(triangles_, grid_);
+    Reservation memory(ledger_);
+    const Bins bins = bin(memory);
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
-        rasterize_tile(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, sink, depth_write_);
+        rasterize_tile(rect, bins.tile(i), triangles_, varyings_, varying_count_, depth_func_, depth, sink, depth_write_);
     });
 }
 
 template <class Background, class Sink>
 void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
                                  std::optional<simd::Isa> isa) {
-    const Bins bins = bin_triangles(triangles_, grid_);
+    Reservation memory(ledger_);
+    const Bins bins = bin(memory);
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
-        rasterize_tile_visible(rect, bins.tiles[i], triangles_, varyings_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
+        rasterize_tile_visible(rect, bins.tile(i), triangles_, varyings_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
                                background, sink);
     });
 }

@@ -8,6 +8,7 @@
 // from the tile's corner, so a pixel's result does not depend on the tile size.
 #include <concepts>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "shaders_cpp/lib/invocation.hpp"
@@ -107,7 +108,7 @@ inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth,
 }
 
 template <class Sink>
-void rasterize_tile(const TileRect& rect, const std::vector<std::uint32_t>& list,
+void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list,
                     const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
                     int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
     float interpolated[kMaxVaryings];

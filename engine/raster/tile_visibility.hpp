@@ -110,7 +110,7 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
 }
 
 template <class Background, class Sink>
-void rasterize_tile_visible(const TileRect& rect, const std::vector<std::uint32_t>& list,
+void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t> list,
                             const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
                             int varying_count, DepthFunc depth_func, ImageR32F& depth, const simd::Isa* isa,
                             Background&& background, Sink&& sink) {

@@ -83,6 +83,17 @@ void BM_Binning(benchmark::State& state) {
 }
 BENCHMARK(BM_Binning)->Arg(1000)->Arg(100000);
 
+// As the rasterizer bins: counted, then filled, in parallel ranges on a pool of 2 workers.
+void BM_BinningRanges(benchmark::State& state) {
+    const auto tris = random_triangles(static_cast<int>(state.range(0)), 0.05f);
+    const raster::TileGrid grid{1280, 720, 64};
+    ThreadPool pool(2);
+    const std::size_t ranges = raster::bin_ranges(tris.size(), pool.thread_count());
+    for (auto _ : state) benchmark::DoNotOptimize(raster::fill_bins(tris, grid, raster::count_bins(tris, grid, ranges, &pool), &pool));
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_BinningRanges)->Arg(100000)->UseRealTime();
+
 void BM_TileRaster(benchmark::State& state) {
     const auto tris = random_triangles(2000, 0.2f);
     std::vector<std::uint32_t> list(tris.size());

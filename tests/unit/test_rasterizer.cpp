@@ -176,5 +176,44 @@ TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
     }
 }
 
+// Binning in parallel ranges gives the lists of the serial loop, whatever the ranges and
+// threads: every tile's triangles in submission order, each triangle in every tile its box
+// touches, and exactly as many references as the count said.
+TEST(Binning, RangesAndThreadsGiveTheSerialLists) {
+    const raster::Viewport vp{333, 201};
+    const raster::TileGrid grid{vp.width, vp.height, 32};
+    Pcg32 rng(3);
+    std::vector<raster::SetupTriangle> tris;
+    while (tris.size() < 20000) {
+        const float size = tris.size() % 97 == 0 ? 3.0f : 0.1f;  // a few cover many tiles
+        const glm::vec2 c(rng.next_float() * 2.4f - 1.2f, rng.next_float() * 2.4f - 1.2f);
+        auto v = [&] { return glm::vec4(c.x + (rng.next_float() - 0.5f) * size, c.y + (rng.next_float() - 0.5f) * size, 0.5f, 1.0f); };
+        raster::SetupTriangle t;
+        int order[3];
+        if (raster::setup_triangle(v(), v(), v(), vp, CullMode::None, raster::FrontFace::CounterClockwise, t, order) == raster::SetupResult::Ok)
+            tris.push_back(t);
+    }
+    // The lists as the definition says: triangle by triangle, appended to each tile it touches.
+    std::vector<std::vector<std::uint32_t>> expected(static_cast<std::size_t>(grid.count()));
+    for (std::uint32_t i = 0; i < tris.size(); ++i)
+        for (int ty = tris[i].min_y / grid.tile; ty <= tris[i].max_y / grid.tile; ++ty)
+            for (int tx = tris[i].min_x / grid.tile; tx <= tris[i].max_x / grid.tile; ++tx)
+                expected[static_cast<std::size_t>(ty * grid.cols() + tx)].push_back(i);
+    for (const unsigned threads : {0u, 1u, 2u, 5u})
+        for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(tris.size(), threads)}) {
+            SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(ranges) + " ranges");
+            ThreadPool pool(threads);
+            raster::BinCount count = raster::count_bins(tris, grid, ranges, &pool);
+            const std::uint64_t references = count.references;
+            const raster::Bins bins = raster::fill_bins(tris, grid, std::move(count), &pool);
+            ASSERT_EQ(bins.references, references);
+            ASSERT_EQ(bins.refs.size(), references);
+            for (std::size_t t = 0; t < expected.size(); ++t) {
+                const auto list = bins.tile(t);
+                ASSERT_EQ(std::vector<std::uint32_t>(list.begin(), list.end()), expected[t]) << "tile " << t;
+            }
+        }
+}
+
 }  // namespace
 }  // namespace tessera

@@ -11,6 +11,7 @@
 // too; intersecting triangles, which no order can draw right, keep the order of their centroids.
 #include <algorithm>
 #include <numeric>
+#include <string>
 
 #include "pipeline/pass_uniforms.hpp"
 #include "pipeline/passes/geometry_stage.hpp"
@@ -33,13 +34,25 @@ struct BlendGeometry {
 };
 
 BlendGeometry gather(const FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms,
-                     const std::vector<char>& blended, std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings) {
+                     const std::vector<char>& blended, std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings,
+                     Reservation& memory) {
     struct Triangle {
         float depth;  // view-space z of the centroid: more negative is farther
         std::uint32_t draw, corner[3];
     };
+    // Every array at its final size, counted first (the sort's buffer is one more of triangles).
+    std::size_t vertices = 0, varying_floats = 0, count = 0;
+    for (std::size_t d = 0; d < blended.size(); ++d)
+        if (blended[d]) {
+            vertices += clip[d].size(), varying_floats += varyings[d].size();
+            count += frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)].indices.size() / 3;
+        }
+    memory.add(vertices * sizeof(glm::vec4) + varying_floats * sizeof(float) + count * (2 * sizeof(Triangle) + 4 * sizeof(std::uint32_t)),
+               "blended triangles, sorted (" + std::to_string(count) + ")");
     BlendGeometry g;
+    g.clip.reserve(vertices), g.varyings.reserve(varying_floats), g.indices.reserve(3 * count), g.draw_of.reserve(count);
     std::vector<Triangle> triangles;
+    triangles.reserve(count);
     for (std::size_t d = 0; d < blended.size(); ++d) {
         if (!blended[d]) continue;
         const MeshInstance& inst = frame.scene.instances[d];
@@ -112,13 +125,15 @@ public:
         if (scene.uses_textures()) layout.add(layout.uv, 2, "uv0");
         if (scene.uses_vertex_colors()) layout.add(layout.color0, 4, "color0");
         if (scene.uses_normal_maps()) layout.add(layout.tangent, 4, "tangent");
+        Reservation memory(&frame.memory);  // (released after the arrays it counts)
         std::vector<std::vector<glm::vec4>> clip(draws);
         std::vector<std::vector<float>> varyings(draws);
-        shade_vertices(frame, uniforms, layout, clip, varyings, blended);
-        const BlendGeometry g = gather(frame, uniforms, blended, clip, varyings);
+        shade_vertices(frame, uniforms, layout, clip, varyings, memory, blended);
+        const BlendGeometry g = gather(frame, uniforms, blended, clip, varyings, memory);
 
         const bool reversed = frame.camera.reversed_depth;
-        raster::Rasterizer rasterizer({frame.settings.width, frame.settings.height, reversed}, frame.settings.tile, layout.count, frame.pool);
+        raster::Rasterizer rasterizer({frame.settings.width, frame.settings.height, reversed}, frame.settings.tile, layout.count, frame.pool,
+                                      &frame.memory);
         // GL_LEQUAL-like acceptance is not needed: a blended surface is never the depth buffer's own.
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
         rasterizer.set_depth_write(false);

@@ -131,7 +131,7 @@ public:
         frame.report.varyings = layout.names;
         const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive || targets.occlusion || targets.material;
 
-        raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool);
+        raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool, &frame.memory);
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
         std::vector<shaders::GBufferUniforms> uniforms;
         const shaders::BrdfModel brdf = frame_brdf(frame.scene, frame.settings);
@@ -139,6 +139,7 @@ public:
             uniforms.push_back(gbuffer_draw_uniforms(frame.scene, frame.settings, frame.camera, inst, brdf));
         // Every draw's vertices, then every draw's triangles, each in one parallel loop.
         const std::size_t draws = frame.scene.instances.size();
+        Reservation vertex_memory(&frame.memory);  // (released after the vectors it counts)
         std::vector<std::vector<glm::vec4>> clip(draws);
         std::vector<std::vector<float>> varyings(draws);
         // Blended surfaces are drawn after lighting, sorted, by the blend pass (blend_pass.cpp).
@@ -146,7 +147,7 @@ public:
         for (std::size_t d = 0; d < draws; ++d)
             opaque[d] = frame.scene.material_of(frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)]).alpha_mode !=
                         AlphaMode::Blend;
-        shade_vertices(frame, uniforms, layout, clip, varyings, opaque);
+        shade_vertices(frame, uniforms, layout, clip, varyings, vertex_memory, opaque);
         std::vector<raster::DrawCall> calls;
         for (std::size_t d = 0; d < draws; ++d) {
             if (!opaque[d]) continue;

@@ -1,14 +1,22 @@
 #include "pipeline/passes/geometry_stage.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace tessera {
 
 void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
-                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings, const std::vector<char>& shade) {
+                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings, Reservation& memory,
+                    const std::vector<char>& shade) {
     constexpr std::size_t kChunk = 4096;
     const auto nv = static_cast<std::size_t>(layout.count);
+    std::uint64_t vertices = 0, draws = 0;
+    for (std::size_t d = 0; d < clip.size(); ++d)
+        if (shade.empty() || shade[d]) vertices += frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)].positions.size(), ++draws;
+    memory.add(vertices * (sizeof(glm::vec4) + nv * sizeof(float)) + (vertices / kChunk + draws) * sizeof(std::pair<std::size_t, std::size_t>),
+               "shaded vertices (" + std::to_string(vertices) + ")");
     std::vector<std::pair<std::size_t, std::size_t>> items;  // (draw, first vertex)
+    items.reserve(static_cast<std::size_t>(vertices / kChunk + draws));
     for (std::size_t d = 0; d < clip.size(); ++d) {
         if (!shade.empty() && !shade[d]) continue;
         const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];

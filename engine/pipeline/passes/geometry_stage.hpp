@@ -62,9 +62,10 @@ struct VaryingLayout {
 
 // The vertex stage: the G-buffer vertex shader over every vertex of each draw d with
 // shade[d] (all draws when `shade` is empty), in parallel, in chunks that never span two draws.
-// clip[d] and varyings[d] (layout.count floats per vertex) are filled for those draws.
+// clip[d] and varyings[d] (layout.count floats per vertex) are filled for those draws, their
+// bytes counted in `memory` before they are allocated (the caller keeps it as long as them).
 void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
-                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings,
+                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings, Reservation& memory,
                     const std::vector<char>& shade = {});
 
 }  // namespace tessera

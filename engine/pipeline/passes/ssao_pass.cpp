@@ -86,7 +86,12 @@ public:
         b.ssao.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         ImageR32F& ao = *b.ssao;
         ImageR32F low;
-        if (step == 2) low = ImageR32F((w + 1) / 2, (h + 1) / 2, Uninitialized{});
+        Reservation low_memory(&frame.memory);  // (released after `low`: declared after it)
+        if (step == 2) {
+            low_memory.add(static_cast<std::uint64_t>((w + 1) / 2) * static_cast<std::uint64_t>((h + 1) / 2) * sizeof(float),
+                           "the half-resolution AO grid");
+            low = ImageR32F((w + 1) / 2, (h + 1) / 2, Uninitialized{});
+        }
         ImageR32F& grid = step == 2 ? low : ao;
         if (s.method != AoMethod::Gtao || step == 2) make_view_depth(frame);
         if (s.method == AoMethod::Gtao) run_gtao(frame, grid, step);

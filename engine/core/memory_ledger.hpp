@@ -1,0 +1,68 @@
+#pragma once
+// A frame's memory, counted before it is allocated. Each stage reserves what it is about to
+// allocate (a buffer, the shaded vertices, the set-up triangles, the tiles' bins), exactly,
+// from the sizes it is about to use, and releases it when it frees it; the ledger refuses a
+// reservation that would take what is live past the budget, so a frame too large for the
+// machine stops with a clear error before it allocates, not with the kernel's out-of-memory
+// kill. Its peak is the frame's memory estimate (frame.json's memory_estimate_bytes), which
+// tests/memory checks against the heap bytes the frame really holds at its peak.
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tessera {
+
+class MemoryLedger {
+public:
+    MemoryLedger() = default;
+    // `owner` names the frame in the refusal (the scene's file); `hint` says what to change.
+    MemoryLedger(std::uint64_t budget, std::string owner, std::string hint)
+        : budget_(budget), owner_(std::move(owner)), hint_(std::move(hint)) {}
+
+    // Counts `bytes` about to be allocated for `what`; throws InputError, allocating nothing,
+    // if the live total would then pass the budget.
+    void reserve(std::uint64_t bytes, const std::string& what);
+    void release(std::uint64_t bytes);
+
+    std::uint64_t live() const { return live_; }
+    std::uint64_t peak() const { return peak_; }
+    std::uint64_t budget() const { return budget_; }
+    // Every reservation in order, for the frame report.
+    const std::vector<std::pair<std::string, std::uint64_t>>& entries() const { return entries_; }
+
+private:
+    std::uint64_t budget_ = UINT64_MAX;
+    std::string owner_, hint_;
+    std::uint64_t live_ = 0, peak_ = 0;
+    std::vector<std::pair<std::string, std::uint64_t>> entries_;
+};
+
+// A reservation released when it goes out of scope (the memory it counts is freed with it).
+class Reservation {
+public:
+    Reservation() = default;
+    explicit Reservation(MemoryLedger* ledger) : ledger_(ledger) {}
+    Reservation(MemoryLedger* ledger, std::uint64_t bytes, const std::string& what) : ledger_(ledger) { add(bytes, what); }
+    Reservation(const Reservation&) = delete;
+    Reservation& operator=(const Reservation&) = delete;
+    ~Reservation() {
+        if (ledger_) ledger_->release(bytes_);
+    }
+    void add(std::uint64_t bytes, const std::string& what) {
+        if (!ledger_) return;
+        ledger_->reserve(bytes, what);
+        bytes_ += bytes;
+    }
+    void release(std::uint64_t bytes) {
+        bytes = bytes < bytes_ ? bytes : bytes_;
+        if (ledger_) ledger_->release(bytes);
+        bytes_ -= bytes;
+    }
+
+private:
+    MemoryLedger* ledger_ = nullptr;
+    std::uint64_t bytes_ = 0;
+};
+
+}  // namespace tessera
