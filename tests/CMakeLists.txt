@@ -34,7 +34,7 @@ add_executable(tessera_memory_tests memory/test_memory_bound.cpp memory/heap_cou
 target_link_libraries(tessera_memory_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
 target_include_directories(tessera_memory_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/memory)
 target_compile_definitions(tessera_memory_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-gtest_discover_tests(tessera_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+gtest_discover_tests(tessera_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS memory)
 
 # A student-style edit: shaders_cpp/ssao.cpp with one row of its output changed, built into a
 # test in place of the real file (base and every instruction set's object, as a lab grader
