@@ -29,12 +29,15 @@ target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="$
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The memory estimate against what a frame allocates, counted by this program's own operator
-# new (tests/memory/heap_counter.cpp), so it is a program of its own.
-add_executable(tessera_memory_tests memory/test_memory_bound.cpp memory/heap_counter.cpp)
-target_link_libraries(tessera_memory_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
-target_include_directories(tessera_memory_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/memory)
-target_compile_definitions(tessera_memory_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-gtest_discover_tests(tessera_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS memory)
+# new (tests/memory/heap_counter.cpp), so it is a program of its own. It measures the Release
+# build's heap: the sanitizer builds, whose allocators are their own, leave it out.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_executable(tessera_memory_tests memory/test_memory_bound.cpp memory/heap_counter.cpp)
+  target_link_libraries(tessera_memory_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
+  target_include_directories(tessera_memory_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/memory)
+  target_compile_definitions(tessera_memory_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+  gtest_discover_tests(tessera_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS memory)
+endif()
 
 # A student-style edit: shaders_cpp/ssao.cpp with one row of its output changed, built into a
 # test in place of the real file (base and every instruction set's object, as a lab grader
