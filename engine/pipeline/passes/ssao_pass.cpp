@@ -63,13 +63,16 @@ void make_view_depth(FrameContext& frame) {
     });
 }
 
+// Whether the pass makes the view-depth buffer: the kernel and the ray march compare with it,
+// as does the half-resolution upsampling; GTAO alone reads the positions.
+bool needs_view_depth(const SsaoSettings& s) { return s.method != AoMethod::Gtao || s.half_resolution; }
+
 class SsaoPass final : public Pass {
 public:
     PassDesc describe(const FrameContext& frame) const override {
         PassDesc d{"ssao", {"position", "normal", "ssao_noise"}, {{"ssao", "r32f"}}, {}};
         if (frame.settings.ssao.method == AoMethod::Kernel) d.inputs.emplace_back("ssao_kernel");
-        // GTAO reads positions, the others depth, as does the half-resolution upsampling.
-        if (frame.settings.ssao.method != AoMethod::Gtao || frame.settings.ssao.half_resolution) {
+        if (needs_view_depth(frame.settings.ssao)) {
             d.outputs.push_back({"ssao_view_z", "r32f"});
             d.always_written.emplace_back("ssao_view_z");
         }
@@ -85,15 +88,15 @@ public:
         const int step = s.half_resolution ? 2 : 1;
         b.ssao.emplace(w, h, Uninitialized{});  // every pixel is written below, in parallel
         ImageR32F& ao = *b.ssao;
+        Reservation low_memory(&frame.memory);  // (released after `low`, which is declared after it)
         ImageR32F low;
-        Reservation low_memory(&frame.memory);  // (released after `low`: declared after it)
         if (step == 2) {
             low_memory.add(static_cast<std::uint64_t>((w + 1) / 2) * static_cast<std::uint64_t>((h + 1) / 2) * sizeof(float),
                            "the half-resolution AO grid");
             low = ImageR32F((w + 1) / 2, (h + 1) / 2, Uninitialized{});
         }
         ImageR32F& grid = step == 2 ? low : ao;
-        if (s.method != AoMethod::Gtao || step == 2) make_view_depth(frame);
+        if (needs_view_depth(s)) make_view_depth(frame);
         if (s.method == AoMethod::Gtao) run_gtao(frame, grid, step);
         else if (s.method == AoMethod::RayMarch) run_raymarch(frame, grid, step);
         else run_kernel(frame, grid, step);
