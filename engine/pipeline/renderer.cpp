@@ -138,8 +138,8 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
     if (triangles > settings.max_triangles)
         throw InputError(scene.source + ": " + std::to_string(triangles) + " triangles exceed the limit of " +
                          std::to_string(settings.max_triangles) + " (--max-triangles)");
-    frame.memory = MemoryLedger(effective_memory_budget(settings), scene.source,
-                                "--memory-budget; lower --width/--height or ask for fewer --outputs");
+    frame.memory.set_budget(effective_memory_budget(settings), scene.source,
+                            "--memory-budget; lower --width/--height or ask for fewer --outputs");
     reserve_buffers(scene, settings, plan, frame.memory);
     run_plan(plan, frame);
     frame.report.memory_estimate = frame.memory.peak();

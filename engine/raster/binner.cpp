@@ -13,6 +13,16 @@ void for_each_tile_of(const SetupTriangle& t, const TileGrid& grid, const Fn& fn
         for (int tx = t.min_x / grid.tile; tx <= t.max_x / grid.tile; ++tx) fn(static_cast<std::size_t>(ty * cols + tx));
 }
 
+// fn(reference, triangle) for every triangle of range r's blocks, in order.
+template <class Fn>
+void for_each_triangle_of_range(const SetupList& list, std::size_t r, std::size_t ranges, const Fn& fn) {
+    const std::size_t n = list.blocks();
+    for (std::size_t b = r * n / ranges; b < (r + 1) * n / ranges; ++b) {
+        const std::vector<SetupTriangle>& tris = list.block(b).triangles;
+        for (std::size_t k = 0; k < tris.size(); ++k) fn(SetupList::reference(b, k), tris[k]);
+    }
+}
+
 // fn(r) for every range r, on the pool's workers (or here, without one).
 template <class Fn>
 void for_each_range(std::size_t ranges, ThreadPool* pool, const Fn& fn) {
@@ -22,21 +32,22 @@ void for_each_range(std::size_t ranges, ThreadPool* pool, const Fn& fn) {
 
 }  // namespace
 
-std::size_t bin_ranges(std::size_t triangles, unsigned threads) {
+std::size_t bin_ranges(const SetupList& list, unsigned threads) {
     constexpr std::size_t kMinRange = 4096;
-    return std::clamp<std::size_t>((triangles + kMinRange - 1) / kMinRange, 1, 4 * std::max(1u, threads));
+    const std::size_t most = std::max<std::size_t>(1, std::min<std::size_t>(list.blocks(), 4 * std::max(1u, threads)));
+    return std::clamp<std::size_t>((list.size() + kMinRange - 1) / kMinRange, 1, most);
 }
 
-BinCount count_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid, std::size_t ranges, ThreadPool* pool) {
+BinCount count_bins(const SetupList& list, const TileGrid& grid, std::size_t ranges, ThreadPool* pool) {
     BinCount c;
     c.ranges = std::max<std::size_t>(1, ranges);
     const auto tiles = static_cast<std::size_t>(grid.count());
-    const std::size_t n = triangles.size();
     c.slots.assign(c.ranges * tiles, 0);
     for_each_range(c.ranges, pool, [&](std::size_t r) {
         std::uint64_t* counts = c.slots.data() + r * tiles;
-        for (std::size_t i = r * n / c.ranges; i < (r + 1) * n / c.ranges; ++i)
-            for_each_tile_of(triangles[i], grid, [&](std::size_t tile) { ++counts[tile]; });
+        for_each_triangle_of_range(list, r, c.ranges, [&](std::uint32_t, const SetupTriangle& t) {
+            for_each_tile_of(t, grid, [&](std::size_t tile) { ++counts[tile]; });
+        });
     });
     // Tile by tile, range by range: each range's references follow the earlier ranges' in every
     // tile, which is submission order.
@@ -51,9 +62,8 @@ BinCount count_bins(const std::vector<SetupTriangle>& triangles, const TileGrid&
     return c;
 }
 
-Bins fill_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid, BinCount&& count, ThreadPool* pool) {
+Bins fill_bins(const SetupList& list, const TileGrid& grid, BinCount&& count, ThreadPool* pool) {
     const auto tiles = static_cast<std::size_t>(grid.count());
-    const std::size_t n = triangles.size();
     Bins bins;
     bins.grid = grid;
     bins.references = count.references;
@@ -63,14 +73,15 @@ Bins fill_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid
     bins.refs.resize(static_cast<std::size_t>(count.references));
     for_each_range(count.ranges, pool, [&](std::size_t r) {
         std::uint64_t* next = count.slots.data() + r * tiles;  // this range's own row
-        for (std::size_t i = r * n / count.ranges; i < (r + 1) * n / count.ranges; ++i)
-            for_each_tile_of(triangles[i], grid, [&](std::size_t tile) { bins.refs[next[tile]++] = static_cast<std::uint32_t>(i); });
+        for_each_triangle_of_range(list, r, count.ranges, [&](std::uint32_t ref, const SetupTriangle& t) {
+            for_each_tile_of(t, grid, [&](std::size_t tile) { bins.refs[next[tile]++] = ref; });
+        });
     });
     return bins;
 }
 
-Bins bin_triangles(const std::vector<SetupTriangle>& triangles, const TileGrid& grid) {
-    return fill_bins(triangles, grid, count_bins(triangles, grid, 1, nullptr), nullptr);
+Bins bin_triangles(const SetupList& list, const TileGrid& grid) {
+    return fill_bins(list, grid, count_bins(list, grid, 1, nullptr), nullptr);
 }
 
 }  // namespace tessera::raster

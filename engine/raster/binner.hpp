@@ -3,7 +3,7 @@
 // touches. Lists keep submission order, which with a per-pixel depth test (and nothing
 // order-dependent besides) is what makes the image independent of the thread count.
 //
-// Counted first, then filled, each in parallel over ranges of triangles: the count gives every
+// Counted first, then filled, each in parallel over ranges of the list's blocks: the count gives every
 // range its own slots in every tile's list, in range order, so the lists are one array of
 // exactly their total size whose contents do not depend on how many ranges or threads made
 // them; and its bytes are known, and checked against the frame's memory budget, before it
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/thread_pool.hpp"
-#include "raster/setup.hpp"
+#include "raster/setup_list.hpp"
 
 namespace tessera::raster {
 
@@ -28,7 +28,7 @@ struct TileGrid {
 struct Bins {
     TileGrid grid;
     std::vector<std::uint64_t> first;  // tile i's references are refs[first[i], first[i + 1]), row-major
-    std::vector<std::uint32_t> refs;   // triangle indices
+    std::vector<std::uint32_t> refs;   // triangles, as SetupList references
     std::uint64_t references = 0;      // refs.size(): the binning cost
 
     std::span<const std::uint32_t> tile(std::size_t i) const {
@@ -47,13 +47,13 @@ struct BinCount {
     }
 };
 
-// The ranges for `triangles` triangles on a pool of `threads` workers: a few per worker, of at
-// least 4096 triangles each.
-std::size_t bin_ranges(std::size_t triangles, unsigned threads);
-BinCount count_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid, std::size_t ranges, ThreadPool* pool);
+// The ranges for a list on a pool of `threads` workers: a few per worker, of at least 4096
+// triangles each, and never more than the list has blocks (a range is whole blocks).
+std::size_t bin_ranges(const SetupList& list, unsigned threads);
+BinCount count_bins(const SetupList& list, const TileGrid& grid, std::size_t ranges, ThreadPool* pool);
 // The second pass: the lists (consumes the count's slots).
-Bins fill_bins(const std::vector<SetupTriangle>& triangles, const TileGrid& grid, BinCount&& count, ThreadPool* pool);
+Bins fill_bins(const SetupList& list, const TileGrid& grid, BinCount&& count, ThreadPool* pool);
 // Both, on the calling thread.
-Bins bin_triangles(const std::vector<SetupTriangle>& triangles, const TileGrid& grid);
+Bins bin_triangles(const SetupList& list, const TileGrid& grid);
 
 }  // namespace tessera::raster

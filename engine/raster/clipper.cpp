@@ -9,7 +9,7 @@ namespace tessera::raster {
 namespace {
 
 // Plane i as a signed distance d(v) = dot(plane, v); inside when d >= 0.
-constexpr int kPlaneCount = 7;
+constexpr int kPlaneCount = kClipPlaneCount;
 // The near plane implies w >= znear > 0 for every real point, but the degenerate clip-space
 // point (0, 0, 0, 0) — a vertex at the eye — lies on it; this plane removes it, so no vertex
 // reaches the divide with w = 0 (found by the fuzzer: NaN window coordinates).

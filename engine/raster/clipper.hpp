@@ -28,6 +28,11 @@ struct ClipPlanes {
     bool reversed_depth = false;
 };
 
+// The most triangles one triangle's fan can have: each of the 7 planes (w > 0, near, far,
+// the guard band's four sides) adds at most one corner to a convex polygon, so 10 corners.
+constexpr int kClipPlaneCount = 7;
+constexpr int kMaxFanTriangles = 3 + kClipPlaneCount - 2;
+
 enum class ClipResult { Inside, Outside, Clipped };
 
 // Classifies a triangle without clipping it: Inside (no plane cuts it), Outside (all three

@@ -14,5 +14,8 @@ constexpr std::int64_t kHalfPixel = kSubpixelScale / 2;                     // p
 // stay inside +-2^15 pixels, the 16-bit integer part of the 16.8 format.
 constexpr double kGuardBandHalfExtent = 16384.0;
 constexpr int kMaxViewport = 16384;
+// Setup refuses a vertex past this many pixels from the window's origin (none comes from the
+// clipper): 2^15 pixels is 2^23 sub-pixel units, so snapped coordinates fit 32 bits.
+constexpr double kMaxWindowCoordinate = 32768.0;
 
 }  // namespace tessera::raster

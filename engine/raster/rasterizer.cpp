@@ -1,6 +1,8 @@
 #include "raster/rasterizer.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <deque>
 #include <cmath>
 #include <string>
 
@@ -28,11 +30,20 @@ bool finite(const glm::vec4& v) {
 
 }  // namespace
 
-// What one chunk of triangles sets up, appended to the rasterizer's list afterwards in order.
-struct Rasterizer::ChunkOutput {
-    std::vector<SetupTriangle> triangles;
-    std::vector<float> varyings;
+// Triangles [first, end) of one draw call; a work item is one or more segments, of 2048
+// triangles in all (fewer at the end), so a scene of many small draws makes few blocks.
+struct Rasterizer::Segment {
+    std::size_t call, first, end;
+};
+
+// One worker's state across the items it takes: the scratch block it sets triangles up into,
+// kept at its capacity from item to item, and the reservation of the blocks it keeps.
+struct Rasterizer::Worker {
+    explicit Worker(MemoryLedger* ledger) : kept(ledger), scratch_memory(ledger) {}
+    SetupBlock scratch;
+    ClipScratch clip;
     RasterStats stats;
+    Reservation kept, scratch_memory;
 };
 
 Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
@@ -40,63 +51,67 @@ Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, Thre
       ledger_(ledger), held_(ledger) {}
 
 Bins Rasterizer::bin(Reservation& memory) const {
-    const std::size_t ranges = bin_ranges(triangles_.size(), pool_.thread_count());
+    const std::size_t ranges = bin_ranges(triangles_, pool_.thread_count());
     memory.add(ranges * static_cast<std::uint64_t>(grid_.count()) * sizeof(std::uint64_t), "the bins' count");
     BinCount count = count_bins(triangles_, grid_, ranges, &pool_);
     memory.add(count.bin_bytes(grid_), "the tiles' bins (" + std::to_string(count.references) + " references)");
     return fill_bins(triangles_, grid_, std::move(count), &pool_);
 }
 
-void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& in) { draw_all({{draw_id, in}}); }
+void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& input) { draw_all({{draw_id, input}}); }
 
-// One chunk of one draw: assemble, cull, clip and set up its triangles into `o`.
-void Rasterizer::set_up_chunk(const DrawCall& call, std::size_t c, ChunkOutput& o) const {
+// One segment of one draw: assemble, cull, clip and set up its triangles into the worker's
+// scratch block.
+void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, Worker& w) const {
     const DrawInput& in = call.input;
-    const std::uint32_t draw_id = call.id;
-    const std::size_t tri_count = in.indices.size() / 3;
     const auto nv = static_cast<std::size_t>(varying_count_);
     const ClipPlanes planes{static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.width),
                             static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.height), viewport_.reversed_depth};
-    ClipScratch scratch;
+    SetupBlock& o = w.scratch;
+    ClipScratch& scratch = w.clip;
     auto emit = [&](const glm::vec4* pos[3], const float* vary[3], std::uint32_t prim) {
         SetupTriangle t;
         int order[3];
         const SetupResult r = setup_triangle(*pos[0], *pos[1], *pos[2], viewport_, in.cull, in.front, t, order);
         if (r == SetupResult::ZeroArea || r == SetupResult::BackFacing) {
-            ++o.stats.culled;
+            ++w.stats.culled;
             return;
         }
         if (r == SetupResult::OutsideViewport) return;
-        t.draw = draw_id;
+        if (o.triangles.size() == o.triangles.capacity()) {
+            // Only clipping fans outgrow the scratch's 2048: it doubles, both held for a moment.
+            const std::size_t cap = o.triangles.capacity() * 2;
+            w.scratch_memory.add(cap * (sizeof(SetupTriangle) + 3 * nv * sizeof(float)), "the set-up scratch blocks");
+            o.triangles.reserve(cap);
+            o.varyings.reserve(cap * 3 * nv);
+        }
+        t.draw = call.id;
         t.primitive = prim;
         t.varyings = static_cast<std::uint32_t>(o.varyings.size());
         for (int k = 0; k < 3; ++k) o.varyings.insert(o.varyings.end(), vary[order[k]], vary[order[k]] + nv);
         for (const PeriodicVarying& pv : in.periodic) rebase(o.varyings.data() + t.varyings, nv, pv);
         o.triangles.push_back(t);
     };
-    const std::size_t end = std::min(tri_count, (c + 1) * kChunk);
-    o.triangles.reserve(end - c * kChunk);  // one each unless clipped: no copies as they grow
-    o.varyings.reserve((end - c * kChunk) * 3 * nv);
-    for (std::size_t tri = c * kChunk; tri < end; ++tri) {
-        ++o.stats.submitted;
+    for (std::size_t tri = seg.first; tri < seg.end; ++tri) {
+        ++w.stats.submitted;
         const std::uint32_t i[3] = {in.indices[3 * tri], in.indices[3 * tri + 1], in.indices[3 * tri + 2]};
         const glm::vec4* pos[3] = {&in.clip[i[0]], &in.clip[i[1]], &in.clip[i[2]]};
         if (!finite(*pos[0]) || !finite(*pos[1]) || !finite(*pos[2])) {
-            ++o.stats.nonfinite;
+            ++w.stats.nonfinite;
             continue;
         }
         const float* vary[3] = {in.varyings.data() + i[0] * nv, in.varyings.data() + i[1] * nv,
                                 in.varyings.data() + i[2] * nv};
         const ClipResult cls = classify(*pos[0], *pos[1], *pos[2], planes);
         if (cls == ClipResult::Outside) {
-            ++o.stats.culled;
+            ++w.stats.culled;
             continue;
         }
         if (cls == ClipResult::Inside) {
             emit(pos, vary, static_cast<std::uint32_t>(tri));
             continue;
         }
-        ++o.stats.clipped;
+        ++w.stats.clipped;
         scratch.in.clear();
         scratch.varyings.clear();
         for (int k = 0; k < 3; ++k) {
@@ -116,77 +131,86 @@ void Rasterizer::set_up_chunk(const DrawCall& call, std::size_t c, ChunkOutput& 
 }
 
 void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
-    // Work items: every draw's chunks, in submission order, in one parallel loop, so that a
-    // scene of many small draws (512 spheres of 2 000 triangles) keeps every thread busy.
-    std::vector<std::pair<std::size_t, std::size_t>> items;  // (call, chunk)
+    // Work items of kChunk triangles, every draw's in submission order, in one parallel loop,
+    // so that a scene of many small draws (512 spheres of 2 000 triangles) keeps every thread
+    // busy and makes few blocks.
+    static_assert(kChunk * kMaxFanTriangles <= SetupList::kMaxBlockTriangles);
+    std::vector<Segment> segments;
+    std::vector<std::size_t> item_first{0};  // item k is segments [item_first[k], item_first[k + 1])
+    std::size_t room = 0;
     for (std::size_t d = 0; d < calls.size(); ++d) {
         const std::size_t tri_count = calls[d].input.indices.size() / 3;
-        for (std::size_t c = 0; c * kChunk < tri_count; ++c) items.emplace_back(d, c);
-    }
-    const std::size_t chunks = items.size();
-    // Each chunk reserves room for one set-up triangle per input triangle (set_up_chunk);
-    // clipping can add more, counted once they are known.
-    const auto nv = static_cast<std::uint64_t>(varying_count_);
-    const std::uint64_t per_triangle = sizeof(SetupTriangle) + 3 * nv * sizeof(float);
-    std::uint64_t submitted = 0;
-    for (const DrawCall& call : calls) submitted += call.input.indices.size() / 3;
-    Reservation chunk_memory(ledger_, submitted * per_triangle + chunks * (sizeof(ChunkOutput) + sizeof(items[0])),
-                             "set-up triangles (" + std::to_string(submitted) + " submitted)");
-    std::vector<ChunkOutput> out(chunks);
-    pool_.parallel_for(chunks, [&](std::size_t k) { set_up_chunk(calls[items[k].first], items[k].second, out[k]); });
-    // A chunk's vectors outgrow their reservation only through clipping. Growing once more
-    // from capacity c/2 to c holds both for a moment: c + c/2 at most, beyond what was reserved.
-    std::uint64_t grown = 0;
-    auto growth = [](std::uint64_t reserved, std::uint64_t capacity) { return capacity > reserved ? capacity + capacity / 2 - reserved : 0; };
-    for (std::size_t k = 0; k < chunks; ++k) {
-        const std::uint64_t tri_count = calls[items[k].first].input.indices.size() / 3;
-        const std::uint64_t tris = std::min<std::uint64_t>(kChunk, tri_count - items[k].second * kChunk);
-        grown += growth(tris, out[k].triangles.capacity()) * sizeof(SetupTriangle) +
-                 growth(tris * 3 * nv, out[k].varyings.capacity()) * sizeof(float);
-    }
-    if (grown) chunk_memory.add(grown, "clipped triangles' fans");
-
-    // The chunks' triangles, appended in order: the offsets first, one resize, then the copies
-    // in parallel (a serial append of a million triangles cost more than setting them up).
-    std::vector<std::size_t> first_triangle(chunks + 1, triangles_.size()), first_varying(chunks + 1, varyings_.size());
-    for (std::size_t c = 0; c < chunks; ++c) {
-        const ChunkOutput& o = out[c];
-        first_triangle[c + 1] = first_triangle[c] + o.triangles.size();
-        first_varying[c + 1] = first_varying[c] + o.varyings.size();
-        stats_.submitted += o.stats.submitted;
-        stats_.culled += o.stats.culled;
-        stats_.clipped += o.stats.clipped;
-        stats_.nonfinite += o.stats.nonfinite;
-        stats_.binned += o.triangles.size();
-    }
-    // A set-up triangle finds its corners' varyings by a 32-bit offset (SetupTriangle::varyings):
-    // refuse a frame whose offsets would wrap (a budget of tens of GiB), rather than read the
-    // wrong corners.
-    if (first_varying[chunks] > UINT32_MAX || first_triangle[chunks] > UINT32_MAX)
-        throw InputError(std::to_string(first_triangle[chunks]) + " set-up triangles with " + std::to_string(varying_count_) +
-                         " varyings each are more than one frame can address (2^32 varying floats)");
-    // The list, at its final size: the new storage is live beside the old while it moves.
-    const std::uint64_t old_bytes = triangles_.capacity() * sizeof(SetupTriangle) + varyings_.capacity() * sizeof(float);
-    const std::uint64_t new_bytes = std::max<std::uint64_t>(triangles_.capacity(), first_triangle[chunks]) * sizeof(SetupTriangle) +
-                                    std::max<std::uint64_t>(varyings_.capacity(), first_varying[chunks]) * sizeof(float);
-    if (new_bytes > old_bytes) {
-        held_.add(new_bytes, "the set-up triangle list (" + std::to_string(first_triangle[chunks]) + " triangles)");
-        triangles_.reserve(first_triangle[chunks]);
-        varyings_.reserve(first_varying[chunks]);
-        held_.release(old_bytes);
-    }
-    triangles_.resize(first_triangle[chunks]);
-    varyings_.resize(first_varying[chunks]);
-    pool_.parallel_for(chunks, [&](std::size_t c) {
-        const ChunkOutput& o = out[c];
-        const auto base = static_cast<std::uint32_t>(first_varying[c]);
-        SetupTriangle* t = triangles_.data() + first_triangle[c];
-        for (std::size_t k = 0; k < o.triangles.size(); ++k) {
-            t[k] = o.triangles[k];
-            t[k].varyings += base;
+        for (std::size_t first = 0; first < tri_count;) {
+            if (room == 0) {
+                if (!segments.empty()) item_first.push_back(segments.size());
+                room = kChunk;
+            }
+            const std::size_t take = std::min(room, tri_count - first);
+            segments.push_back({d, first, first + take});
+            first += take, room -= take;
         }
-        std::copy(o.varyings.begin(), o.varyings.end(), varyings_.begin() + static_cast<std::ptrdiff_t>(first_varying[c]));
+    }
+    if (segments.empty()) return;
+    item_first.push_back(segments.size());
+    const std::size_t items = item_first.size() - 1;
+    if (triangles_.blocks() + items > SetupList::kMaxBlocks)
+        throw InputError(std::to_string(triangles_.blocks() + items) + " blocks of " + std::to_string(kChunk) +
+                         " triangles are more than one frame can address (" + std::to_string(SetupList::kMaxBlocks) + ")");
+
+    // Each worker sets an item up in its scratch block (room for kChunk triangles, which only
+    // clipping can outgrow), then keeps a copy of exactly what survived as the item's block,
+    // reserved just before it is allocated; so the frame holds the kept triangles, not one per
+    // submitted triangle (on the 1 M-triangle grid, 52 % are culled).
+    const auto nv = static_cast<std::uint64_t>(varying_count_);
+    const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(pool_.thread_count(), items));
+    Reservation bookkeeping(ledger_, items * (sizeof(SetupBlock) + sizeof(RasterStats)) + segments.capacity() * sizeof(Segment) +
+                                         item_first.capacity() * sizeof(std::size_t) + workers * sizeof(Worker),
+                            "the front end's work items (" + std::to_string(items) + ")");
+    if (triangles_.capacity() < triangles_.blocks() + items) {
+        held_.add((triangles_.blocks() + items) * sizeof(SetupBlock), "the set-up list's blocks");
+        triangles_.reserve(triangles_.blocks() + items);
+    }
+    std::deque<Worker> worker;  // (a Reservation does not move)
+    for (std::size_t k = 0; k < workers; ++k) worker.emplace_back(ledger_);
+    std::vector<SetupBlock> out(items);
+    std::vector<RasterStats> item_stats(items);
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    pool_.parallel_for(workers, [&](std::size_t k) {
+        Worker& w = worker[k];
+        w.scratch_memory.add(heap_bytes(kChunk * sizeof(SetupTriangle)) + heap_bytes(kChunk * 3 * nv * sizeof(float)),
+                             "the set-up scratch blocks");
+        w.scratch.triangles.reserve(kChunk);
+        w.scratch.varyings.reserve(kChunk * 3 * nv);
+        try {
+            for (std::size_t item; !failed && (item = next.fetch_add(1)) < items;) {
+                w.scratch.triangles.clear();
+                w.scratch.varyings.clear();
+                w.stats = {};
+                for (std::size_t s = item_first[item]; s < item_first[item + 1]; ++s) set_up_segment(calls[segments[s].call], segments[s], w);
+                item_stats[item] = w.stats;
+                if (w.scratch.triangles.empty()) continue;
+                w.kept.add(heap_bytes(w.scratch.triangles.size() * sizeof(SetupTriangle)) + heap_bytes(w.scratch.varyings.size() * sizeof(float)),
+                           "set-up triangles (kept)");
+                out[item].triangles.assign(w.scratch.triangles.begin(), w.scratch.triangles.end());
+                out[item].varyings.assign(w.scratch.varyings.begin(), w.scratch.varyings.end());
+            }
+        } catch (...) {
+            failed = true;
+            throw;
+        }
+        w.scratch = {};
+        w.scratch_memory.release(UINT64_MAX);
     });
+    for (Worker& w : worker) held_.absorb(w.kept);
+    for (std::size_t k = 0; k < items; ++k) {
+        stats_.submitted += item_stats[k].submitted;
+        stats_.culled += item_stats[k].culled;
+        stats_.clipped += item_stats[k].clipped;
+        stats_.nonfinite += item_stats[k].nonfinite;
+        stats_.binned += out[k].triangles.size();
+        triangles_.append(std::move(out[k]));
+    }
 }
 
 }  // namespace tessera::raster

@@ -1,7 +1,8 @@
 #pragma once
 // The rasterizer's two halves. The front end (draw, draw_all) takes shaded vertices of draw calls,
-// assembles triangles, culls, clips and sets them up, in parallel over chunks of triangles
-// whose results are concatenated in submission order. The back end (execute) bins the
+// assembles triangles, culls, clips and sets them up, in parallel over work items of up to
+// 2048 triangles, each of which keeps its result as one block of the set-up list
+// (setup_list.hpp), sized to what survived culling. The back end (execute) bins the
 // set-up triangles into tiles and runs the tiles on the thread pool, one thread per tile.
 #include <cstdint>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "core/thread_pool.hpp"
 #include "raster/binner.hpp"
 #include "raster/setup.hpp"
+#include "raster/setup_list.hpp"
 #include "raster/tile_raster.hpp"
 #include "raster/tile_visibility.hpp"
 
@@ -84,8 +86,9 @@ public:
     int varying_count() const { return varying_count_; }
 
 private:
-    struct ChunkOutput;
-    void set_up_chunk(const DrawCall& call, std::size_t chunk, ChunkOutput& out) const;
+    struct Segment;
+    struct Worker;
+    void set_up_segment(const DrawCall& call, const Segment& segment, Worker& worker) const;
 
     // Tile i of the grid, in row-major order, clipped to the viewport.
     TileRect tile_rect(std::size_t i) const {
@@ -102,9 +105,8 @@ private:
     Bins bin(Reservation& memory) const;
 
     MemoryLedger* ledger_;
-    std::vector<SetupTriangle> triangles_;
-    std::vector<float> varyings_;
-    Reservation held_;  // triangles_ and varyings_
+    SetupList triangles_;
+    Reservation held_;  // triangles_
     RasterStats stats_;
     DepthFunc depth_func_ = DepthFunc::Less;
     bool depth_write_ = true;
@@ -117,7 +119,7 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
-        rasterize_tile(rect, bins.tile(i), triangles_, varyings_, varying_count_, depth_func_, depth, sink, depth_write_);
+        rasterize_tile(rect, bins.tile(i), triangles_, varying_count_, depth_func_, depth, sink, depth_write_);
     });
 }
 
@@ -130,7 +132,7 @@ void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Back
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
-        rasterize_tile_visible(rect, bins.tile(i), triangles_, varyings_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
+        rasterize_tile_visible(rect, bins.tile(i), triangles_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
                                background, sink);
     });
 }

@@ -30,11 +30,14 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
     for (int i = 0; i < 3; ++i) {
         const double inv_w = 1.0 / static_cast<double>(v[i]->w);
         const double nx = v[i]->x * inv_w, ny = v[i]->y * inv_w, nz = v[i]->z * inv_w;
-        // The clipper guarantees w > 0 and |x/w|, |y/w| inside the guard band; this keeps a
-        // caller that skipped it from converting NaN to an integer (undefined behaviour).
-        if (!(std::fabs(nx) < 1e6) || !(std::fabs(ny) < 1e6) || !std::isfinite(nz)) return SetupResult::ZeroArea;
-        t.x[i] = snap((nx * 0.5 + 0.5) * vp.width);
-        t.y[i] = snap((0.5 - ny * 0.5) * vp.height);  // window y points down: row 0 is the top
+        const double wx = (nx * 0.5 + 0.5) * vp.width, wy = (0.5 - ny * 0.5) * vp.height;  // window y points down
+        // The clipper guarantees w > 0 and window coordinates inside the guard band, within
+        // +-2^15 pixels (fixed_point.hpp); this keeps a caller that skipped it from converting
+        // NaN or a value past the 16.8 format's range to an integer (undefined behaviour).
+        if (!(std::fabs(wx) < kMaxWindowCoordinate) || !(std::fabs(wy) < kMaxWindowCoordinate) || !std::isfinite(nz))
+            return SetupResult::ZeroArea;
+        t.x[i] = static_cast<std::int32_t>(snap(wx));
+        t.y[i] = static_cast<std::int32_t>(snap(wy));
         t.z[i] = static_cast<float>(vp.reversed_depth ? nz : nz * 0.5 + 0.5);
         t.inv_w[i] = static_cast<float>(inv_w);
         order[i] = i;
@@ -68,11 +71,12 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
     const std::int64_t max_x = last_pixel(std::max({t.x[0], t.x[1], t.x[2]}));
     const std::int64_t min_y = first_pixel(std::min({t.y[0], t.y[1], t.y[2]}));
     const std::int64_t max_y = last_pixel(std::max({t.y[0], t.y[1], t.y[2]}));
-    t.min_x = static_cast<int>(std::max<std::int64_t>(min_x, 0));
-    t.min_y = static_cast<int>(std::max<std::int64_t>(min_y, 0));
-    t.max_x = static_cast<int>(std::min<std::int64_t>(max_x, vp.width - 1));
-    t.max_y = static_cast<int>(std::min<std::int64_t>(max_y, vp.height - 1));
-    if (t.min_x > t.max_x || t.min_y > t.max_y) return SetupResult::OutsideViewport;
+    const std::int64_t x0 = std::max<std::int64_t>(min_x, 0), x1 = std::min<std::int64_t>(max_x, vp.width - 1);
+    const std::int64_t y0 = std::max<std::int64_t>(min_y, 0), y1 = std::min<std::int64_t>(max_y, vp.height - 1);
+    if (x0 > x1 || y0 > y1) return SetupResult::OutsideViewport;
+    // (Inside a viewport of at most kMaxViewport = 2^14 pixels a side: 16 bits hold them.)
+    t.min_x = static_cast<std::int16_t>(x0), t.max_x = static_cast<std::int16_t>(x1);
+    t.min_y = static_cast<std::int16_t>(y0), t.max_y = static_cast<std::int16_t>(y1);
     return SetupResult::Ok;
 }
 

@@ -16,18 +16,21 @@ struct Viewport {
     bool reversed_depth = false;
 };
 
+// 80 bytes, of which the per-tile loops read all but the varyings' offset; compact because the
+// frame keeps one per visible triangle until its tiles are done (1 M triangles: 34 MiB).
 struct SetupTriangle {
-    std::int64_t x[3], y[3];  // snapped window coordinates, 16.8 fixed point
     std::int64_t area;        // twice the signed area, made > 0 by reordering vertices
-    std::int64_t bias[3];     // 0 for a top or left edge, -1 otherwise (edge i is opposite vertex i)
-    int min_x, min_y, max_x, max_y;  // pixels whose centres may be covered, clipped to the viewport
+    std::int32_t x[3], y[3];  // snapped window coordinates, 16.8 fixed point (|X|, |Y| < 2^23: fixed_point.hpp)
     float z[3];               // window depth in [0, 1]
     float inv_w[3];
     std::uint32_t varyings;   // offset of the 3 corners' varyings (3 x count floats, set-up order)
     std::uint32_t draw;
     std::uint32_t primitive;
+    std::int16_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered, clipped to the viewport (< kMaxViewport)
+    std::int8_t bias[3];      // 0 for a top or left edge, -1 otherwise (edge i is opposite vertex i)
     bool front_facing;
 };
+static_assert(sizeof(SetupTriangle) == 80);
 
 enum class CullMode { None, Back };
 
@@ -45,9 +48,10 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
                            CullMode cull, FrontFace front, SetupTriangle& out, int order[3]);
 
 // The edge function of edge i at a sample point given in 16.8 fixed point: positive inside.
+// Exact in 64 bits: each factor is below 2^24 in magnitude.
 inline std::int64_t edge_value(const SetupTriangle& t, int i, std::int64_t px, std::int64_t py) {
     const int a = (i + 1) % 3, b = (i + 2) % 3;
-    return (t.x[b] - t.x[a]) * (py - t.y[a]) - (t.y[b] - t.y[a]) * (px - t.x[a]);
+    return std::int64_t{t.x[b] - t.x[a]} * (py - t.y[a]) - std::int64_t{t.y[b] - t.y[a]} * (px - t.x[a]);
 }
 
 }  // namespace tessera::raster

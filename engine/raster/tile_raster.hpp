@@ -14,7 +14,7 @@
 #include "shaders_cpp/lib/invocation.hpp"
 #include "core/image.hpp"
 #include "raster/fixed_point.hpp"
-#include "raster/setup.hpp"
+#include "raster/setup_list.hpp"
 
 namespace tessera::raster {
 
@@ -108,18 +108,16 @@ inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth,
 }
 
 template <class Sink>
-void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list,
-                    const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
-                    int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
+void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
     float interpolated[kMaxVaryings];
     const auto nv = static_cast<std::size_t>(varying_count);
     for (const std::uint32_t index : list) {
-        const SetupTriangle& t = triangles[index];
-        const int x0 = std::max(t.min_x, rect.x0), x1 = std::min(t.max_x + 1, rect.x1);
-        const int y0 = std::max(t.min_y, rect.y0), y1 = std::min(t.max_y + 1, rect.y1);
+        const SetupTriangle& t = triangles.triangle(index);
+        const int x0 = std::max<int>(t.min_x, rect.x0), x1 = std::min<int>(t.max_x + 1, rect.x1);
+        const int y0 = std::max<int>(t.min_y, rect.y0), y1 = std::min<int>(t.max_y + 1, rect.y1);
         if (x0 >= x1 || y0 >= y1) continue;
         const double inv_area = 1.0 / static_cast<double>(t.area);
-        const float* v = varying_pool.data() + t.varyings;
+        const float* v = triangles.corners(index, t);
         const bool tested = tests_coverage(sink, t.draw);
         std::int64_t step[3];
         for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;

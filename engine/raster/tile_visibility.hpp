@@ -66,8 +66,8 @@ template <class Covers>
 void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_t index, DepthFunc depth_func,
                       ImageR32F& depth, std::uint32_t* owner, const simd::Isa* isa, const Covers* covers, const float* v,
                       std::size_t nv) {
-    const int x0 = std::max(t.min_x, rect.x0), x1 = std::min(t.max_x + 1, rect.x1);
-    const int y0 = std::max(t.min_y, rect.y0), y1 = std::min(t.max_y + 1, rect.y1);
+    const int x0 = std::max<int>(t.min_x, rect.x0), x1 = std::min<int>(t.max_x + 1, rect.x1);
+    const int y0 = std::max<int>(t.min_y, rect.y0), y1 = std::min<int>(t.max_y + 1, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
     const double inv_area = 1.0 / static_cast<double>(t.area);
     std::int64_t step[3];
@@ -110,9 +110,7 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
 }
 
 template <class Background, class Sink>
-void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t> list,
-                            const std::vector<SetupTriangle>& triangles, const std::vector<float>& varying_pool,
-                            int varying_count, DepthFunc depth_func, ImageR32F& depth, const simd::Isa* isa,
+void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, int varying_count, DepthFunc depth_func, ImageR32F& depth, const simd::Isa* isa,
                             Background&& background, Sink&& sink) {
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     const int stride = rect.x1 - rect.x0;
@@ -121,9 +119,9 @@ void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t>
     const auto nv = static_cast<std::size_t>(varying_count);
     const auto test = [&sink](const Fragment& f) { return covers(sink, f); };
     for (const std::uint32_t index : list) {
-        const SetupTriangle& t = triangles[index];
+        const SetupTriangle& t = triangles.triangle(index);
         resolve_triangle(rect, t, index, depth_func, depth, owner.data(), isa, tests_coverage(sink, t.draw) ? &test : nullptr,
-                         varying_pool.data() + t.varyings, nv);
+                         triangles.corners(index, t), nv);
     }
 
     float interpolated[kMaxVaryings];
@@ -142,9 +140,9 @@ void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t>
                 x = end;
                 continue;
             }
-            const SetupTriangle& t = triangles[index];
+            const SetupTriangle& t = triangles.triangle(index);
             if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area);
-            const float* v = varying_pool.data() + t.varyings;
+            const float* v = triangles.corners(index, t);
             if (!isa) {
                 sink(shade_point(t, inv_area, x, y, depth.at(x, y), v, nv, interpolated));
                 ++x;

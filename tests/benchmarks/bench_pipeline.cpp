@@ -76,7 +76,7 @@ std::vector<raster::SetupTriangle> random_triangles(int count, float size) {
 }
 
 void BM_Binning(benchmark::State& state) {
-    const auto tris = random_triangles(static_cast<int>(state.range(0)), 0.05f);
+    const auto tris = raster::SetupList::of(random_triangles(static_cast<int>(state.range(0)), 0.05f), 2048);
     const raster::TileGrid grid{1280, 720, 64};
     for (auto _ : state) benchmark::DoNotOptimize(raster::bin_triangles(tris, grid));
     state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -85,27 +85,26 @@ BENCHMARK(BM_Binning)->Arg(1000)->Arg(100000);
 
 // As the rasterizer bins: counted, then filled, in parallel ranges on a pool of 2 workers.
 void BM_BinningRanges(benchmark::State& state) {
-    const auto tris = random_triangles(static_cast<int>(state.range(0)), 0.05f);
+    const auto tris = raster::SetupList::of(random_triangles(static_cast<int>(state.range(0)), 0.05f), 2048);
     const raster::TileGrid grid{1280, 720, 64};
     ThreadPool pool(2);
-    const std::size_t ranges = raster::bin_ranges(tris.size(), pool.thread_count());
+    const std::size_t ranges = raster::bin_ranges(tris, pool.thread_count());
     for (auto _ : state) benchmark::DoNotOptimize(raster::fill_bins(tris, grid, raster::count_bins(tris, grid, ranges, &pool), &pool));
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_BinningRanges)->Arg(100000)->UseRealTime();
 
 void BM_TileRaster(benchmark::State& state) {
-    const auto tris = random_triangles(2000, 0.2f);
+    const auto tris = raster::SetupList::of(random_triangles(2000, 0.2f));  // one block: references 0..1999
     std::vector<std::uint32_t> list(tris.size());
     for (std::uint32_t i = 0; i < list.size(); ++i) list[i] = i;
-    const std::vector<float> varyings(4, 0.0f);
     ImageR32F depth(1280, 720, 1.0f);
     const raster::TileRect rect{576, 296, 640, 360};  // one 64x64 tile near the centre
     std::uint64_t fragments = 0;
     for (auto _ : state) {
         for (int y = rect.y0; y < rect.y1; ++y)
             for (int x = rect.x0; x < rect.x1; ++x) depth.at(x, y) = 1.0f;
-        raster::rasterize_tile(rect, list, tris, varyings, 0, raster::DepthFunc::Less, depth, [&](const raster::Fragment&) { ++fragments; });
+        raster::rasterize_tile(rect, list, tris, 0, raster::DepthFunc::Less, depth, [&](const raster::Fragment&) { ++fragments; });
     }
     benchmark::DoNotOptimize(fragments);
     state.counters["fragments/iter"] = static_cast<double>(fragments) / static_cast<double>(state.iterations());

@@ -94,6 +94,43 @@ TEST(MemoryEstimate, BoundsTheMillionTriangleSphereGrid) {
     for (const Case& c : {cases()[0], cases()[1]}) expect_bounded(scene, c);
 }
 
+// The scene's own vertex data: every mesh's vertex arrays and indices, once each (an instanced
+// mesh is stored once, however often it is drawn).
+std::uint64_t vertex_bytes(const Scene& scene) {
+    std::uint64_t bytes = 0;
+    for (const Mesh& m : scene.meshes)
+        bytes += m.positions.size() * sizeof(m.positions[0]) + m.normals.size() * sizeof(m.normals[0]) +
+                 m.uv0.size() * sizeof(m.uv0[0]) + m.colors0.size() * sizeof(m.colors0[0]) +
+                 m.tangents.size() * sizeof(m.tangents[0]) + m.indices.size() * sizeof(m.indices[0]);
+    return bytes;
+}
+
+std::uint64_t buffer_bytes(const FrameReport& report) {
+    for (const auto& [what, bytes] : report.memory_parts)
+        if (what.find("buffers") != std::string::npos) return bytes;
+    return 0;
+}
+
+// Issue 16's bound: the 1 M-triangle frame's peak within twice its buffers plus the scene's
+// vertex data. What the front end keeps beyond them (shaded vertices, set-up triangles, bins)
+// must stay below their size: the set-up triangles are kept only as far as they survive
+// culling, in the blocks they were made in (raster/setup_list.hpp), never copied together.
+TEST(MemoryEstimate, MillionTrianglePeakIsWithinTwiceTheBuffersAndVertexData) {
+    const Scene scene = make_sphere_grid();
+    for (const unsigned threads : {1u, 2u}) {
+        RenderSettings s;
+        s.threads = threads;
+        ThreadPool pool(threads);
+        FrameResult f;
+        const std::int64_t peak = measured_peak(scene, s, pool, f);
+        const std::uint64_t buffers = buffer_bytes(f.report), vertices = vertex_bytes(scene);
+        ASSERT_GT(buffers, 0u) << "the buffers' reservation is listed";
+        std::printf("spheres_grid, %u threads: peak %.1f MiB; buffers %.1f MiB, vertex data %.1f MiB\n", threads, peak / 1048576.0,
+                    buffers / 1048576.0, vertices / 1048576.0);
+        EXPECT_LE(static_cast<std::uint64_t>(peak), 2 * (buffers + vertices));
+    }
+}
+
 // The test scenes (instancing, blending, textures, an orthographic camera).
 TEST(MemoryEstimate, BoundsTheTestScenes) {
     for (const char* file : {"blocks.gltf", "crevices.gltf", "textured_ortho.gltf", "thin.gltf"}) {
@@ -102,9 +139,10 @@ TEST(MemoryEstimate, BoundsTheTestScenes) {
     }
 }
 
-// A budget the buffers fit but the geometry does not: the frame is refused where the set-up
-// triangles would be allocated, with the error naming them, and the heap never held more than
-// the budget (the refusal comes before the allocation, not after an out-of-memory kill).
+// A budget the buffers and shaded vertices fit but the set-up triangles do not: the frame is
+// refused where the set-up triangles would be allocated, by a worker thread, with the error
+// naming them, and the heap never held more than the budget (the refusal comes before the
+// allocation, not after an out-of-memory kill).
 TEST(MemoryEstimate, RefusesBeforeAllocatingPastTheBudget) {
     const Scene scene = make_sphere_grid(6);  // 216 spheres, 429 k triangles
     RenderSettings s;
@@ -112,11 +150,16 @@ TEST(MemoryEstimate, RefusesBeforeAllocatingPastTheBudget) {
     ThreadPool pool(s.threads);
     FrameResult fits;
     const std::int64_t peak = measured_peak(scene, s, pool, fits);
-    std::uint64_t buffers = 0;
-    for (const auto& [what, bytes] : fits.report.memory_parts)
+    std::uint64_t buffers = 0, vertices = 0, triangles = 0;
+    for (const auto& [what, bytes] : fits.report.memory_parts) {
         if (what.find("buffers") != std::string::npos) buffers = bytes;
+        if (what.find("shaded vertices") != std::string::npos) vertices = bytes;
+        if (what.find("set-up triangles") != std::string::npos) triangles = bytes;
+    }
     ASSERT_GT(buffers, 0u) << "the buffers' reservation is listed";
-    s.memory_budget = buffers + (fits.report.memory_estimate - buffers) / 4;  // the buffers and a quarter of the geometry
+    ASSERT_GT(vertices, 0u) << "the shaded vertices' reservation is listed";
+    ASSERT_GT(triangles, 0u) << "the set-up triangles' reservation is listed";
+    s.memory_budget = buffers + vertices + 2 * 1048576 + triangles / 4;  // with a quarter of the set-up triangles
     ASSERT_LT(s.memory_budget, static_cast<std::uint64_t>(peak));
     fits = FrameResult{};
     const std::int64_t before = test::heap_count().live;

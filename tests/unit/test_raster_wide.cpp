@@ -59,11 +59,11 @@ std::vector<raster::SetupTriangle> random_triangles(const raster::Viewport& vp, 
 std::tuple<ImageR32F, std::vector<Shaded>> run(const std::vector<raster::SetupTriangle>& tris, const raster::TileRect& rect,
                                                  int width, int height, raster::DepthFunc func, const simd::Isa* isa) {
     ImageR32F depth(width, height, func == raster::DepthFunc::Greater ? 0.0f : 1.0f);
+    const raster::SetupList setup = raster::SetupList::of(tris, 100);  // several blocks
     std::vector<std::uint32_t> list(tris.size());
-    for (std::size_t i = 0; i < list.size(); ++i) list[i] = static_cast<std::uint32_t>(i);
-    const std::vector<float> varyings;
+    for (std::size_t i = 0; i < list.size(); ++i) list[i] = raster::SetupList::reference(i / 100, i % 100);
     std::vector<Shaded> shaded;
-    raster::rasterize_tile_visible(rect, list, tris, varyings, 0, func, depth, isa, [](int, int, int) {},
+    raster::rasterize_tile_visible(rect, list, setup, 0, func, depth, isa, [](int, int, int) {},
                                    [&](const raster::Fragment& f) {
                                        shaded.push_back({f.x, f.y, f.primitive, f.depth, f.barycentric[0], f.barycentric[1],
                                                          f.barycentric[2]});

@@ -193,19 +193,22 @@ TEST(Binning, RangesAndThreadsGiveTheSerialLists) {
         if (raster::setup_triangle(v(), v(), v(), vp, CullMode::None, raster::FrontFace::CounterClockwise, t, order) == raster::SetupResult::Ok)
             tris.push_back(t);
     }
+    const std::size_t block = 700;  // blocks of uneven sizes, as the front end's are
+    const raster::SetupList list = raster::SetupList::of(tris, block);
+    ASSERT_EQ(list.blocks(), (tris.size() + block - 1) / block);
     // The lists as the definition says: triangle by triangle, appended to each tile it touches.
     std::vector<std::vector<std::uint32_t>> expected(static_cast<std::size_t>(grid.count()));
     for (std::uint32_t i = 0; i < tris.size(); ++i)
         for (int ty = tris[i].min_y / grid.tile; ty <= tris[i].max_y / grid.tile; ++ty)
             for (int tx = tris[i].min_x / grid.tile; tx <= tris[i].max_x / grid.tile; ++tx)
-                expected[static_cast<std::size_t>(ty * grid.cols() + tx)].push_back(i);
+                expected[static_cast<std::size_t>(ty * grid.cols() + tx)].push_back(raster::SetupList::reference(i / block, i % block));
     for (const unsigned threads : {0u, 1u, 2u, 5u})
-        for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(tris.size(), threads)}) {
+        for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(list, threads)}) {
             SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(ranges) + " ranges");
             ThreadPool pool(threads);
-            raster::BinCount count = raster::count_bins(tris, grid, ranges, &pool);
+            raster::BinCount count = raster::count_bins(list, grid, ranges, &pool);
             const std::uint64_t references = count.references;
-            const raster::Bins bins = raster::fill_bins(tris, grid, std::move(count), &pool);
+            const raster::Bins bins = raster::fill_bins(list, grid, std::move(count), &pool);
             ASSERT_EQ(bins.references, references);
             ASSERT_EQ(bins.refs.size(), references);
             for (std::size_t t = 0; t < expected.size(); ++t) {
