@@ -1,6 +1,7 @@
 #include "raster/clipper.hpp"
 
 #include <array>
+#include <cmath>
 
 #include <glm/vec4.hpp>
 #include <glm/ext/vector_double4.hpp>
@@ -43,19 +44,15 @@ float frustum_side(int side, const glm::vec4& v) {
 
 }  // namespace
 
-ClipResult classify(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const ClipPlanes& planes) {
-    bool cut = false;
-    for (int i = 0; i < kPlaneCount; ++i) {
-        const double da = distance(i, a, planes), db = distance(i, b, planes), dc = distance(i, c, planes);
-        // !(d >= 0) also catches NaN, which the vertex stage has already rejected.
-        const bool oa = !(da >= 0.0), ob = !(db >= 0.0), oc = !(dc >= 0.0);
-        if (oa && ob && oc) return ClipResult::Outside;
-        cut = cut || oa || ob || oc;
-    }
+Outcode outcode(const glm::vec4& v, const ClipPlanes& planes) {
+    Outcode code = 0;
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) || !std::isfinite(v.w)) code |= kNonFiniteBit;
+    // !(d >= 0) also counts NaN as outside.
+    for (int i = 0; i < kPlaneCount; ++i)
+        if (!(distance(i, v, planes) >= 0.0)) code |= static_cast<Outcode>(1u << i);
     for (int s = 0; s < 4; ++s)
-        if (frustum_side(s, a) < 0.0f && frustum_side(s, b) < 0.0f && frustum_side(s, c) < 0.0f)
-            return ClipResult::Outside;
-    return cut ? ClipResult::Clipped : ClipResult::Inside;
+        if (frustum_side(s, v) < 0.0f) code |= static_cast<Outcode>(1u << (kClipPlaneCount + s));
+    return code;
 }
 
 void clip_polygon(ClipScratch& s, int count, const ClipPlanes& planes) {

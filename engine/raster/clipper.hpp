@@ -4,6 +4,7 @@
 // to the guard band, and only when a vertex would leave it, so ordinary triangles that poke
 // out of the viewport are left to the rasterizer's scissor.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -35,10 +36,26 @@ constexpr int kMaxFanTriangles = 3 + kClipPlaneCount - 2;
 
 enum class ClipResult { Inside, Outside, Clipped };
 
-// Classifies a triangle without clipping it: Inside (no plane cuts it), Outside (all three
-// vertices outside one plane, or outside one side of the view frustum) or Clipped (needs
-// clip_polygon).
-ClipResult classify(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const ClipPlanes& planes);
+// Where one vertex lies (Cohen-Sutherland outcodes, after Sutherland & Hodgman 1974): bit i
+// for clip plane i it is outside of, then one bit per side of the view frustum (for trivial
+// rejection only), and one for a NaN or infinite coordinate. Computed once per vertex, so a
+// triangle is classified from its corners' codes by two bitwise operations.
+using Outcode = std::uint16_t;
+constexpr Outcode kClipPlaneBits = (1u << kClipPlaneCount) - 1;
+constexpr Outcode kFrustumSideBits = 0xFu << kClipPlaneCount;
+constexpr Outcode kNonFiniteBit = 1u << (kClipPlaneCount + 4);
+Outcode outcode(const glm::vec4& v, const ClipPlanes& planes);
+
+// Classifies a triangle from its corners' codes, without clipping it: Inside (no plane cuts
+// it), Outside (all three vertices outside one plane, or outside one side of the view
+// frustum) or Clipped (needs clip_polygon). A non-finite corner is the caller's to drop first.
+inline ClipResult classify(Outcode a, Outcode b, Outcode c) {
+    if ((a & b & c) & (kClipPlaneBits | kFrustumSideBits)) return ClipResult::Outside;
+    return ((a | b | c) & kClipPlaneBits) ? ClipResult::Clipped : ClipResult::Inside;
+}
+inline ClipResult classify(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const ClipPlanes& planes) {
+    return classify(outcode(a, planes), outcode(b, planes), outcode(c, planes));
+}
 
 // Clips the polygon in scratch.in (varyings `count` floats each) against near, far and the
 // guard band. The result is left in scratch.in; fewer than 3 vertices means nothing is left.

@@ -24,10 +24,6 @@ void rebase(float* corners, std::size_t stride, const PeriodicVarying& pv) {
     for (float* p : v) *p -= shift;  // exact when |v| < 2^24: both are integers or nearby
 }
 
-bool finite(const glm::vec4& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
-}
-
 }  // namespace
 
 // Triangles [first, end) of one draw call; a work item is one or more segments, of 2048
@@ -35,6 +31,18 @@ bool finite(const glm::vec4& v) {
 struct Rasterizer::Segment {
     std::size_t call, first, end;
 };
+
+// What the front end computes once per vertex of a draw, before any triangle: the vertex's
+// outcode, and where it is inside every clip plane, its window vertex. Setup reads a triangle's
+// three corners from these instead of dividing and snapping each corner again (a vertex of a
+// closed mesh belongs to about six triangles).
+struct Rasterizer::Corners {
+    const Outcode* codes;
+    const WindowVertex* window;
+};
+// A vertex inside every plane that to_window still refuses (only one no clipper checked).
+constexpr Outcode kUnsnappableBit = kNonFiniteBit << 1;
+static_assert((kUnsnappableBit & (kClipPlaneBits | kFrustumSideBits | kNonFiniteBit)) == 0);
 
 // One worker's state across the items it takes: the scratch block it sets triangles up into,
 // kept at its capacity from item to item, and the reservation of the blocks it keeps.
@@ -62,22 +70,21 @@ void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& input) { draw_all(
 
 // One segment of one draw: assemble, cull, clip and set up its triangles into the worker's
 // scratch block.
-void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, Worker& w) const {
+void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const Corners& corners, Worker& w) const {
     const DrawInput& in = call.input;
     const auto nv = static_cast<std::size_t>(varying_count_);
-    const ClipPlanes planes{static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.width),
-                            static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.height), viewport_.reversed_depth};
+    const ClipPlanes planes = clip_planes();
     SetupBlock& o = w.scratch;
     ClipScratch& scratch = w.clip;
-    auto emit = [&](const glm::vec4* pos[3], const float* vary[3], std::uint32_t prim) {
-        SetupTriangle t;
-        int order[3];
-        const SetupResult r = setup_triangle(*pos[0], *pos[1], *pos[2], viewport_, in.cull, in.front, t, order);
-        if (r == SetupResult::ZeroArea || r == SetupResult::BackFacing) {
+    SetupTriangle t;
+    int order[3];
+    // Keeps the triangle `setup` made (t, order) from the corners' varyings `vary`.
+    auto keep = [&](SetupResult setup, const float* vary[3], std::uint32_t prim) {
+        if (setup == SetupResult::ZeroArea || setup == SetupResult::BackFacing) {
             ++w.stats.culled;
             return;
         }
-        if (r == SetupResult::OutsideViewport) return;
+        if (setup == SetupResult::OutsideViewport) return;
         if (o.triangles.size() == o.triangles.capacity()) {
             // Only clipping fans outgrow the scratch's 2048: it doubles, both held for a moment.
             const std::size_t cap = o.triangles.capacity() * 2;
@@ -95,37 +102,42 @@ void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, Worker
     for (std::size_t tri = seg.first; tri < seg.end; ++tri) {
         ++w.stats.submitted;
         const std::uint32_t i[3] = {in.indices[3 * tri], in.indices[3 * tri + 1], in.indices[3 * tri + 2]};
-        const glm::vec4* pos[3] = {&in.clip[i[0]], &in.clip[i[1]], &in.clip[i[2]]};
-        if (!finite(*pos[0]) || !finite(*pos[1]) || !finite(*pos[2])) {
+        const Outcode code[3] = {corners.codes[i[0]], corners.codes[i[1]], corners.codes[i[2]]};
+        if ((code[0] | code[1] | code[2]) & kNonFiniteBit) {
             ++w.stats.nonfinite;
             continue;
         }
         const float* vary[3] = {in.varyings.data() + i[0] * nv, in.varyings.data() + i[1] * nv,
                                 in.varyings.data() + i[2] * nv};
-        const ClipResult cls = classify(*pos[0], *pos[1], *pos[2], planes);
+        const ClipResult cls = classify(code[0], code[1], code[2]);
         if (cls == ClipResult::Outside) {
             ++w.stats.culled;
             continue;
         }
         if (cls == ClipResult::Inside) {
-            emit(pos, vary, static_cast<std::uint32_t>(tri));
+            if ((code[0] | code[1] | code[2]) & kUnsnappableBit) {
+                ++w.stats.culled;  // as setup_triangle from clip space calls it: zero area
+                continue;
+            }
+            const WindowVertex* wv = corners.window;
+            keep(setup_triangle(wv[i[0]], wv[i[1]], wv[i[2]], viewport_, in.cull, in.front, t, order), vary, static_cast<std::uint32_t>(tri));
             continue;
         }
         ++w.stats.clipped;
         scratch.in.clear();
         scratch.varyings.clear();
         for (int k = 0; k < 3; ++k) {
-            scratch.in.push_back({*pos[k], scratch.varyings.size()});
+            scratch.in.push_back({in.clip[i[k]], scratch.varyings.size()});
             scratch.varyings.insert(scratch.varyings.end(), vary[k], vary[k] + nv);
         }
         clip_polygon(scratch, varying_count_, planes);
-        // Fan triangulation of the clipped convex polygon.
+        // Fan triangulation of the clipped convex polygon; its new corners are set up from clip space.
         for (std::size_t k = 1; k + 1 < scratch.in.size(); ++k) {
-            const glm::vec4* fp[3] = {&scratch.in[0].clip, &scratch.in[k].clip, &scratch.in[k + 1].clip};
             const float* fv[3] = {scratch.varyings.data() + scratch.in[0].varyings,
                                   scratch.varyings.data() + scratch.in[k].varyings,
                                   scratch.varyings.data() + scratch.in[k + 1].varyings};
-            emit(fp, fv, static_cast<std::uint32_t>(tri));
+            keep(setup_triangle(scratch.in[0].clip, scratch.in[k].clip, scratch.in[k + 1].clip, viewport_, in.cull, in.front, t, order),
+                 fv, static_cast<std::uint32_t>(tri));
         }
     }
 }
@@ -170,6 +182,27 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         held_.add((triangles_.blocks() + items) * sizeof(SetupBlock), "the set-up list's blocks");
         triangles_.reserve(triangles_.blocks() + items);
     }
+    // Every draw's vertices first: outcodes and window vertices, in parallel over runs of vertices.
+    std::vector<std::size_t> first_vertex(calls.size() + 1, 0);
+    for (std::size_t d = 0; d < calls.size(); ++d) first_vertex[d + 1] = first_vertex[d] + calls[d].input.clip.size();
+    const std::size_t vertices = first_vertex.back();
+    Reservation vertex_memory(ledger_, vertices * (sizeof(Outcode) + sizeof(WindowVertex)),
+                              "the window vertices (" + std::to_string(vertices) + ")");
+    std::vector<Outcode> codes(vertices);
+    std::vector<WindowVertex> window(vertices);
+    constexpr std::size_t kVertexRun = 8192;
+    const ClipPlanes planes = clip_planes();
+    pool_.parallel_for((vertices + kVertexRun - 1) / kVertexRun, [&](std::size_t r) {
+        std::size_t d = static_cast<std::size_t>(std::upper_bound(first_vertex.begin(), first_vertex.end(), r * kVertexRun) - first_vertex.begin()) - 1;
+        for (std::size_t v = r * kVertexRun; v < std::min(vertices, (r + 1) * kVertexRun); ++v) {
+            while (v >= first_vertex[d + 1]) ++d;
+            const glm::vec4& clip = calls[d].input.clip[v - first_vertex[d]];
+            Outcode code = outcode(clip, planes);
+            if (!(code & (kClipPlaneBits | kNonFiniteBit)) && !to_window(clip, viewport_, window[v])) code |= kUnsnappableBit;
+            codes[v] = code;
+        }
+    });
+
     std::deque<Worker> worker;  // (a Reservation does not move)
     for (std::size_t k = 0; k < workers; ++k) worker.emplace_back(ledger_);
     std::vector<SetupBlock> out(items);
@@ -187,7 +220,10 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
                 w.scratch.triangles.clear();
                 w.scratch.varyings.clear();
                 w.stats = {};
-                for (std::size_t s = item_first[item]; s < item_first[item + 1]; ++s) set_up_segment(calls[segments[s].call], segments[s], w);
+                for (std::size_t s = item_first[item]; s < item_first[item + 1]; ++s) {
+                    const std::size_t d = segments[s].call;
+                    set_up_segment(calls[d], segments[s], {codes.data() + first_vertex[d], window.data() + first_vertex[d]}, w);
+                }
                 item_stats[item] = w.stats;
                 if (w.scratch.triangles.empty()) continue;
                 w.kept.add(heap_bytes(w.scratch.triangles.size() * sizeof(SetupTriangle)) + heap_bytes(w.scratch.varyings.size() * sizeof(float)),

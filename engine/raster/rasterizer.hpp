@@ -14,6 +14,7 @@
 #include "core/memory_ledger.hpp"
 #include "core/thread_pool.hpp"
 #include "raster/binner.hpp"
+#include "raster/clipper.hpp"
 #include "raster/setup.hpp"
 #include "raster/setup_list.hpp"
 #include "raster/tile_raster.hpp"
@@ -88,7 +89,14 @@ public:
 private:
     struct Segment;
     struct Worker;
-    void set_up_segment(const DrawCall& call, const Segment& segment, Worker& worker) const;
+    struct Corners;
+    void set_up_segment(const DrawCall& call, const Segment& segment, const Corners& corners, Worker& worker) const;
+
+    // The clip volume: near, far, and the guard band, whose half extent is kGuardBandHalfExtent pixels.
+    ClipPlanes clip_planes() const {
+        return {static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.width),
+                static_cast<float>(2.0 * kGuardBandHalfExtent / viewport_.height), viewport_.reversed_depth};
+    }
 
     // Tile i of the grid, in row-major order, clipped to the viewport.
     TileRect tile_rect(std::size_t i) const {

@@ -24,22 +24,36 @@ std::int64_t last_pixel(std::int64_t v) {
 
 }  // namespace
 
+bool to_window(const glm::vec4& clip, const Viewport& vp, WindowVertex& out) {
+    const double inv_w = 1.0 / static_cast<double>(clip.w);
+    const double nx = clip.x * inv_w, ny = clip.y * inv_w, nz = clip.z * inv_w;
+    const double wx = (nx * 0.5 + 0.5) * vp.width, wy = (0.5 - ny * 0.5) * vp.height;  // window y points down
+    // The clipper guarantees w > 0 and window coordinates inside the guard band, within
+    // +-2^15 pixels (fixed_point.hpp); this keeps a caller that skipped it from converting
+    // NaN or a value past the 16.8 format's range to an integer (undefined behaviour).
+    if (!(std::fabs(wx) < kMaxWindowCoordinate) || !(std::fabs(wy) < kMaxWindowCoordinate) || !std::isfinite(nz)) return false;
+    out.x = static_cast<std::int32_t>(snap(wx));
+    out.y = static_cast<std::int32_t>(snap(wy));
+    out.z = static_cast<float>(vp.reversed_depth ? nz : nz * 0.5 + 0.5);
+    out.inv_w = static_cast<float>(inv_w);
+    return true;
+}
+
 SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const Viewport& vp,
                            CullMode cull, FrontFace front, SetupTriangle& t, int order[3]) {
-    const glm::vec4* v[3] = {&a, &b, &c};
+    WindowVertex w[3];
+    if (!to_window(a, vp, w[0]) || !to_window(b, vp, w[1]) || !to_window(c, vp, w[2])) return SetupResult::ZeroArea;
+    return setup_triangle(w[0], w[1], w[2], vp, cull, front, t, order);
+}
+
+SetupResult setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, const Viewport& vp,
+                           CullMode cull, FrontFace front, SetupTriangle& t, int order[3]) {
+    const WindowVertex* v[3] = {&a, &b, &c};
     for (int i = 0; i < 3; ++i) {
-        const double inv_w = 1.0 / static_cast<double>(v[i]->w);
-        const double nx = v[i]->x * inv_w, ny = v[i]->y * inv_w, nz = v[i]->z * inv_w;
-        const double wx = (nx * 0.5 + 0.5) * vp.width, wy = (0.5 - ny * 0.5) * vp.height;  // window y points down
-        // The clipper guarantees w > 0 and window coordinates inside the guard band, within
-        // +-2^15 pixels (fixed_point.hpp); this keeps a caller that skipped it from converting
-        // NaN or a value past the 16.8 format's range to an integer (undefined behaviour).
-        if (!(std::fabs(wx) < kMaxWindowCoordinate) || !(std::fabs(wy) < kMaxWindowCoordinate) || !std::isfinite(nz))
-            return SetupResult::ZeroArea;
-        t.x[i] = static_cast<std::int32_t>(snap(wx));
-        t.y[i] = static_cast<std::int32_t>(snap(wy));
-        t.z[i] = static_cast<float>(vp.reversed_depth ? nz : nz * 0.5 + 0.5);
-        t.inv_w[i] = static_cast<float>(inv_w);
+        t.x[i] = v[i]->x;
+        t.y[i] = v[i]->y;
+        t.z[i] = v[i]->z;
+        t.inv_w[i] = v[i]->inv_w;
         order[i] = i;
     }
     // The coverage rules are lab 6's file (coverage_rules.cpp), called once per triangle and

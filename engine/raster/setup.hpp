@@ -42,8 +42,24 @@ inline FrontFace front_face_of(bool mirrored) { return mirrored ? FrontFace::Clo
 
 enum class SetupResult { Ok, ZeroArea, BackFacing, OutsideViewport };
 
-// Sets up the triangle (a, b, c), given in clip space with w > 0; `front` says which winding
-// faces the camera.
+// A vertex after the perspective divide and the viewport transform, snapped to 16.8 fixed
+// point: all that setup needs of a corner. A vertex's is the same in every triangle it
+// belongs to, so the front end computes it once per vertex (GPUs do so too, after clipping).
+struct WindowVertex {
+    std::int32_t x, y;  // 16.8 fixed point, window y down
+    float z;            // window depth in [0, 1]
+    float inv_w;
+};
+
+// The window vertex of a clip-space vertex with w > 0; false if it cannot be snapped (NaN, or
+// past kMaxWindowCoordinate, which no vertex the clipper passes is).
+bool to_window(const glm::vec4& clip, const Viewport& vp, WindowVertex& out);
+
+// Sets up the triangle (a, b, c) from its window vertices; `front` says which winding faces
+// the camera. `order` says which input corner each set-up corner is.
+SetupResult setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, const Viewport& vp,
+                           CullMode cull, FrontFace front, SetupTriangle& out, int order[3]);
+// The same from clip space (w > 0): to_window of each corner (ZeroArea if one fails), then setup.
 SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::vec4& c, const Viewport& vp,
                            CullMode cull, FrontFace front, SetupTriangle& out, int order[3]);
 

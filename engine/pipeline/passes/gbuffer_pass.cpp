@@ -159,6 +159,11 @@ public:
                               periodic_uv(layout, uniforms[d]), raster::front_face_of(inst.mirrored())}});
         }
         rasterizer.draw_all(calls);
+        // The set-up triangles hold their corners' varyings: the shaded vertices are not read again.
+        calls.clear();
+        clip = {};
+        varyings = {};
+        vertex_memory.release(UINT64_MAX);
 
         const auto& stats = rasterizer.stats();
         if (stats.nonfinite > 0)
