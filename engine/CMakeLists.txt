@@ -71,6 +71,8 @@ add_library(tessera_engine_objects OBJECT
   analysis/sweep.cpp
   analysis/filter_sweep.cpp
   analysis/sweep_report.cpp
+  analysis/pass_timing.cpp
+  analysis/growth.cpp
   raster/coverage_rules.cpp
   debug/pixel_trace.cpp
   debug/fragment_history.cpp
@@ -123,6 +125,7 @@ add_library(tessera_cli STATIC
   cli/sweep_command.cpp
   cli/trace_command.cpp
   cli/bench_command.cpp
+  cli/growth_command.cpp
   cli/view_command.cpp)
 target_link_libraries(tessera_cli PUBLIC tessera_engine tessera_render_options PRIVATE CLI11::CLI11 tessera_warnings)
 if(TESSERA_LIVE_VIEW)

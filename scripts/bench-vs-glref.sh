@@ -5,8 +5,9 @@
 # markdown table of the medians over rounds and their ratio, the 1 -> 2 thread scaling and the
 # memory against the frame's buffers. Needs python3 and ../shared.
 #   scripts/bench-vs-glref.sh [ROUNDS] [--splice docs/performance.md]
-# With --splice, the three tables (side by side, thread scaling, memory) replace what lies
-# between the <!-- bench:NAME --> and <!-- /bench:NAME --> markers of that file.
+# With --splice, the tables (side by side, thread scaling, memory, and `tessera growth`'s, whose
+# charts go to docs/images/growth) replace what lies between the <!-- bench:NAME --> and
+# <!-- /bench:NAME --> markers of that file. BENCH_GROWTH=0 leaves out the growth study.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-2}
@@ -22,6 +23,10 @@ if [[ ! -x "$work/build/glref" ]]; then
 fi
 cornell=$(realpath "$glref_src/scenes/cornell_box.gltf")
 spheres=$(realpath "$glref_src/scenes/spheres_grid.gltf")
+# The 5 M-triangle instanced scene and the textured city, generated here (no downloads).
+python3 scripts/make-bench-scenes.py "$work/scenes"
+instances=$(realpath "$work/scenes/instances_5m.gltf")
+city=$(realpath "$work/scenes/city.gltf")
 out=$(mktemp -d)
 # name scene width height samples threads
 configs=(
@@ -35,6 +40,10 @@ configs=(
   "cornell-1080p-64-t1 $cornell 1920 1080 64 1"
   "spheres-720p-16-t2 $spheres 1280 720 16 2"
   "spheres-720p-16-t1 $spheres 1280 720 16 1"
+  "instances-720p-16-t2 $instances 1280 720 16 2"
+  "instances-720p-16-t1 $instances 1280 720 16 1"
+  "city-720p-16-t2 $city 1280 720 16 2"
+  "city-720p-16-t1 $city 1280 720 16 1"
 )
 # BENCH_ONLY=PATTERN keeps the configurations whose name contains it (e.g. cornell-720p).
 if [[ -n "${BENCH_ONLY:-}" ]]; then
@@ -52,6 +61,13 @@ for ((r = 0; r < rounds; ++r)); do
     echo "round $r: $name" >&2
   done
 done
+# How the cost grows with the triangles and the pixels (docs/performance.md, "Cost against
+# work"): Tessera alone, on the sphere grid's sizes and the Cornell box's resolutions.
+growth_md="$out/growth.md"
+: >"$growth_md"
+if [[ "${BENCH_GROWTH:-1}" != 0 ]]; then
+  "$tessera" growth --frames 10 --warmup 3 --out docs/images/growth >"$growth_md"
+fi
 python3 - "$out" "$rounds" "$splice" "${configs[@]}" <<'PY'
 import json, re, statistics, sys
 out, rounds, splice, configs = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4:]
@@ -62,7 +78,8 @@ def label(name):  # cornell-720p-16-t2 -> Cornell 1280x720, SSAO-16, 2 threads
     scene, res, n, t = name.split("-")
     size = {"720p": "1280×720", "1080p": "1920×1080"}[res]
     threads = int(t[1:])
-    what = "Cornell" if scene == "cornell" else "spheres_grid (1 M triangles)"
+    what = {"cornell": "Cornell", "spheres": "spheres_grid (1 M triangles)", "instances": "instances_5m (5 M triangles, 15 625 instances)",
+            "city": "city (1.2 M triangles, textured)"}[scene]
     return f"{what} {size}, SSAO-{n}, {threads} thread{'s' if threads > 1 else ''}"
 
 runs = {}
@@ -116,6 +133,9 @@ for name, (tess, _) in runs.items():
     memory.append(f"| {label(name)} | {b:.1f} MiB | {priv:.1f} MiB | {priv / b:.2f}× | {rss:.1f} MiB | {rss / b:.2f}× |")
 
 blocks = {"table": table, "scaling": scaling, "memory": memory}
+growth = open(f"{out}/growth.md").read().strip()
+if growth:  # the two studies' tables, without the command's header line
+    blocks["growth"] = growth.split("\n", 2)[2].split("\n")
 for k, rows in blocks.items():
     print("\n".join(rows) + "\n")
 if splice:

@@ -22,7 +22,7 @@ elif [[ ${1:-} == --viewer ]]; then
   packages=("${build_packages[@]}" "${viewer_packages[@]}")
 else
   packages=(
-    "${build_packages[@]}" git
+    "${build_packages[@]}" git python3
     libgtest-dev libgmock-dev libbenchmark-dev
     gdb
     chromium

@@ -20,6 +20,7 @@ add_executable(tessera_unit_tests
   unit/test_texture_filtering.cpp
   unit/test_materials_pbr.cpp
   unit/test_metrics.cpp
+  unit/test_growth.cpp
   unit/test_ao_methods.cpp
   unit/test_trace.cpp
   unit/test_live_core.cpp
@@ -36,7 +37,11 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   target_link_libraries(tessera_memory_tests PRIVATE tessera_engine GTest::gtest_main tessera_warnings)
   target_include_directories(tessera_memory_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/memory)
   target_compile_definitions(tessera_memory_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-  gtest_discover_tests(tessera_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS memory)
+  # The large benchmark scenes (scripts/make-bench-scenes.py), generated once for the memory tests.
+  add_test(NAME memory.make_bench_scenes COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/make-bench-scenes.py ${CMAKE_CURRENT_BINARY_DIR}/bench_scenes)
+  set_tests_properties(memory.make_bench_scenes PROPERTIES FIXTURES_SETUP bench_scenes LABELS memory)
+  target_compile_definitions(tessera_memory_tests PRIVATE TESSERA_BENCH_SCENES_DIR="${CMAKE_CURRENT_BINARY_DIR}/bench_scenes")
+  gtest_discover_tests(tessera_memory_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS memory FIXTURES_REQUIRED bench_scenes)
 endif()
 
 # A student-style edit: shaders_cpp/ssao.cpp with one row of its output changed, built into a

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/pass_timing.hpp"
 #include "analysis/sweep.hpp"
 #include "cli/commands.hpp"
 #include "cli/render_options.hpp"
@@ -27,10 +28,6 @@ struct BenchOptions {
     int warmup = 3;
     bool json = false;
 };
-
-// The frame report's passes folded into the five stages of the lecture (the kernel and noise
-// are SSAO's CPU side).
-const char* stage_of(const std::string& pass) { return pass == "ssao_kernel" ? "ssao" : pass.c_str(); }
 
 // The process's private memory now: /proc/self/status's RssAnon (Linux), 0 where unknown.
 // Unlike the resident set it leaves out the shared libraries' file pages (81 MiB of
@@ -54,29 +51,17 @@ int run_bench(BenchOptions& o) {
     if (o.warmup < 0 || o.warmup > 100000) throw InputError("--warmup: must be in [0, 100000]");
     const RenderSettings s = resolve_render_settings(*o.render);
     const Scene scene = load_scene(o.render->scene);
-    std::map<std::string, std::vector<double>> per_stage;
-    std::vector<std::string> order;
-    std::vector<double> frame_ms;
-    std::uint64_t triangles = 0, peak_private = 0, buffer_bytes = 0;
+    std::uint64_t peak_private = 0, buffer_bytes = 0;
     ThreadPool pool(s.threads);  // one pool for every frame, as a live application keeps one
-    for (int i = 0; i < o.warmup + o.frames; ++i) {
-        const FrameResult f = render_frame(scene, s, pool);
+    analysis::PassTimes times = analysis::time_passes(scene, s, pool, o.frames, o.warmup, [&](const FrameResult& f) {
         peak_private = std::max(peak_private, private_bytes_now());  // while the frame's buffers are alive
         buffer_bytes = 0;
         for (const BufferInfo& b : f.report.buffers) buffer_bytes += b.bytes;
-        if (i < o.warmup) continue;
-        std::map<std::string, double> sums;
-        double total = 0.0;
-        for (const auto& p : f.report.passes) {
-            const std::string stage = stage_of(p.name);
-            if (std::find(order.begin(), order.end(), stage) == order.end()) order.push_back(stage);
-            sums[stage] += p.ms;
-            total += p.ms;
-        }
-        for (const auto& [stage, ms] : sums) per_stage[stage].push_back(ms);
-        frame_ms.push_back(total);
-        triangles = f.report.triangles.submitted;
-    }
+    });
+    const std::vector<std::string>& order = times.stages;
+    std::map<std::string, std::vector<double>>& per_stage = times.ms;
+    const std::vector<double>& frame_ms = times.frame_ms;
+    const std::uint64_t triangles = times.triangles;
     struct rusage usage {};
     ::getrusage(RUSAGE_SELF, &usage);
     const auto peak = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024u;  // Linux reports KiB

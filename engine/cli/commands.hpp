@@ -17,6 +17,7 @@ Command add_sweep_command(CLI::App& app);
 Command add_filter_sweep_command(CLI::App& app);
 Command add_trace_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
+Command add_growth_command(CLI::App& app);
 Command add_view_command(CLI::App& app);
 
 // Exit statuses: 0 success / images match, 1 images differ, 2 bad input or usage.

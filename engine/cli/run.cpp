@@ -27,6 +27,7 @@ int tessera::cli::run(int argc, char** argv) {
     add(tessera::cli::add_filter_sweep_command(app));
     add(tessera::cli::add_trace_command(app));
     add(tessera::cli::add_bench_command(app));
+    add(tessera::cli::add_growth_command(app));
     add(tessera::cli::add_view_command(app));
     try {
         app.parse(argc, argv);

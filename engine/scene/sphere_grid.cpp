@@ -43,8 +43,8 @@ Mesh uv_sphere(int slices, int stacks) {
 }  // namespace
 
 Scene make_sphere_grid(int per_axis, int slices, int stacks) {
-    if (per_axis < 1 || per_axis > 64 || slices < 3 || slices > 1024 || stacks < 2 || stacks > 1024)
-        throw std::invalid_argument("make_sphere_grid: per_axis in [1, 64], slices in [3, 1024], stacks in [2, 1024]");
+    if (per_axis < 1 || per_axis > kMaxSphereGridPerAxis || slices < 3 || slices > 1024 || stacks < 2 || stacks > 1024)
+        throw std::invalid_argument("make_sphere_grid: per_axis in [1, kMaxSphereGridPerAxis], slices in [3, 1024], stacks in [2, 1024]");
     Scene scene = make_cornell_box();
     scene.source = "spheres_grid";
     const int sphere = static_cast<int>(scene.meshes.size());

@@ -10,6 +10,7 @@ namespace tessera {
 // the same box, radius 0.35 of a cell: 24.01 mm): 512 spheres of 1984 triangles, 1 015 840
 // triangles with the box. Its materials and light are the built-in box's. Generated in memory
 // (nothing to download); the tests use smaller grids of the same build.
+constexpr int kMaxSphereGridPerAxis = 64;
 Scene make_sphere_grid(int per_axis = 8, int slices = 32, int stacks = 32);
 
 }  // namespace tessera

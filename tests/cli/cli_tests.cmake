@@ -99,3 +99,10 @@ add_test(NAME cli.bench_json COMMAND sh -c
   "$<TARGET_FILE:tessera> bench cornell --width 64 --height 48 --threads 2 --frames 3 --warmup 1 --json > ${cli_out}/bench.json && for k in '\"name\": \"gbuffer\"' '\"name\": \"ssao\"' '\"name\": \"blur\"' '\"name\": \"lighting\"' '\"name\": \"composite\"' '\"median_ms\"' '\"min_ms\"' '\"max_ms\"' '\"frame\"' '\"triangles_per_s\"' '\"peak_rss_bytes\"' '\"peak_private_bytes\"' '\"buffer_bytes\"'; do grep -qF \"$k\" ${cli_out}/bench.json || { echo missing $k; exit 1; }; done")
 set_tests_properties(cli.bench_json PROPERTIES LABELS cli)
 tessera_cli_test(bench_frames 2 "--frames: must be in" - bench cornell --frames 0)
+# tessera growth: both studies, tiny, with their files; a malformed size is refused by name.
+tessera_cli_test(growth_tiny 0 "ns per pixel" - growth --grids 1,2 --sizes 32x18,64x36 --width 64 --height 36 --frames 1 --warmup 0
+                 --out ${cli_out}/growth)
+add_test(NAME cli.growth_tiny_outputs COMMAND sh -c
+  "for f in growth_triangles.csv growth_triangles.svg growth_triangles.png growth_pixels.csv growth_pixels.svg growth_pixels.png; do test -s ${cli_out}/growth/$f || { echo missing $f; exit 1; }; done; grep -q '^spheres_grid:2,15904,' ${cli_out}/growth/growth_triangles.csv")
+set_tests_properties(cli.growth_tiny_outputs PROPERTIES DEPENDS cli.growth_tiny LABELS cli)
+tessera_cli_test(growth_bad_size 2 "--sizes 64by36: expected WIDTHxHEIGHT" ${cli_out}/growth_bad growth --sizes 64by36 --out ${cli_out}/growth_bad)

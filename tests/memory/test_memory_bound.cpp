@@ -131,6 +131,15 @@ TEST(MemoryEstimate, MillionTrianglePeakIsWithinTwiceTheBuffersAndVertexData) {
     }
 }
 
+// The large benchmark scenes of scripts/make-bench-scenes.py (made by the memory.make_bench_scenes
+// test): 15 625 instanced draws of 5 M triangles, and the textured city.
+TEST(MemoryEstimate, BoundsTheGeneratedBenchmarkScenes) {
+    for (const char* file : {"instances_5m.gltf", "city.gltf"}) {
+        const Scene scene = load_scene(std::string(TESSERA_BENCH_SCENES_DIR) + "/" + file);
+        expect_bounded(scene, cases()[0]);
+    }
+}
+
 // The test scenes (instancing, blending, textures, an orthographic camera).
 TEST(MemoryEstimate, BoundsTheTestScenes) {
     for (const char* file : {"blocks.gltf", "crevices.gltf", "textured_ortho.gltf", "thin.gltf"}) {
