@@ -25,6 +25,16 @@ struct TileGrid {
     int count() const { return cols() * rows(); }
 };
 
+// floor(p / tile) for a pixel coordinate p in [0, kMaxViewport) by one multiplication instead
+// of a division (binning divides four bounds per triangle, twice): with m = floor(2^32 / tile) + 1,
+// m tile = 2^32 + e with 0 < e <= tile, so p m / 2^32 exceeds p / tile by less than p / 2^32,
+// which leaves the floor unchanged while p tile < 2^32 (here below 2^24).
+struct TileDivider {
+    explicit TileDivider(int tile) : m((std::uint64_t{1} << 32) / static_cast<std::uint64_t>(tile) + 1) {}
+    int operator()(int p) const { return static_cast<int>((static_cast<std::uint64_t>(p) * m) >> 32); }
+    std::uint64_t m;
+};
+
 struct Bins {
     TileGrid grid;
     std::vector<std::uint64_t> first;  // tile i's references are refs[first[i], first[i + 1]), row-major

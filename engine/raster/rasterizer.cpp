@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <deque>
+#include <memory>
 #include <cmath>
 #include <string>
 
@@ -45,14 +46,24 @@ constexpr Outcode kUnsnappableBit = kNonFiniteBit << 1;
 static_assert((kUnsnappableBit & (kClipPlaneBits | kFrustumSideBits | kNonFiniteBit)) == 0);
 
 // One worker's state across the items it takes: the scratch block it sets triangles up into,
-// kept at its capacity from item to item, and the reservation of the blocks it keeps.
+// kept at its capacity from item to item, the reservation of that scratch, and that of the
+// blocks it has kept.
 struct Rasterizer::Worker {
-    explicit Worker(MemoryLedger* ledger) : kept(ledger), scratch_memory(ledger) {}
-    SetupBlock scratch;
+    explicit Worker(MemoryLedger* ledger) : kept(ledger), open(ledger) {}
+    SetupBlock block;
     ClipScratch clip;
     RasterStats stats;
-    Reservation kept, scratch_memory;
+    Reservation kept, open;
 };
+
+namespace {
+
+// The heap bytes of a block's two arrays at these sizes (heap_bytes: the allocator's rounding).
+std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
+    return heap_bytes(triangles * sizeof(SetupTriangle)) + heap_bytes(floats * sizeof(float));
+}
+
+}  // namespace
 
 Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
     : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool),
@@ -74,7 +85,7 @@ void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const 
     const DrawInput& in = call.input;
     const auto nv = static_cast<std::size_t>(varying_count_);
     const ClipPlanes planes = clip_planes();
-    SetupBlock& o = w.scratch;
+    SetupBlock& o = w.block;
     ClipScratch& scratch = w.clip;
     SetupTriangle t;
     int order[3];
@@ -86,17 +97,21 @@ void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const 
         }
         if (setup == SetupResult::OutsideViewport) return;
         if (o.triangles.size() == o.triangles.capacity()) {
-            // Only clipping fans outgrow the scratch's 2048: it doubles, both held for a moment.
+            // Only clipping fans outgrow the scratch's 2048: it doubles, old and new held for a moment.
             const std::size_t cap = o.triangles.capacity() * 2;
-            w.scratch_memory.add(cap * (sizeof(SetupTriangle) + 3 * nv * sizeof(float)), "the set-up scratch blocks");
+            const std::uint64_t before = block_bytes(o.triangles.capacity(), o.varyings.capacity());
+            w.open.add(block_bytes(cap, cap * 3 * nv), "the set-up scratch blocks");
             o.triangles.reserve(cap);
             o.varyings.reserve(cap * 3 * nv);
+            w.open.release(before);
         }
         t.draw = call.id;
         t.primitive = prim;
         t.varyings = static_cast<std::uint32_t>(o.varyings.size());
-        for (int k = 0; k < 3; ++k) o.varyings.insert(o.varyings.end(), vary[order[k]], vary[order[k]] + nv);
-        for (const PeriodicVarying& pv : in.periodic) rebase(o.varyings.data() + t.varyings, nv, pv);
+        float* corners = o.varyings.extend(3 * nv);
+        for (int k = 0; k < 3; ++k)
+            for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(k) * nv + j] = vary[order[k]][j];
+        for (const PeriodicVarying& pv : in.periodic) rebase(corners, nv, pv);
         o.triangles.push_back(t);
     };
     for (std::size_t tri = seg.first; tri < seg.end; ++tri) {
@@ -172,7 +187,9 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // Each worker sets an item up in its scratch block (room for kChunk triangles, which only
     // clipping can outgrow), then keeps a copy of exactly what survived as the item's block,
     // reserved just before it is allocated; so the frame holds the kept triangles, not one per
-    // submitted triangle (on the 1 M-triangle grid, 52 % are culled).
+    // submitted triangle (on the 1 M-triangle grid, 52 % are culled). (Shrinking the block in
+    // place with realloc instead of copying it left the heap fragmented: 259 MiB of private
+    // memory on the 1 M-triangle grid, against 175 MiB with the copy.)
     const auto nv = static_cast<std::uint64_t>(varying_count_);
     const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(pool_.thread_count(), items));
     Reservation bookkeeping(ledger_, items * (sizeof(SetupBlock) + sizeof(RasterStats)) + segments.capacity() * sizeof(Segment) +
@@ -188,8 +205,9 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     const std::size_t vertices = first_vertex.back();
     Reservation vertex_memory(ledger_, vertices * (sizeof(Outcode) + sizeof(WindowVertex)),
                               "the window vertices (" + std::to_string(vertices) + ")");
-    std::vector<Outcode> codes(vertices);
-    std::vector<WindowVertex> window(vertices);
+    // (Left uninitialised: the pass below writes every code, and every window vertex it reads.)
+    const std::unique_ptr<Outcode[]> codes = std::make_unique_for_overwrite<Outcode[]>(vertices);
+    const std::unique_ptr<WindowVertex[]> window = std::make_unique_for_overwrite<WindowVertex[]>(vertices);
     constexpr std::size_t kVertexRun = 8192;
     const ClipPlanes planes = clip_planes();
     pool_.parallel_for((vertices + kVertexRun - 1) / kVertexRun, [&](std::size_t r) {
@@ -211,32 +229,30 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     std::atomic<bool> failed{false};
     pool_.parallel_for(workers, [&](std::size_t k) {
         Worker& w = worker[k];
-        w.scratch_memory.add(heap_bytes(kChunk * sizeof(SetupTriangle)) + heap_bytes(kChunk * 3 * nv * sizeof(float)),
-                             "the set-up scratch blocks");
-        w.scratch.triangles.reserve(kChunk);
-        w.scratch.varyings.reserve(kChunk * 3 * nv);
+        w.open.add(block_bytes(kChunk, kChunk * 3 * nv), "the set-up scratch blocks");
+        w.block.triangles.reserve(kChunk);
+        w.block.varyings.reserve(kChunk * 3 * nv);
         try {
             for (std::size_t item; !failed && (item = next.fetch_add(1)) < items;) {
-                w.scratch.triangles.clear();
-                w.scratch.varyings.clear();
+                w.block.triangles.clear();
+                w.block.varyings.clear();
                 w.stats = {};
                 for (std::size_t s = item_first[item]; s < item_first[item + 1]; ++s) {
                     const std::size_t d = segments[s].call;
-                    set_up_segment(calls[d], segments[s], {codes.data() + first_vertex[d], window.data() + first_vertex[d]}, w);
+                    set_up_segment(calls[d], segments[s], {codes.get() + first_vertex[d], window.get() + first_vertex[d]}, w);
                 }
                 item_stats[item] = w.stats;
-                if (w.scratch.triangles.empty()) continue;
-                w.kept.add(heap_bytes(w.scratch.triangles.size() * sizeof(SetupTriangle)) + heap_bytes(w.scratch.varyings.size() * sizeof(float)),
-                           "set-up triangles (kept)");
-                out[item].triangles.assign(w.scratch.triangles.begin(), w.scratch.triangles.end());
-                out[item].varyings.assign(w.scratch.varyings.begin(), w.scratch.varyings.end());
+                if (w.block.triangles.empty()) continue;
+                w.kept.add(block_bytes(w.block.triangles.size(), w.block.varyings.size()), "set-up triangles (kept)");
+                out[item].triangles.assign(w.block.triangles.begin(), w.block.triangles.end());
+                out[item].varyings.assign(w.block.varyings.begin(), w.block.varyings.end());
             }
         } catch (...) {
             failed = true;
             throw;
         }
-        w.scratch = {};
-        w.scratch_memory.release(UINT64_MAX);
+        w.block = {};
+        w.open.release(UINT64_MAX);
     });
     for (Worker& w : worker) held_.absorb(w.kept);
     for (std::size_t k = 0; k < items; ++k) {

@@ -84,6 +84,7 @@ public:
     // pass of blended surfaces draws over an opaque frame's depth buffer. execute() only.
     void set_depth_write(bool on) { depth_write_ = on; }
     const RasterStats& stats() const { return stats_; }
+    const SetupList& triangles() const { return triangles_; }  // what draw() set up, for binning benchmarks
     int varying_count() const { return varying_count_; }
 
 private:

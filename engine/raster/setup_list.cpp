@@ -24,8 +24,7 @@ SetupList SetupList::of(const std::vector<SetupTriangle>& triangles, std::size_t
     SetupList list;
     for (std::size_t first = 0; first < triangles.size(); first += block_size) {
         SetupBlock b;
-        b.triangles.assign(triangles.begin() + static_cast<std::ptrdiff_t>(first),
-                           triangles.begin() + static_cast<std::ptrdiff_t>(std::min(triangles.size(), first + block_size)));
+        b.triangles.assign(triangles.data() + first, triangles.data() + std::min(triangles.size(), first + block_size));
         list.append(std::move(b));
     }
     return list;

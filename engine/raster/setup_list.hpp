@@ -8,13 +8,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/trivial_array.hpp"
 #include "raster/setup.hpp"
 
 namespace tessera::raster {
 
 struct SetupBlock {
-    std::vector<SetupTriangle> triangles;
-    std::vector<float> varyings;  // SetupTriangle::varyings is an offset into these
+    TrivialArray<SetupTriangle> triangles;
+    TrivialArray<float> varyings;  // SetupTriangle::varyings is an offset into these
 };
 
 class SetupList {

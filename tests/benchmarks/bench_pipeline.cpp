@@ -11,8 +11,10 @@
 
 #include "pipeline/renderer.hpp"
 #include "raster/binner.hpp"
+#include "raster/rasterizer.hpp"
 #include "raster/setup.hpp"
 #include "raster/tile_raster.hpp"
+#include "core/allocator.hpp"
 #include "core/rng.hpp"
 #include "scene/cornell.hpp"
 #include "shaders_cpp/blur.hpp"
@@ -74,6 +76,41 @@ std::vector<raster::SetupTriangle> random_triangles(int count, float size) {
     }
     return tris;
 }
+
+// The front end on one thread, as the G-buffer runs it: a grid mesh of small triangles (two per
+// 4x4-pixel cell of 1280x720, 6 varyings per vertex, as the G-buffer's), every vertex's outcode
+// and window position, every triangle classified and set up, then binned (counted and filled).
+// Items: triangles submitted.
+void BM_SetupAndBinning(benchmark::State& state) {
+    const int cell = static_cast<int>(state.range(0)), cols = 1280 / cell, rows = 720 / cell, nv = 6;
+    std::vector<glm::vec4> clip;
+    std::vector<float> varyings;
+    std::vector<std::uint32_t> indices;
+    for (int y = 0; y <= rows; ++y)
+        for (int x = 0; x <= cols; ++x) {
+            clip.emplace_back(2.0f * static_cast<float>(x) / static_cast<float>(cols) - 1.0f, 1.0f - 2.0f * static_cast<float>(y) / static_cast<float>(rows), 0.5f, 1.0f);
+            for (int k = 0; k < nv; ++k) varyings.push_back(static_cast<float>(k));
+        }
+    for (int y = 0; y < rows; ++y)
+        for (int x = 0; x < cols; ++x) {
+            const auto v = static_cast<std::uint32_t>(y * (cols + 1) + x), below = v + static_cast<std::uint32_t>(cols + 1);
+            indices.insert(indices.end(), {v, below, v + 1, v + 1, below, below + 1});  // counter-clockwise in NDC
+        }
+    keep_freed_memory_for_reuse();  // as the tessera binary does (core/allocator.hpp)
+    ThreadPool pool(0);
+    const raster::TileGrid grid{1280, 720, 64};
+    std::uint64_t kept = 0;
+    for (auto _ : state) {
+        raster::Rasterizer r({1280, 720}, 64, nv, pool);
+        r.draw(0, {clip, varyings, indices});
+        const raster::Bins bins = raster::bin_triangles(r.triangles(), grid);
+        kept = r.stats().binned;
+        benchmark::DoNotOptimize(bins.references);
+    }
+    state.counters["kept"] = static_cast<double>(kept);
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(indices.size() / 3));
+}
+BENCHMARK(BM_SetupAndBinning)->Arg(4)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_Binning(benchmark::State& state) {
     const auto tris = raster::SetupList::of(random_triangles(static_cast<int>(state.range(0)), 0.05f), 2048);

@@ -1,46 +1,42 @@
-// Every heap byte this test program allocates, counted: operator new and delete replaced
-// (C++20 [replacement.functions]) so that the live total and its peak are known exactly, at
-// the size the allocator really hands out (malloc_usable_size), whichever thread allocates.
-// Only this program counts; the renderer's own binaries use the standard operators.
+// Every heap byte this test program allocates, counted: malloc, calloc, realloc, free and the
+// aligned allocators are interposed (an executable's definitions take precedence over libc's,
+// and forward to glibc's __libc_* entry points), so that the live total and its peak are known
+// exactly, at the size the allocator really hands out (malloc_usable_size), whichever thread
+// allocates. operator new and delete reach them through libstdc++; the rasterizer's set-up
+// blocks (core/trivial_array.hpp) call realloc directly, as OpenImageIO's C code may. Only this program counts; the
+// renderer's own binaries use libc's allocator as it is.
 #include "heap_counter.hpp"
 
 #include <atomic>
-#include <cstdlib>
-#include <new>
+#include <cerrno>
+#include <cstddef>
 
 #include <malloc.h>
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
 
 namespace {
 
 std::atomic<std::int64_t> g_live{0}, g_peak{0};
 
-void* counted(void* p) {
-    if (!p) return p;
-    const auto n = static_cast<std::int64_t>(malloc_usable_size(p));
+void add(std::int64_t n) {
     const std::int64_t now = g_live.fetch_add(n, std::memory_order_relaxed) + n;
     std::int64_t peak = g_peak.load(std::memory_order_relaxed);
     while (now > peak && !g_peak.compare_exchange_weak(peak, now, std::memory_order_relaxed)) {
     }
+}
+
+std::int64_t usable(void* p) { return p ? static_cast<std::int64_t>(malloc_usable_size(p)) : 0; }
+
+void* counted(void* p) {
+    add(usable(p));
     return p;
-}
-
-void release(void* p) noexcept {
-    if (!p) return;
-    g_live.fetch_sub(static_cast<std::int64_t>(malloc_usable_size(p)), std::memory_order_relaxed);
-    std::free(p);
-}
-
-void* allocate(std::size_t n) {
-    void* p = std::malloc(n ? n : 1);
-    if (!p) throw std::bad_alloc();
-    return counted(p);
-}
-
-void* allocate_aligned(std::size_t n, std::align_val_t a) {
-    const auto align = static_cast<std::size_t>(a);
-    void* p = std::aligned_alloc(align, (n + align - 1) / align * align + (n ? 0 : align));
-    if (!p) throw std::bad_alloc();
-    return counted(p);
 }
 
 }  // namespace
@@ -52,35 +48,28 @@ void reset_heap_peak() { g_peak.store(g_live.load()); }
 
 }  // namespace tessera::test
 
-void* operator new(std::size_t n) { return allocate(n); }
-void* operator new[](std::size_t n) { return allocate(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-    try {
-        return allocate(n);
-    } catch (...) {
-        return nullptr;
-    }
+extern "C" {
+
+void* malloc(std::size_t n) { return counted(__libc_malloc(n)); }
+void* calloc(std::size_t n, std::size_t size) { return counted(__libc_calloc(n, size)); }
+void free(void* p) {
+    add(-usable(p));
+    __libc_free(p);
 }
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void* operator new(std::size_t n, std::align_val_t a) { return allocate_aligned(n, a); }
-void* operator new[](std::size_t n, std::align_val_t a) { return allocate_aligned(n, a); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-    try {
-        return allocate_aligned(n, a);
-    } catch (...) {
-        return nullptr;
-    }
+void* realloc(void* p, std::size_t n) {
+    const std::int64_t before = usable(p);
+    void* q = __libc_realloc(p, n);
+    if (q || n == 0) add(usable(q) - before);  // (a failed realloc leaves p as it was)
+    return q;
 }
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t& t) noexcept { return operator new(n, a, t); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
+void* memalign(std::size_t alignment, std::size_t n) { return counted(__libc_memalign(alignment, n)); }
+void* aligned_alloc(std::size_t alignment, std::size_t n) { return counted(__libc_memalign(alignment, n)); }
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+    if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) return EINVAL;
+    void* p = counted(__libc_memalign(alignment, n));
+    if (!p && n) return ENOMEM;
+    *out = p;
+    return 0;
+}
+
+}  // extern "C"

@@ -176,6 +176,63 @@ TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
     }
 }
 
+// A set-up block's storage keeps its values through growth and moves.
+TEST(SetupBlocks, TrivialArrayKeepsItsValues) {
+    TrivialArray<std::uint32_t> a;
+    a.reserve(2048);
+    ASSERT_EQ(a.capacity(), 2048u);
+    for (std::uint32_t i = 0; i < 700; ++i) a.push_back(i * 7u);
+    std::uint32_t* tail = a.extend(3);
+    tail[0] = 1, tail[1] = 2, tail[2] = 3;
+    TrivialArray<std::uint32_t> b = std::move(a);
+    EXPECT_EQ(a.size(), 0u);
+    EXPECT_EQ(a.data(), nullptr);
+    ASSERT_EQ(b.size(), 703u);
+    for (std::uint32_t i = 0; i < 700; ++i) ASSERT_EQ(b[i], i * 7u);
+    EXPECT_EQ(b[702], 3u);
+    b.reserve(5000);  // grows, keeping the values
+    EXPECT_EQ(b.capacity(), 5000u);
+    EXPECT_EQ(b[699], 699u * 7u);
+    TrivialArray<std::uint32_t> c;
+    c.assign(b.begin() + 100, b.begin() + 110);  // exactly its size
+    EXPECT_EQ(c.capacity(), 10u);
+    EXPECT_EQ(c[0], 700u);
+    b.clear();
+    EXPECT_TRUE(b.empty());
+}
+
+// A list's references name its triangles: block << kIndexBits | index, in submission order.
+TEST(SetupBlocks, ReferencesNameTheTrianglesInOrder) {
+    std::vector<raster::SetupTriangle> tris(2500);
+    for (std::uint32_t i = 0; i < tris.size(); ++i) tris[i].primitive = i;
+    const raster::SetupList list = raster::SetupList::of(tris, 1000);
+    ASSERT_EQ(list.blocks(), 3u);
+    EXPECT_EQ(list.size(), 2500u);
+    EXPECT_EQ(list.block(2).triangles.size(), 500u);
+    std::uint32_t last = 0;
+    for (std::uint32_t i = 0; i < tris.size(); ++i) {
+        const std::uint32_t ref = raster::SetupList::reference(i / 1000, i % 1000);
+        EXPECT_EQ(list.triangle(ref).primitive, i);
+        if (i) {
+            EXPECT_GT(ref, last) << "references order as submission";
+        }
+        last = ref;
+    }
+    raster::SetupList empty;
+    empty.append({});  // an empty block is not kept
+    EXPECT_EQ(empty.blocks(), 0u);
+}
+
+// The binner's multiply-for-divide is the integer quotient, for every tile size the settings
+// allow and every pixel of the largest viewport.
+TEST(Binning, TileDividerIsTheQuotient) {
+    for (int tile = 8; tile <= 1024; ++tile) {
+        const raster::TileDivider div(tile);
+        for (int p = 0; p < raster::kMaxViewport; ++p)
+            if (div(p) != p / tile) FAIL() << p << " / " << tile << ": " << div(p);
+    }
+}
+
 // Binning in parallel ranges gives the lists of the serial loop, whatever the ranges and
 // threads: every tile's triangles in submission order, each triangle in every tile its box
 // touches, and exactly as many references as the count said.
