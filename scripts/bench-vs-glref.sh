@@ -56,7 +56,10 @@ for ((r = 0; r < rounds; ++r)); do
     read -r name scene w h n t <<<"$c"
     "$tessera" bench "$scene" --width "$w" --height "$h" --ssao-samples "$n" --threads "$t" --frames 5 --warmup 2 --json \
       >"$out/$name.tessera.$r.json"
-    LP_NUM_THREADS=$t "$work/build/glref" --scene "$scene" --width "$w" --height "$h" --samples "$n" --frames 5 --warmup 2 \
+    # glibc never trims its heap, for llvmpipe as for Tessera (core/allocator.cpp): without it
+    # llvmpipe's 1 M-triangle G-buffer is bimodal, re-faulting its bin memory in some frames
+    # (glref's README and RESULTS.md).
+    GLIBC_TUNABLES=glibc.malloc.trim_threshold=4294967295 LP_NUM_THREADS=$t "$work/build/glref" --scene "$scene" --width "$w" --height "$h" --samples "$n" --frames 5 --warmup 2 \
       --prewarm 2 >"$out/$name.glref.$r.jsonl" 2>/dev/null
     echo "round $r: $name" >&2
   done

@@ -25,25 +25,48 @@ void rebase(float* corners, std::size_t stride, const PeriodicVarying& pv) {
     for (float* p : v) *p -= shift;  // exact when |v| < 2^24: both are integers or nearby
 }
 
-}  // namespace
-
 // Triangles [first, end) of one draw call; a work item is one or more segments, of 2048
 // triangles in all (fewer at the end), so a scene of many small draws makes few blocks.
-struct Rasterizer::Segment {
+struct Segment {
     std::size_t call, first, end;
 };
 
-// What the front end computes once per vertex of a draw, before any triangle: the vertex's
-// outcode, and where it is inside every clip plane, its window vertex. Setup reads a triangle's
-// three corners from these instead of dividing and snapping each corner again (a vertex of a
-// closed mesh belongs to about six triangles).
-struct Rasterizer::Corners {
-    const Outcode* codes;
-    const WindowVertex* window;
+struct WorkItems {
+    std::vector<Segment> segments;
+    std::vector<std::size_t> first{0};  // item k is segments [first[k], first[k + 1])
+    std::size_t count() const { return first.size() - 1; }
 };
+
+// Every draw's triangles, in submission order, cut into work items of kChunk triangles.
+WorkItems plan_items(const std::vector<DrawCall>& calls) {
+    WorkItems w;
+    std::size_t room = 0;
+    for (std::size_t d = 0; d < calls.size(); ++d) {
+        const std::size_t tri_count = calls[d].input.indices.size() / 3;
+        for (std::size_t first = 0; first < tri_count;) {
+            if (room == 0) {
+                if (!w.segments.empty()) w.first.push_back(w.segments.size());
+                room = kChunk;
+            }
+            const std::size_t take = std::min(room, tri_count - first);
+            w.segments.push_back({d, first, first + take});
+            first += take, room -= take;
+        }
+    }
+    if (!w.segments.empty()) w.first.push_back(w.segments.size());
+    return w;
+}
+
 // A vertex inside every plane that to_window still refuses (only one no clipper checked).
 constexpr Outcode kUnsnappableBit = kNonFiniteBit << 1;
 static_assert((kUnsnappableBit & (kClipPlaneBits | kFrustumSideBits | kNonFiniteBit)) == 0);
+
+// The heap bytes of a block's two arrays at these sizes (heap_bytes: the allocator's rounding).
+std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
+    return heap_bytes(triangles * sizeof(SetupTriangle)) + heap_bytes(floats * sizeof(float));
+}
+
+}  // namespace
 
 // One worker's state across the items it takes: the scratch block it sets triangles up into,
 // kept at its capacity from item to item, the reservation of that scratch, and that of the
@@ -55,15 +78,6 @@ struct Rasterizer::Worker {
     RasterStats stats;
     Reservation kept, open;
 };
-
-namespace {
-
-// The heap bytes of a block's two arrays at these sizes (heap_bytes: the allocator's rounding).
-std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
-    return heap_bytes(triangles * sizeof(SetupTriangle)) + heap_bytes(floats * sizeof(float));
-}
-
-}  // namespace
 
 Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
     : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool),
@@ -81,7 +95,8 @@ void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& input) { draw_all(
 
 // One segment of one draw: assemble, cull, clip and set up its triangles into the worker's
 // scratch block.
-void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const Corners& corners, Worker& w) const {
+void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::size_t end, const Outcode* codes,
+                                const WindowVertex* window, Worker& w) const {
     const DrawInput& in = call.input;
     const auto nv = static_cast<std::size_t>(varying_count_);
     const ClipPlanes planes = clip_planes();
@@ -114,10 +129,10 @@ void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const 
         for (const PeriodicVarying& pv : in.periodic) rebase(corners, nv, pv);
         o.triangles.push_back(t);
     };
-    for (std::size_t tri = seg.first; tri < seg.end; ++tri) {
+    for (std::size_t tri = first; tri < end; ++tri) {
         ++w.stats.submitted;
         const std::uint32_t i[3] = {in.indices[3 * tri], in.indices[3 * tri + 1], in.indices[3 * tri + 2]};
-        const Outcode code[3] = {corners.codes[i[0]], corners.codes[i[1]], corners.codes[i[2]]};
+        const Outcode code[3] = {codes[i[0]], codes[i[1]], codes[i[2]]};
         if ((code[0] | code[1] | code[2]) & kNonFiniteBit) {
             ++w.stats.nonfinite;
             continue;
@@ -134,8 +149,8 @@ void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const 
                 ++w.stats.culled;  // as setup_triangle from clip space calls it: zero area
                 continue;
             }
-            const WindowVertex* wv = corners.window;
-            keep(setup_triangle(wv[i[0]], wv[i[1]], wv[i[2]], viewport_, in.cull, in.front, t, order), vary, static_cast<std::uint32_t>(tri));
+            keep(setup_triangle(window[i[0]], window[i[1]], window[i[2]], viewport_, in.cull, in.front, t, order), vary,
+                 static_cast<std::uint32_t>(tri));
             continue;
         }
         ++w.stats.clipped;
@@ -157,29 +172,35 @@ void Rasterizer::set_up_segment(const DrawCall& call, const Segment& seg, const 
     }
 }
 
+// What the front end computes once per vertex of a draw, before any triangle: the vertex's
+// outcode, and where it is inside every clip plane, its window vertex. Setup reads a triangle's
+// three corners from these instead of dividing and snapping each corner again (a vertex of a
+// closed mesh belongs to about six triangles).
+void Rasterizer::compute_corners(const std::vector<DrawCall>& calls, const std::vector<std::size_t>& first_vertex, Outcode* codes,
+                                 WindowVertex* window) const {
+    constexpr std::size_t kVertexRun = 8192;
+    const std::size_t vertices = first_vertex.back();
+    const ClipPlanes planes = clip_planes();
+    pool_.parallel_for((vertices + kVertexRun - 1) / kVertexRun, [&](std::size_t r) {
+        std::size_t d = static_cast<std::size_t>(std::upper_bound(first_vertex.begin(), first_vertex.end(), r * kVertexRun) - first_vertex.begin()) - 1;
+        for (std::size_t v = r * kVertexRun; v < std::min(vertices, (r + 1) * kVertexRun); ++v) {
+            while (v >= first_vertex[d + 1]) ++d;
+            const glm::vec4& clip = calls[d].input.clip[v - first_vertex[d]];
+            Outcode code = outcode(clip, planes);
+            if (!(code & (kClipPlaneBits | kNonFiniteBit)) && !to_window(clip, viewport_, window[v])) code |= kUnsnappableBit;
+            codes[v] = code;
+        }
+    });
+}
+
 void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // Work items of kChunk triangles, every draw's in submission order, in one parallel loop,
     // so that a scene of many small draws (512 spheres of 2 000 triangles) keeps every thread
     // busy and makes few blocks.
     static_assert(kChunk * kMaxFanTriangles <= SetupList::kMaxBlockTriangles);
-    std::vector<Segment> segments;
-    std::vector<std::size_t> item_first{0};  // item k is segments [item_first[k], item_first[k + 1])
-    std::size_t room = 0;
-    for (std::size_t d = 0; d < calls.size(); ++d) {
-        const std::size_t tri_count = calls[d].input.indices.size() / 3;
-        for (std::size_t first = 0; first < tri_count;) {
-            if (room == 0) {
-                if (!segments.empty()) item_first.push_back(segments.size());
-                room = kChunk;
-            }
-            const std::size_t take = std::min(room, tri_count - first);
-            segments.push_back({d, first, first + take});
-            first += take, room -= take;
-        }
-    }
-    if (segments.empty()) return;
-    item_first.push_back(segments.size());
-    const std::size_t items = item_first.size() - 1;
+    const WorkItems plan = plan_items(calls);
+    const std::size_t items = plan.count();
+    if (items == 0) return;
     if (triangles_.blocks() + items > SetupList::kMaxBlocks)
         throw InputError(std::to_string(triangles_.blocks() + items) + " blocks of " + std::to_string(kChunk) +
                          " triangles are more than one frame can address (" + std::to_string(SetupList::kMaxBlocks) + ")");
@@ -192,8 +213,8 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // memory on the 1 M-triangle grid, against 175 MiB with the copy.)
     const auto nv = static_cast<std::uint64_t>(varying_count_);
     const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(pool_.thread_count(), items));
-    Reservation bookkeeping(ledger_, items * (sizeof(SetupBlock) + sizeof(RasterStats)) + segments.capacity() * sizeof(Segment) +
-                                         item_first.capacity() * sizeof(std::size_t) + workers * sizeof(Worker),
+    Reservation bookkeeping(ledger_, items * (sizeof(SetupBlock) + sizeof(RasterStats)) + plan.segments.capacity() * sizeof(Segment) +
+                                         plan.first.capacity() * sizeof(std::size_t) + workers * sizeof(Worker),
                             "the front end's work items (" + std::to_string(items) + ")");
     if (triangles_.capacity() < triangles_.blocks() + items) {
         held_.add((triangles_.blocks() + items) * sizeof(SetupBlock), "the set-up list's blocks");
@@ -205,21 +226,10 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     const std::size_t vertices = first_vertex.back();
     Reservation vertex_memory(ledger_, vertices * (sizeof(Outcode) + sizeof(WindowVertex)),
                               "the window vertices (" + std::to_string(vertices) + ")");
-    // (Left uninitialised: the pass below writes every code, and every window vertex it reads.)
+    // (Left uninitialised: compute_corners writes every code, and every window vertex that is read.)
     const std::unique_ptr<Outcode[]> codes = std::make_unique_for_overwrite<Outcode[]>(vertices);
     const std::unique_ptr<WindowVertex[]> window = std::make_unique_for_overwrite<WindowVertex[]>(vertices);
-    constexpr std::size_t kVertexRun = 8192;
-    const ClipPlanes planes = clip_planes();
-    pool_.parallel_for((vertices + kVertexRun - 1) / kVertexRun, [&](std::size_t r) {
-        std::size_t d = static_cast<std::size_t>(std::upper_bound(first_vertex.begin(), first_vertex.end(), r * kVertexRun) - first_vertex.begin()) - 1;
-        for (std::size_t v = r * kVertexRun; v < std::min(vertices, (r + 1) * kVertexRun); ++v) {
-            while (v >= first_vertex[d + 1]) ++d;
-            const glm::vec4& clip = calls[d].input.clip[v - first_vertex[d]];
-            Outcode code = outcode(clip, planes);
-            if (!(code & (kClipPlaneBits | kNonFiniteBit)) && !to_window(clip, viewport_, window[v])) code |= kUnsnappableBit;
-            codes[v] = code;
-        }
-    });
+    compute_corners(calls, first_vertex, codes.get(), window.get());
 
     std::deque<Worker> worker;  // (a Reservation does not move)
     for (std::size_t k = 0; k < workers; ++k) worker.emplace_back(ledger_);
@@ -237,9 +247,10 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
                 w.block.triangles.clear();
                 w.block.varyings.clear();
                 w.stats = {};
-                for (std::size_t s = item_first[item]; s < item_first[item + 1]; ++s) {
-                    const std::size_t d = segments[s].call;
-                    set_up_segment(calls[d], segments[s], {codes.get() + first_vertex[d], window.get() + first_vertex[d]}, w);
+                for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
+                    const Segment& seg = plan.segments[s];
+                    set_up_segment(calls[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
+                                   window.get() + first_vertex[seg.call], w);
                 }
                 item_stats[item] = w.stats;
                 if (w.block.triangles.empty()) continue;

@@ -88,10 +88,13 @@ public:
     int varying_count() const { return varying_count_; }
 
 private:
-    struct Segment;
     struct Worker;
-    struct Corners;
-    void set_up_segment(const DrawCall& call, const Segment& segment, const Corners& corners, Worker& worker) const;
+    // Every vertex's outcode and, inside the clip planes, window vertex (draw d's from first_vertex[d]).
+    void compute_corners(const std::vector<DrawCall>& calls, const std::vector<std::size_t>& first_vertex, Outcode* codes,
+                         WindowVertex* window) const;
+    // Triangles [first, end) of one draw, whose vertices' codes and window vertices these are.
+    void set_up_segment(const DrawCall& call, std::size_t first, std::size_t end, const Outcode* codes, const WindowVertex* window,
+                        Worker& worker) const;
 
     // The clip volume: near, far, and the guard band, whose half extent is kGuardBandHalfExtent pixels.
     ClipPlanes clip_planes() const {
