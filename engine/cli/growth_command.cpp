@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "pipeline/settings.hpp"
+#include "raster/fixed_point.hpp"
 
 namespace tessera::cli {
 namespace {
@@ -28,6 +29,8 @@ std::pair<int, int> parse_size(const std::string& s) {
     char x = 0, rest = 0;
     if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || x != 'x')
         throw InputError("--sizes " + s + ": expected WIDTHxHEIGHT");
+    if (w < 1 || h < 1 || w > raster::kMaxViewport || h > raster::kMaxViewport)
+        throw InputError("--sizes " + s + ": width and height must be in [1, " + std::to_string(raster::kMaxViewport) + "]");
     return {w, h};
 }
 

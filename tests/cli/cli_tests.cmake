@@ -106,3 +106,4 @@ add_test(NAME cli.growth_tiny_outputs COMMAND sh -c
   "for f in growth_triangles.csv growth_triangles.svg growth_triangles.png growth_pixels.csv growth_pixels.svg growth_pixels.png; do test -s ${cli_out}/growth/$f || { echo missing $f; exit 1; }; done; grep -q '^spheres_grid:2,15904,' ${cli_out}/growth/growth_triangles.csv")
 set_tests_properties(cli.growth_tiny_outputs PROPERTIES DEPENDS cli.growth_tiny LABELS cli)
 tessera_cli_test(growth_bad_size 2 "--sizes 64by36: expected WIDTHxHEIGHT" ${cli_out}/growth_bad growth --sizes 64by36 --out ${cli_out}/growth_bad)
+tessera_cli_test(growth_huge_size 2 "--sizes 99999x10: width and height must be in [1, 16384]" ${cli_out}/growth_bad growth --sizes 99999x10 --out ${cli_out}/growth_bad)
