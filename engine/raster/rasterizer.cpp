@@ -57,7 +57,8 @@ WorkItems plan_items(const std::vector<DrawCall>& calls) {
     return w;
 }
 
-// A vertex inside every plane that to_window still refuses (only one no clipper checked).
+// A vertex inside every clip plane that to_window still refuses. The guard band admits none;
+// the bit keeps setup's rule as it was per triangle: such a triangle has zero area.
 constexpr Outcode kUnsnappableBit = kNonFiniteBit << 1;
 static_assert((kUnsnappableBit & (kClipPlaneBits | kFrustumSideBits | kNonFiniteBit)) == 0);
 
@@ -72,11 +73,11 @@ std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
 // kept at its capacity from item to item, the reservation of that scratch, and that of the
 // blocks it has kept.
 struct Rasterizer::Worker {
-    explicit Worker(MemoryLedger* ledger) : kept(ledger), open(ledger) {}
-    SetupBlock block;
+    explicit Worker(MemoryLedger* ledger) : kept(ledger), scratch_memory(ledger) {}
+    SetupBlock scratch;
     ClipScratch clip;
     RasterStats stats;
-    Reservation kept, open;
+    Reservation kept, scratch_memory;
 };
 
 Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
@@ -100,8 +101,8 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
     const DrawInput& in = call.input;
     const auto nv = static_cast<std::size_t>(varying_count_);
     const ClipPlanes planes = clip_planes();
-    SetupBlock& o = w.block;
-    ClipScratch& scratch = w.clip;
+    SetupBlock& o = w.scratch;
+    ClipScratch& polygon = w.clip;
     SetupTriangle t;
     int order[3];
     // Keeps the triangle `setup` made (t, order) from the corners' varyings `vary`.
@@ -115,10 +116,10 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
             // Only clipping fans outgrow the scratch's 2048: it doubles, old and new held for a moment.
             const std::size_t cap = o.triangles.capacity() * 2;
             const std::uint64_t before = block_bytes(o.triangles.capacity(), o.varyings.capacity());
-            w.open.add(block_bytes(cap, cap * 3 * nv), "the set-up scratch blocks");
+            w.scratch_memory.add(block_bytes(cap, cap * 3 * nv), "the set-up scratch blocks");
             o.triangles.reserve(cap);
             o.varyings.reserve(cap * 3 * nv);
-            w.open.release(before);
+            w.scratch_memory.release(before);
         }
         t.draw = call.id;
         t.primitive = prim;
@@ -154,19 +155,19 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
             continue;
         }
         ++w.stats.clipped;
-        scratch.in.clear();
-        scratch.varyings.clear();
+        polygon.in.clear();
+        polygon.varyings.clear();
         for (int k = 0; k < 3; ++k) {
-            scratch.in.push_back({in.clip[i[k]], scratch.varyings.size()});
-            scratch.varyings.insert(scratch.varyings.end(), vary[k], vary[k] + nv);
+            polygon.in.push_back({in.clip[i[k]], polygon.varyings.size()});
+            polygon.varyings.insert(polygon.varyings.end(), vary[k], vary[k] + nv);
         }
-        clip_polygon(scratch, varying_count_, planes);
+        clip_polygon(polygon, varying_count_, planes);
         // Fan triangulation of the clipped convex polygon; its new corners are set up from clip space.
-        for (std::size_t k = 1; k + 1 < scratch.in.size(); ++k) {
-            const float* fv[3] = {scratch.varyings.data() + scratch.in[0].varyings,
-                                  scratch.varyings.data() + scratch.in[k].varyings,
-                                  scratch.varyings.data() + scratch.in[k + 1].varyings};
-            keep(setup_triangle(scratch.in[0].clip, scratch.in[k].clip, scratch.in[k + 1].clip, viewport_, in.cull, in.front, t, order),
+        for (std::size_t k = 1; k + 1 < polygon.in.size(); ++k) {
+            const float* fv[3] = {polygon.varyings.data() + polygon.in[0].varyings,
+                                  polygon.varyings.data() + polygon.in[k].varyings,
+                                  polygon.varyings.data() + polygon.in[k + 1].varyings};
+            keep(setup_triangle(polygon.in[0].clip, polygon.in[k].clip, polygon.in[k + 1].clip, viewport_, in.cull, in.front, t, order),
                  fv, static_cast<std::uint32_t>(tri));
         }
     }
@@ -239,13 +240,13 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     std::atomic<bool> failed{false};
     pool_.parallel_for(workers, [&](std::size_t k) {
         Worker& w = worker[k];
-        w.open.add(block_bytes(kChunk, kChunk * 3 * nv), "the set-up scratch blocks");
-        w.block.triangles.reserve(kChunk);
-        w.block.varyings.reserve(kChunk * 3 * nv);
+        w.scratch_memory.add(block_bytes(kChunk, kChunk * 3 * nv), "the set-up scratch blocks");
+        w.scratch.triangles.reserve(kChunk);
+        w.scratch.varyings.reserve(kChunk * 3 * nv);
         try {
             for (std::size_t item; !failed && (item = next.fetch_add(1)) < items;) {
-                w.block.triangles.clear();
-                w.block.varyings.clear();
+                w.scratch.triangles.clear();
+                w.scratch.varyings.clear();
                 w.stats = {};
                 for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
                     const Segment& seg = plan.segments[s];
@@ -253,17 +254,17 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
                                    window.get() + first_vertex[seg.call], w);
                 }
                 item_stats[item] = w.stats;
-                if (w.block.triangles.empty()) continue;
-                w.kept.add(block_bytes(w.block.triangles.size(), w.block.varyings.size()), "set-up triangles (kept)");
-                out[item].triangles.assign(w.block.triangles.begin(), w.block.triangles.end());
-                out[item].varyings.assign(w.block.varyings.begin(), w.block.varyings.end());
+                if (w.scratch.triangles.empty()) continue;
+                w.kept.add(block_bytes(w.scratch.triangles.size(), w.scratch.varyings.size()), "set-up triangles (kept)");
+                out[item].triangles.assign(w.scratch.triangles.begin(), w.scratch.triangles.end());
+                out[item].varyings.assign(w.scratch.varyings.begin(), w.scratch.varyings.end());
             }
         } catch (...) {
             failed = true;
             throw;
         }
-        w.block = {};
-        w.open.release(UINT64_MAX);
+        w.scratch = {};
+        w.scratch_memory.release(UINT64_MAX);
     });
     for (Worker& w : worker) held_.absorb(w.kept);
     for (std::size_t k = 0; k < items; ++k) {
