@@ -70,8 +70,8 @@ std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
 }  // namespace
 
 // One worker's state across the items it takes: the scratch block it sets triangles up into,
-// kept at its capacity from item to item, the reservation of that scratch, and that of the
-// blocks it has kept.
+// kept at its capacity from item to item, its counts, the reservation of that scratch, and
+// that of the blocks it has kept.
 struct Rasterizer::Worker {
     explicit Worker(MemoryLedger* ledger) : kept(ledger), scratch_memory(ledger) {}
     SetupBlock scratch;
@@ -214,7 +214,7 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // memory on the 1 M-triangle grid, against 175 MiB with the copy.)
     const auto nv = static_cast<std::uint64_t>(varying_count_);
     const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(pool_.thread_count(), items));
-    Reservation bookkeeping(ledger_, items * (sizeof(SetupBlock) + sizeof(RasterStats)) + plan.segments.capacity() * sizeof(Segment) +
+    Reservation bookkeeping(ledger_, items * sizeof(SetupBlock) + plan.segments.capacity() * sizeof(Segment) +
                                          plan.first.capacity() * sizeof(std::size_t) + workers * sizeof(Worker),
                             "the front end's work items (" + std::to_string(items) + ")");
     if (triangles_.capacity() < triangles_.blocks() + items) {
@@ -235,7 +235,6 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     std::deque<Worker> worker;  // (a Reservation does not move)
     for (std::size_t k = 0; k < workers; ++k) worker.emplace_back(ledger_);
     std::vector<SetupBlock> out(items);
-    std::vector<RasterStats> item_stats(items);
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
     pool_.parallel_for(workers, [&](std::size_t k) {
@@ -247,13 +246,11 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
             for (std::size_t item; !failed && (item = next.fetch_add(1)) < items;) {
                 w.scratch.triangles.clear();
                 w.scratch.varyings.clear();
-                w.stats = {};
                 for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
                     const Segment& seg = plan.segments[s];
                     set_up_segment(calls[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
                                    window.get() + first_vertex[seg.call], w);
                 }
-                item_stats[item] = w.stats;
                 if (w.scratch.triangles.empty()) continue;
                 w.kept.add(block_bytes(w.scratch.triangles.size(), w.scratch.varyings.size()), "set-up triangles (kept)");
                 out[item].triangles.assign(w.scratch.triangles.begin(), w.scratch.triangles.end());
@@ -266,14 +263,17 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         w.scratch = {};
         w.scratch_memory.release(UINT64_MAX);
     });
-    for (Worker& w : worker) held_.absorb(w.kept);
-    for (std::size_t k = 0; k < items; ++k) {
-        stats_.submitted += item_stats[k].submitted;
-        stats_.culled += item_stats[k].culled;
-        stats_.clipped += item_stats[k].clipped;
-        stats_.nonfinite += item_stats[k].nonfinite;
-        stats_.binned += out[k].triangles.size();
-        triangles_.append(std::move(out[k]));
+    // (Counts are sums, so which worker took which item does not change them.)
+    for (Worker& w : worker) {
+        held_.absorb(w.kept);
+        stats_.submitted += w.stats.submitted;
+        stats_.culled += w.stats.culled;
+        stats_.clipped += w.stats.clipped;
+        stats_.nonfinite += w.stats.nonfinite;
+    }
+    for (SetupBlock& block : out) {
+        stats_.binned += block.triangles.size();
+        triangles_.append(std::move(block));
     }
 }
 
