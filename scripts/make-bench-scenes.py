@@ -23,73 +23,47 @@ import json
 import math
 import os
 import random
-import struct
 import sys
-import zlib
+
+# The glTF writer and PNG encoder of the test suite's scenes: one source for both generators.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "scenes"))
+from make_scenes import Builder, png_rgb  # noqa: E402
 
 
-class Builder:
-    """One glTF document and its one buffer, grown accessor by accessor."""
+class SceneBuilder(Builder):
+    """The test scenes' Builder, with what large scenes add: 32-bit indices, textures, a camera
+    aimed at a point, a point light, and a compact file written atomically."""
 
     def __init__(self, name):
-        self.doc = {"asset": {"version": "2.0", "generator": "tessera scripts/make-bench-scenes.py", "extras": {"scene": name}},
-                    "scene": 0, "scenes": [{"nodes": []}], "nodes": [], "meshes": [], "materials": [], "accessors": [],
-                    "bufferViews": [], "buffers": []}
-        self.blob = bytearray()
-
-    def _view(self, data, target=None):
-        while len(self.blob) % 4:
-            self.blob.append(0)
-        view = {"buffer": 0, "byteOffset": len(self.blob), "byteLength": len(data)}
-        if target:
-            view["target"] = target
-        self.blob += data
-        self.doc["bufferViews"].append(view)
-        return len(self.doc["bufferViews"]) - 1
-
-    def floats(self, rows, kind):
-        n = len(rows[0])
-        data = struct.pack(f"<{len(rows) * n}f", *[c for r in rows for c in r])
-        acc = {"bufferView": self._view(data, 34962), "componentType": 5126, "count": len(rows), "type": kind}
-        if kind == "VEC3":  # POSITION needs its bounds (glTF 2.0, 3.7.2.1)
-            acc["min"] = [min(r[i] for r in rows) for i in range(3)]
-            acc["max"] = [max(r[i] for r in rows) for i in range(3)]
-        self.doc["accessors"].append(acc)
-        return len(self.doc["accessors"]) - 1
-
-    def indices(self, idx):
-        data = struct.pack(f"<{len(idx)}I", *idx)
-        self.doc["accessors"].append({"bufferView": self._view(data, 34963), "componentType": 5125, "count": len(idx), "type": "SCALAR"})
-        return len(self.doc["accessors"]) - 1
-
-    def material(self, name, color, texture=None):
-        m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": list(color) + [1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}
-        if texture is not None:
-            m["pbrMetallicRoughness"]["baseColorTexture"] = {"index": texture}
-        self.doc["materials"].append(m)
-        return len(self.doc["materials"]) - 1
+        super().__init__()
+        self.gltf["asset"]["generator"] = "tessera scripts/make-bench-scenes.py"
+        self.gltf["asset"]["extras"] = {"scene": name}
 
     def texture(self, name, png):
-        d = self.doc
-        d.setdefault("images", []).append({"name": name, "uri": "data:image/png;base64," + base64.b64encode(png).decode()})
-        d.setdefault("samplers", [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}])
-        d.setdefault("textures", []).append({"source": len(d["images"]) - 1, "sampler": 0})
-        return len(d["textures"]) - 1
+        g = self.gltf
+        g.setdefault("images", []).append({"name": name, "uri": "data:image/png;base64," + base64.b64encode(png).decode()})
+        g.setdefault("samplers", [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}])
+        g.setdefault("textures", []).append({"source": len(g["images"]) - 1, "sampler": 0})
+        return len(g["textures"]) - 1
 
-    def mesh(self, name, primitives):
+    def rough_material(self, name, color, texture=None):
+        m = self.material(name, list(color) + [1.0])
+        pbr = self.gltf["materials"][m]["pbrMetallicRoughness"]
+        pbr["roughnessFactor"] = 1.0
+        if texture is not None:
+            pbr["baseColorTexture"] = {"index": texture}
+        return m
+
+    def primitives_mesh(self, name, primitives):
         """primitives: [(positions, normals, uvs or None, indices, material)]"""
         prims = []
         for pos, nrm, uv, idx, mat in primitives:
-            attrs = {"POSITION": self.floats(pos, "VEC3"), "NORMAL": self.floats(nrm, "VEC3")}
+            attrs = {"POSITION": self.vec3(pos, minmax=True), "NORMAL": self.vec3(nrm)}
             if uv is not None:
-                attrs["TEXCOORD_0"] = self.floats(uv, "VEC2")
-            prims.append({"attributes": attrs, "indices": self.indices(idx), "material": mat})
-        self.doc["meshes"].append({"name": name, "primitives": prims})
-        return len(self.doc["meshes"]) - 1
-
-    def node(self, **fields):
-        self.doc["nodes"].append(fields)
-        self.doc["scenes"][0]["nodes"].append(len(self.doc["nodes"]) - 1)
+                attrs["TEXCOORD_0"] = self.accessor("2f", 5126, "VEC2", uv)
+            indices = self.accessor("I", 5125, "SCALAR", [(i,) for i in idx], target=34963)  # 32-bit: prototypes pass 65 536 vertices
+            prims.append({"attributes": attrs, "indices": indices, "material": mat})
+        return self.mesh(name, prims)
 
     def camera(self, eye, target, yfov=0.9):
         # A rotation that turns the camera's -Z toward the target, +Y up (glTF cameras look down -Z).
@@ -97,21 +71,20 @@ class Builder:
         r = norm(cross(f, (0.0, 1.0, 0.0)))
         u = cross(r, f)
         m = [[r[0], u[0], -f[0]], [r[1], u[1], -f[1]], [r[2], u[2], -f[2]]]  # columns r, u, -f
-        self.doc["cameras"] = [{"name": "overview", "type": "perspective", "perspective": {"yfov": yfov, "znear": 0.01, "zfar": 20.0}}]
+        self.gltf["cameras"] = [{"name": "overview", "type": "perspective", "perspective": {"yfov": yfov, "znear": 0.01, "zfar": 20.0}}]
         self.node(name="overview_camera", camera=0, translation=list(eye), rotation=quaternion(m))
 
     def light(self, position, intensity):
-        self.doc["extensionsUsed"] = ["KHR_lights_punctual"]
-        self.doc["extensions"] = {"KHR_lights_punctual": {"lights": [{"name": "key", "type": "point", "color": [1.0, 1.0, 1.0],
-                                                                      "intensity": intensity}]}}
+        self.gltf["extensionsUsed"] = ["KHR_lights_punctual"]
+        self.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [{"name": "key", "type": "point", "color": [1.0, 1.0, 1.0],
+                                                                       "intensity": intensity}]}}
         self.node(name="key_light", translation=list(position), extensions={"KHR_lights_punctual": {"light": 0}})
 
-    def write(self, path, triangles):
-        self.doc["asset"]["extras"]["triangles"] = triangles
-        self.doc["buffers"] = [{"byteLength": len(self.blob), "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.blob)).decode()}]
+    def write_to(self, path, triangles):
+        self.gltf["asset"]["extras"]["triangles"] = triangles
         tmp = path + ".tmp"
         with open(tmp, "w") as f:
-            json.dump(self.doc, f, separators=(",", ":"))
+            json.dump(self.document(), f, separators=(",", ":"))
         os.replace(tmp, path)  # atomically: a reader never sees half a scene
 
 
@@ -144,14 +117,7 @@ def y_rotation(angle):
 
 def png(width, height, pixel):
     """An 8-bit RGB PNG of pixel(x, y) -> (r, g, b) in [0, 1]."""
-    rows = bytearray()
-    for y in range(height):
-        rows.append(0)  # filter: none
-        for x in range(width):
-            rows += bytes(max(0, min(255, int(c * 255 + 0.5))) for c in pixel(x, y))
-    chunk = lambda kind, data: struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) +
-            chunk(b"IDAT", zlib.compress(bytes(rows), 9)) + chunk(b"IEND", b""))
+    return png_rgb(width, height, lambda x, y: tuple(max(0, min(255, int(c * 255 + 0.5))) for c in pixel(x, y)))
 
 
 def hash_noise(x, y, seed):
@@ -211,19 +177,19 @@ def rock(rng):
 
 def instances_5m(out, per_side):
     rng = random.Random(5)
-    g = Builder("instances_5m")
+    g = SceneBuilder("instances_5m")
     colors = [(0.55, 0.52, 0.48), (0.45, 0.40, 0.35), (0.62, 0.60, 0.56), (0.38, 0.42, 0.36)]
-    materials = [g.material(f"stone_{i}", c) for i, c in enumerate(colors)]
-    ground_mat = g.material("ground", (0.30, 0.34, 0.22))
+    materials = [g.rough_material(f"stone_{i}", c) for i, c in enumerate(colors)]
+    ground_mat = g.rough_material("ground", (0.30, 0.34, 0.22))
     rocks, per_rock = [], 0
     for i in range(8):
         pos, nrm, idx = rock(rng)
         per_rock = len(idx) // 3
-        rocks.append(g.mesh(f"rock_{i}", [(pos, nrm, None, idx, materials[i % len(materials)])]))
+        rocks.append(g.primitives_mesh(f"rock_{i}", [(pos, nrm, None, idx, materials[i % len(materials)])]))
     half = 1.0
     pos, nrm, uv, idx = [], [], [], []
     quad(pos, nrm, uv, idx, [(-half, 0, half), (half, 0, half), (half, 0, -half), (-half, 0, -half)], (0, 1, 0), [(0, 0)] * 4)
-    g.node(name="ground", mesh=g.mesh("ground", [(pos, nrm, None, idx, ground_mat)]))
+    g.node(name="ground", mesh=g.primitives_mesh("ground", [(pos, nrm, None, idx, ground_mat)]))
     cell = 2 * half / per_side
     for i in range(per_side):
         for j in range(per_side):
@@ -235,7 +201,7 @@ def instances_5m(out, per_side):
     g.camera((0.0, 1.35, 1.55), (0.0, 0.0, 0.15))
     g.light((0.3, 1.6, 0.4), 4.0)
     triangles = per_side * per_side * per_rock + 2
-    g.write(os.path.join(out, "instances_5m.gltf"), triangles)
+    g.write_to(os.path.join(out, "instances_5m.gltf"), triangles)
     return triangles
 
 
@@ -281,12 +247,12 @@ def building(g, name, w, d, floors, columns, wall_mat, glass_mat, roof_mat):
          [(-hw / 0.25, hd / 0.25), (hw / 0.25, hd / 0.25), (hw / 0.25, -hd / 0.25), (-hw / 0.25, -hd / 0.25)])
     prims = [(wall[0], wall[1], wall[2], wall[3], wall_mat), (glass[0], glass[1], glass[2], glass[3], glass_mat),
              (roof[0], roof[1], roof[2], roof[3], roof_mat)]
-    return g.mesh(name, prims), sum(len(p[3]) for p in prims) // 3
+    return g.primitives_mesh(name, prims), sum(len(p[3]) for p in prims) // 3
 
 
 def city(out, per_side):
     rng = random.Random(7)
-    g = Builder("city")
+    g = SceneBuilder("city")
     n = 64
     brick = g.texture("brick", png(n, n, lambda x, y: (lambda m, v: (0.55 * m + v, 0.27 * m + v * 0.6, 0.2 * m + v * 0.5))(
         0.35 if (y % 16 < 2 or (x + (8 if (y // 16) % 2 else 0)) % 32 < 2) else 1.0, 0.08 * hash_noise(x, y, 1))))
@@ -295,11 +261,11 @@ def city(out, per_side):
     gravel = g.texture("gravel", png(n, n, lambda x, y: (0.35 + 0.25 * hash_noise(x, y, 3),) * 3))
     asphalt = g.texture("asphalt", png(n, n, lambda x, y: (0.9, 0.85, 0.3) if (n // 2 - 1 <= x <= n // 2 and y % 16 < 8) else
                                        (0.18 + 0.08 * hash_noise(x, y, 4),) * 3))
-    m_brick = g.material("brick", (1, 1, 1), brick)
-    m_concrete = g.material("concrete", (1, 1, 1), concrete)
-    m_glass = g.material("glass", (1, 1, 1), glass)
-    m_roof = g.material("roof", (1, 1, 1), gravel)
-    m_street = g.material("street", (1, 1, 1), asphalt)
+    m_brick = g.rough_material("brick", (1, 1, 1), brick)
+    m_concrete = g.rough_material("concrete", (1, 1, 1), concrete)
+    m_glass = g.rough_material("glass", (1, 1, 1), glass)
+    m_roof = g.rough_material("roof", (1, 1, 1), gravel)
+    m_street = g.rough_material("street", (1, 1, 1), asphalt)
     # Six prototypes: footprint (w, d) in metres, floors, window columns on the wide side.
     specs = [(0.12, 0.12, 12, 6), (0.16, 0.12, 20, 8), (0.12, 0.18, 28, 6), (0.16, 0.16, 36, 8), (0.14, 0.10, 16, 7), (0.18, 0.14, 44, 9)]
     protos = []
@@ -310,7 +276,7 @@ def city(out, per_side):
     pos, nrm, uv, idx = [], [], [], []
     quad(pos, nrm, uv, idx, [(-half, 0, half), (half, 0, half), (half, 0, -half), (-half, 0, -half)], (0, 1, 0),
          [(-half / 0.1, half / 0.1), (half / 0.1, half / 0.1), (half / 0.1, -half / 0.1), (-half / 0.1, -half / 0.1)])
-    g.node(name="streets", mesh=g.mesh("streets", [(pos, nrm, uv, idx, m_street)]))
+    g.node(name="streets", mesh=g.primitives_mesh("streets", [(pos, nrm, uv, idx, m_street)]))
     triangles = 2
     cell = 2 * half / per_side
     for i in range(per_side):
@@ -321,7 +287,7 @@ def city(out, per_side):
             triangles += tris
     g.camera((1.75, 1.25, 1.75), (0.0, 0.1, 0.0), 0.8)
     g.light((0.2, 1.8, 0.3), 4.0)
-    g.write(os.path.join(out, "city.gltf"), triangles)
+    g.write_to(os.path.join(out, "city.gltf"), triangles)
     return triangles
 
 

@@ -73,10 +73,14 @@ class Builder:
             self.gltf["scenes"][0]["nodes"].append(i)
         return i
 
-    def write(self, name):
+    def document(self):
+        """The glTF document, its one buffer embedded (scripts/make-bench-scenes.py uses this builder too)."""
         self.gltf["buffers"] = [{"byteLength": len(self.data),
                                  "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.data)).decode()}]
-        g = {k: v for k, v in self.gltf.items() if v != []}
+        return {k: v for k, v in self.gltf.items() if v != []}
+
+    def write(self, name):
+        g = self.document()
         with open(os.path.join(HERE, name), "w") as f:
             json.dump(g, f, indent=1)
             f.write("\n")
