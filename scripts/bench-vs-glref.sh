@@ -75,7 +75,9 @@ python3 - "$out" "$rounds" "$splice" "${configs[@]}" <<'PY'
 import json, re, statistics, sys
 out, rounds, splice, configs = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4:]
 med = statistics.median
-PASSES = ("gbuffer", "ssao", "blur", "lighting", "composite", "frame")
+# "other": what Tessera's frame spends outside its passes (the frame's wall time, as glref's
+# frame is, less the passes' sum).
+PASSES = ("gbuffer", "ssao", "blur", "lighting", "composite", "other", "frame")
 
 def label(name):  # cornell-720p-16-t2 -> Cornell 1280x720, SSAO-16, 2 threads
     scene, res, n, t = name.split("-")
@@ -120,7 +122,7 @@ for name, (tess, gl) in runs.items():
             ratio = f"{tm / gm:.2f}× ({min(ratios):.2f}–{max(ratios):.2f})"
             table.append(f"| {cfg} | {cell} | {tm:.2f} | {gm:.2f} | {'**' + ratio + '**' if p == 'frame' else ratio} |")
         else:
-            table.append(f"| {cfg} | {cell} | {tm:.2f} | — | (no llvmpipe pass) |")
+            table.append(f"| {cfg} | {cell} | {tm:.2f} | — | {'(outside the passes)' if p == 'other' else '(no llvmpipe pass)'} |")
 
 scaling = ["| configuration | " + " | ".join(PASSES) + " |", "|---" * (len(PASSES) + 1) + "|"]
 for name in runs:

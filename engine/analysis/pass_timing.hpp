@@ -15,7 +15,7 @@ namespace tessera::analysis {
 struct PassTimes {
     std::vector<std::string> stages;                   // in the order the frame ran them
     std::map<std::string, std::vector<double>> ms;     // per stage, one per timed frame
-    std::vector<double> frame_ms;                      // the sum of every pass, per timed frame
+    std::vector<double> frame_ms;                      // the wall time of each timed frame (render_frame)
     std::uint64_t triangles = 0;                       // submitted to the G-buffer
 };
 
