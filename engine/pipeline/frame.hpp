@@ -15,6 +15,7 @@
 #include "core/image.hpp"
 #include "core/memory_ledger.hpp"
 #include "core/thread_pool.hpp"
+#include "pipeline/frame_check.hpp"
 #include "pipeline/settings.hpp"
 #include "scene/scene.hpp"
 #include "shaders_cpp/lib/invocation.hpp"
@@ -115,6 +116,8 @@ struct FrameContext {
     // What the frame allocates, counted before it does (core/memory_ledger.hpp): render_frame
     // reserves the buffers, the passes their geometry and bins.
     MemoryLedger memory;
+    // The frame check, which the passes run on blocks as they go (pipeline/frame_checks.hpp).
+    FrameCheck check;
 };
 
 // Where a pass should call tessera_debug_break() (--break-pixel), if anywhere.

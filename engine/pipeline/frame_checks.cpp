@@ -1,8 +1,12 @@
 #include "pipeline/frame_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
+
+#include "simd/interleave.hpp"
+#include "simd/lanes.hpp"
 
 namespace tessera {
 namespace {
@@ -15,42 +19,101 @@ const char* stage_of(const std::string& buffer) {
     return "gbuffer";
 }
 
-// The first bad texel in row-major order: bands of rows are scanned in parallel (on `pool`,
-// if any) and the earliest band with a hit wins, so the answer does not depend on threads.
-template <class T, class Bad>
-bool first_bad(const std::optional<Image<T>>& img, const Bad& bad, ThreadPool* pool, int& x, int& y, std::string& problem) {
-    if (!img) return false;
-    constexpr int kBand = 32;
-    struct Hit {
-        int x = -1, y = -1;
-        std::string problem;
-    };
-    const int bands = (img->height() + kBand - 1) / kBand;
-    std::vector<Hit> hits(static_cast<std::size_t>(bands));
-    auto scan = [&](std::size_t band) {
-        Hit& h = hits[band];
-        const int y1 = std::min(img->height(), static_cast<int>(band + 1) * kBand);
-        for (int yy = static_cast<int>(band) * kBand; yy < y1; ++yy)
-            for (int xx = 0; xx < img->width(); ++xx)
-                if (bad(img->at(xx, yy), h.problem)) {
-                    h.x = xx, h.y = yy;
-                    return;
-                }
-    };
-    if (pool) {
-        pool->parallel_for(hits.size(), scan);
-    } else {
-        for (std::size_t band = 0; band < hits.size(); ++band) scan(band);
-    }
-    for (const Hit& h : hits)
-        if (h.x >= 0) {
-            x = h.x, y = h.y, problem = h.problem;
-            return true;
-        }
-    return false;
+constexpr std::uint64_t kNone = ~std::uint64_t{0};
+constexpr const char* kNames[kCheckedBuffers] = {"position", "normal", "ssao", "ssao_blur", "lighting"};
+
+// What each buffer must hold, written once over the lane type as a shader is: for one texel
+// (Float = float) or for four texels' values of one channel at a time (simd::F<4>). Each test
+// says where a texel is bad; `why` words the one reported.
+template <class Float>
+simd::MaskOf<Float> nonfinite(Float v) {
+    return (simd::abs(v) > 3.40282347e+38f) | (v != v);
 }
 
-bool nonfinite(float v) { return !std::isfinite(v); }
+// Position, lighting: every channel finite (position's w, 0 or 1, included); a test of each
+// float on its own, so it runs on the texels' floats as they lie.
+struct Finite {
+    static constexpr bool kPerFloat = true;
+    template <class Float> static simd::MaskOf<Float> bad(const Float& v) { return nonfinite(v); }
+    static std::string why(const float*) { return "is not finite"; }
+};
+// AO: in [0, 1], and not NaN.
+struct UnitInterval {
+    static constexpr bool kPerFloat = true;
+    template <class Float> static simd::MaskOf<Float> bad(const Float& v) { return (v < 0.0f) | (v > 1.0f) | (v != v); }
+    static std::string why(const float* v) { return "is " + std::to_string(*v) + ", outside [0, 1]"; }
+};
+// Normal: finite, and unit length within 1e-3 (tested on its square, (1 +- 1e-3)^2), or zero
+// where nothing was drawn.
+struct UnitNormal {
+    static constexpr bool kPerFloat = false;
+    template <class Float>
+    static simd::MaskOf<Float> bad(const Float& x, const Float& y, const Float& z) {
+        const Float len2 = x * x + y * y + z * z;
+        return nonfinite(x) | nonfinite(y) | nonfinite(z) | (((len2 < 0.998001f) | (len2 > 1.002001f)) & (len2 != 0.0f));
+    }
+    static std::string why(const float* n) {
+        if (nonfinite(n[0]) | nonfinite(n[1]) | nonfinite(n[2])) return "is not finite";
+        return "is not unit length (" + std::to_string(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])) + ")";
+    }
+};
+
+template <class Rule, int C>
+bool texel_bad(const float* t) {
+    if constexpr (Rule::kPerFloat) {
+        bool bad = false;
+        for (int k = 0; k < C; ++k) bad |= static_cast<bool>(Rule::bad(t[k]));
+        return bad;
+    } else {
+        return Rule::bad(t[0], t[1], t[2]);
+    }
+}
+
+// Whether any of n texels of C floats from p is bad: four texels at a time, branch-free.
+template <class Rule, int C>
+bool any_bad(const float* p, int n) {
+    constexpr int W = 4;
+    simd::I<W> any{};
+    int x = 0;
+    for (; x + W <= n; x += W) {
+        simd::F<W> v[C];
+        __builtin_memcpy(v, p + C * x, sizeof v);
+        if constexpr (Rule::kPerFloat) {
+            for (int k = 0; k < C; ++k) any |= Rule::bad(v[k]);
+        } else {
+            any |= Rule::bad(simd::deinterleave<W, C, 0>(v), simd::deinterleave<W, C, 1>(v), simd::deinterleave<W, C, 2>(v));
+        }
+    }
+    bool bad = simd::any(any);
+    for (; x < n; ++x) bad |= texel_bad<Rule, C>(p + C * x);
+    return bad;
+}
+
+// The least row << 32 | column of a bad texel in the block, or kNone.
+template <class Rule, class T>
+std::uint64_t first_bad(const Image<T>& img, const shaders::Block& block) {
+    constexpr int C = static_cast<int>(sizeof(T) / sizeof(float));
+    const int x0 = std::max(0, block.i_begin), x1 = std::min(img.width(), block.i_end);
+    for (int y = std::max(0, block.j_begin); y < std::min(img.height(), block.j_end); ++y) {
+        const float* row = reinterpret_cast<const float*>(&img.at(0, y));
+        if (x1 <= x0 || !any_bad<Rule, C>(row + C * x0, x1 - x0)) continue;
+        for (int x = x0; x < x1; ++x)
+            if (texel_bad<Rule, C>(row + C * x)) return static_cast<std::uint64_t>(y) << 32 | static_cast<std::uint32_t>(x);
+    }
+    return kNone;
+}
+
+// Calls fn(rule, image) for the buffer, if the frame has it.
+template <class Fn>
+void with_buffer(const FrameBuffers& b, CheckedBuffer which, const Fn& fn) {
+    switch (which) {
+    case CheckedBuffer::Position: if (b.position) fn(Finite{}, *b.position); break;
+    case CheckedBuffer::Normal: if (b.normal) fn(UnitNormal{}, *b.normal); break;
+    case CheckedBuffer::Ssao: if (b.ssao) fn(UnitInterval{}, *b.ssao); break;
+    case CheckedBuffer::SsaoBlur: if (b.ssao_blur) fn(UnitInterval{}, *b.ssao_blur); break;
+    case CheckedBuffer::Lighting: if (b.lighting) fn(Finite{}, *b.lighting); break;
+    }
+}
 
 }  // namespace
 
@@ -82,31 +145,46 @@ std::string settings_as_options(const RenderSettings& s) {
     return o.str();
 }
 
-std::optional<FrameCheckFailure> check_frame(const FrameBuffers& b, const Scene& scene, const RenderSettings& settings,
-                                             ThreadPool* pool) {
+FrameCheck::FrameCheck() {
+    for (auto& f : first_) f.store(kNone, std::memory_order_relaxed);
+}
+
+void FrameCheck::scan(const FrameBuffers& b, CheckedBuffer which, const shaders::Block& block) {
+    with_buffer(b, which, [&]<class Rule, class T>(Rule, const Image<T>& img) {
+        const std::uint64_t found = first_bad<Rule>(img, block);
+        std::atomic<std::uint64_t>& first = first_[static_cast<std::size_t>(which)];
+        std::uint64_t seen = first.load(std::memory_order_relaxed);
+        while (found < seen && !first.compare_exchange_weak(seen, found, std::memory_order_relaxed)) {
+        }
+    });
+}
+
+std::optional<FrameCheckFailure> FrameCheck::finish(const FrameBuffers& b, const Scene& scene, const RenderSettings& settings,
+                                                    ThreadPool* pool) {
     FrameCheckFailure f;
     bool failed = false;
-    auto check = [&](const char* name, auto& img, auto bad) {
-        if (failed) return;
-        if (first_bad(img, bad, pool, f.x, f.y, f.problem)) failed = true, f.buffer = name;
-    };
-    check("position", b.position, [](const glm::vec4& p, std::string& why) {
-        return (nonfinite(p.x) || nonfinite(p.y) || nonfinite(p.z)) && (why = "is not finite", true);
-    });
-    check("normal", b.normal, [](const glm::vec3& n, std::string& why) {
-        if (nonfinite(n.x) || nonfinite(n.y) || nonfinite(n.z)) return why = "is not finite", true;
-        const float len = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
-        return std::fabs(len - 1.0f) > 1e-3f && len != 0.0f && (why = "is not unit length (" + std::to_string(len) + ")", true);
-    });
-    for (const char* name : {"ssao", "ssao_blur"}) {
-        const auto& img = std::string(name) == "ssao" ? b.ssao : b.ssao_blur;
-        check(name, img, [](float v, std::string& why) {
-            return !(v >= 0.0f && v <= 1.0f) && (why = "is " + std::to_string(v) + ", outside [0, 1]", true);
+    for (int i = 0; i < kCheckedBuffers && !failed; ++i) {
+        const auto which = static_cast<CheckedBuffer>(i);
+        if (!scanned(which)) {
+            constexpr int kBand = 32;
+            const int bands = (settings.height + kBand - 1) / kBand;
+            auto band = [&](std::size_t k) {
+                const int y0 = static_cast<int>(k) * kBand;
+                scan(b, which, shaders::Block{0, settings.width, y0, std::min(settings.height, y0 + kBand), 1});
+            };
+            if (pool) pool->parallel_for(static_cast<std::size_t>(bands), band);
+            else for (std::size_t k = 0; k < static_cast<std::size_t>(bands); ++k) band(k);
+            mark_scanned(which);
+        }
+        const std::uint64_t first = first_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed);
+        if (first == kNone) continue;
+        failed = true;
+        f.buffer = kNames[i];
+        f.x = static_cast<int>(first & 0xffffffffu), f.y = static_cast<int>(first >> 32);
+        with_buffer(b, which, [&]<class Rule, class T>(Rule, const Image<T>& img) {
+            f.problem = Rule::why(reinterpret_cast<const float*>(&img.at(f.x, f.y)));
         });
     }
-    check("lighting", b.lighting, [](const glm::vec3& c, std::string& why) {
-        return (nonfinite(c.x) || nonfinite(c.y) || nonfinite(c.z)) && (why = "is not finite", true);
-    });
     if (!failed) return std::nullopt;
     const std::string options = settings_as_options(settings);
     std::ostringstream m;
@@ -116,6 +194,11 @@ std::optional<FrameCheckFailure> check_frame(const FrameBuffers& b, const Scene&
       << " --threads 0 --break-pixel " << f.x << "," << f.y << ":" << stage_of(f.buffer);
     f.message = m.str();
     return f;
+}
+
+std::optional<FrameCheckFailure> check_frame(const FrameBuffers& b, const Scene& scene, const RenderSettings& settings,
+                                             ThreadPool* pool) {
+    return FrameCheck().finish(b, scene, settings, pool);
 }
 
 }  // namespace tessera

@@ -7,16 +7,12 @@
 #include <string>
 
 #include "pipeline/frame.hpp"
+#include "pipeline/frame_check.hpp"
 
 namespace tessera {
 
-struct FrameCheckFailure {
-    std::string buffer, problem;
-    int x = 0, y = 0;
-    std::string message;  // the whole report, with the commands to reproduce it
-};
-
-// With a pool, the buffers are scanned in parallel; the answer is the same either way.
+// The whole check on a finished frame at once; with a pool, the buffers are scanned in
+// parallel. The answer is the same either way, and the same as FrameCheck's.
 std::optional<FrameCheckFailure> check_frame(const FrameBuffers& buffers, const Scene& scene, const RenderSettings& settings,
                                              ThreadPool* pool = nullptr);
 

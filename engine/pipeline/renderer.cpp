@@ -109,7 +109,7 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
     if (pool.thread_count() != settings.threads)
         throw std::invalid_argument("render_frame: a pool of " + std::to_string(pool.thread_count()) +
                                     " threads for settings.threads = " + std::to_string(settings.threads));
-    FrameContext frame{scene, settings, resolve_camera(scene, settings), pool, {}, {}, {}};
+    FrameContext frame{scene, settings, resolve_camera(scene, settings), pool, {}, {}, {}, {}};
     frame.report.threads = settings.threads;
     frame.report.tile = settings.tile;
     frame.report.width = settings.width;
@@ -145,7 +145,7 @@ FrameResult render_frame(const Scene& scene, const RenderSettings& settings, Thr
     frame.report.memory_estimate = frame.memory.peak();
     frame.report.memory_parts = frame.memory.entries();
     frame.report.buffers = allocated_buffers(frame.buffers);
-    if (const auto failure = check_frame(frame.buffers, scene, settings, &pool)) warn(failure->message);
+    if (const auto failure = frame.check.finish(frame.buffers, scene, settings, &pool)) warn(failure->message);
     return {std::move(frame.buffers), std::move(frame.report)};
 }
 

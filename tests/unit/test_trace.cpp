@@ -2,6 +2,10 @@
 // SSAO samples add up to the AO the shader wrote.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <tuple>
+
 #include "debug/pixel_trace.hpp"
 #include "pipeline/frame_checks.hpp"
 #include "pipeline/renderer.hpp"
@@ -115,6 +119,65 @@ TEST(FrameChecks, AParallelScanFindsTheSameFirstPixel) {
         EXPECT_EQ(failure->x, 2);
         EXPECT_EQ(failure->y, 33);
     }
+}
+
+// The passes check blocks of the buffers as they go (FrameCheck). Whatever blocks a buffer is
+// cut into, in whatever order and on whatever threads they are scanned, the check names the
+// same first bad texel as the scan of the finished frame, in the body of a row's vectors or in
+// its last texels alike.
+TEST(FrameChecks, BlocksScannedInAnyOrderFindTheSameFirstPixel) {
+    const Scene scene = make_cornell_box();
+    RenderSettings s = small();
+    s.width = 70;  // rows of 70 texels: 17 vectors of 4, and 2 more
+    s.height = 100;
+    FrameResult f = render_frame(scene, s);
+    ASSERT_FALSE(check_frame(f.buffers, scene, s).has_value());
+    const auto by_blocks = [&](CheckedBuffer which, int bw, int bh, unsigned seed) {
+        std::vector<shaders::Block> blocks;
+        for (int y = 0; y < s.height; y += bh)
+            for (int x = 0; x < s.width; x += bw) blocks.push_back({x, std::min(s.width, x + bw), y, std::min(s.height, y + bh), 1});
+        std::mt19937 rng(seed);
+        std::shuffle(blocks.begin(), blocks.end(), rng);
+        FrameCheck check;
+        ThreadPool pool(3);
+        pool.parallel_for(blocks.size(), [&](std::size_t i) { check.scan(f.buffers, which, blocks[i]); });
+        check.mark_scanned(which);
+        return check.finish(f.buffers, scene, s, nullptr);
+    };
+    const auto expect_same = [&](CheckedBuffer which, const std::string& name, int x, int y) {
+        const auto whole = check_frame(f.buffers, scene, s);
+        ASSERT_TRUE(whole.has_value());
+        EXPECT_EQ(whole->buffer, name);
+        EXPECT_EQ(whole->x, x);
+        EXPECT_EQ(whole->y, y);
+        for (auto [bw, bh, seed] : {std::tuple{70, 100, 1u}, std::tuple{16, 8, 2u}, std::tuple{13, 7, 3u}, std::tuple{1, 1, 4u}}) {
+            const auto blocks = by_blocks(which, bw, bh, seed);
+            ASSERT_TRUE(blocks.has_value()) << bw << "x" << bh;
+            EXPECT_EQ(blocks->buffer, whole->buffer);
+            EXPECT_EQ(blocks->x, whole->x) << bw << "x" << bh;
+            EXPECT_EQ(blocks->y, whole->y) << bw << "x" << bh;
+            EXPECT_EQ(blocks->problem, whole->problem);
+        }
+    };
+    // Normals: too long in a row's last texel, NaN later in the same row, too short earlier
+    // in a later row; the first in row-major order is the tail texel.
+    f.buffers.normal->at(69, 40) = glm::vec3(0.0f, 0.0f, 1.0015f);
+    f.buffers.normal->at(3, 41) = glm::vec3(0.0f, 0.998f, 0.0f);
+    f.buffers.normal->at(50, 60) = glm::vec3(NAN, 0.0f, 0.0f);
+    expect_same(CheckedBuffer::Normal, "normal", 69, 40);
+    f.buffers.normal->at(69, 40) = glm::vec3(0.0f, 0.0f, 1.0f);
+    f.buffers.normal->at(3, 41) = glm::vec3(0.0f, 1.0f, 0.0f);
+    f.buffers.normal->at(50, 60) = glm::vec3(0.0f, 0.0f, 0.0f);  // zero: nothing drawn, allowed
+    // AO: NaN in a row's vectors, above 1 in an earlier row's tail.
+    f.buffers.ssao_blur->at(8, 90) = NAN;
+    f.buffers.ssao_blur->at(68, 12) = 1.0001f;
+    expect_same(CheckedBuffer::SsaoBlur, "ssao_blur", 68, 12);
+    f.buffers.ssao_blur->at(68, 12) = 1.0f;
+    expect_same(CheckedBuffer::SsaoBlur, "ssao_blur", 8, 90);
+    f.buffers.ssao_blur->at(8, 90) = 0.0f;
+    // Position: infinity in w alone is caught too.
+    f.buffers.position->at(20, 99) = glm::vec4(0.0f, 0.0f, -1.0f, INFINITY);
+    expect_same(CheckedBuffer::Position, "position", 20, 99);
 }
 
 }  // namespace

@@ -48,8 +48,12 @@ public:
             return;
         }
         simd::with_lane_type(isa, [&]<class Float>() {
-            for_each_band(frame.pool, w, h, [&](const shaders::Block& band) { shaders::blur_block<Float>(band, in, u, out); });
+            for_each_band(frame.pool, w, h, [&](const shaders::Block& band) {
+                shaders::blur_block<Float>(band, in, u, out);
+                frame.check.scan(frame.buffers, CheckedBuffer::SsaoBlur, band);  // while the band is in cache
+            });
         });
+        frame.check.mark_scanned(CheckedBuffer::SsaoBlur);
     }
 };
 

@@ -44,9 +44,22 @@ public:
             });
             return;
         }
+        // The band's pixels are checked while they are in cache: the lighting written, and the
+        // G-buffer's position and normal read, unless the SSAO pass checked those.
+        const bool check_inputs = !frame.check.scanned(CheckedBuffer::Position);
         simd::with_lane_type(isa, [&]<class Float>() {
-            for_each_band(frame.pool, w, h, [&](const shaders::Block& band) { shaders::lighting_block<Float>(band, g, u, *b.lighting); });
+            for_each_band(frame.pool, w, h, [&](const shaders::Block& band) {
+                shaders::lighting_block<Float>(band, g, u, *b.lighting);
+                frame.check.scan(b, CheckedBuffer::Lighting, band);
+                if (check_inputs) {
+                    frame.check.scan(b, CheckedBuffer::Position, band);
+                    frame.check.scan(b, CheckedBuffer::Normal, band);
+                }
+            });
         });
+        frame.check.mark_scanned(CheckedBuffer::Lighting);
+        frame.check.mark_scanned(CheckedBuffer::Position);
+        frame.check.mark_scanned(CheckedBuffer::Normal);
     }
 
 private:

@@ -41,7 +41,8 @@ std::optional<simd::Isa> ssao_path(FrameContext& frame) {
 
 // fn(block) for every block of 64 x 16 cells of the AO grid `out`, in parallel. Blocks keep the
 // depth their samples read (a radius around the block) in the core's cache, where whole rows
-// of the screen would not.
+// of the screen would not. Each block's pixels of the G-buffer's position and normal, which
+// the shader has just read, and of the AO it wrote (at full resolution) are then checked.
 template <class Fn>
 void for_each_block(FrameContext& frame, const ImageR32F& out, int step, const Fn& fn) {
     constexpr int kBlockW = 64, kBlockH = 16;
@@ -49,8 +50,16 @@ void for_each_block(FrameContext& frame, const ImageR32F& out, int step, const F
     frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
         const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
         const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
-        fn(shaders::Block{i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step});
+        const shaders::Block block{i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step};
+        fn(block);
+        const shaders::Block pixels{block.i_begin * step, block.i_end * step, block.j_begin * step, block.j_end * step, 1};
+        frame.check.scan(frame.buffers, CheckedBuffer::Position, pixels);
+        frame.check.scan(frame.buffers, CheckedBuffer::Normal, pixels);
+        if (step == 1) frame.check.scan(frame.buffers, CheckedBuffer::Ssao, block);
     });
+    frame.check.mark_scanned(CheckedBuffer::Position);
+    frame.check.mark_scanned(CheckedBuffer::Normal);
+    if (step == 1) frame.check.mark_scanned(CheckedBuffer::Ssao);
 }
 
 // The depth buffer the samples are compared with: view-space z, -infinity where nothing was drawn.
@@ -115,8 +124,12 @@ private:
             return;
         }
         simd::with_lane_type(isa, [&]<class Float>() {
-            for_each_band(frame.pool, ao.width(), ao.height(), [&](const shaders::Block& band) { shaders::upsample_block<Float>(band, in, ao); });
+            for_each_band(frame.pool, ao.width(), ao.height(), [&](const shaders::Block& band) {
+                shaders::upsample_block<Float>(band, in, ao);
+                frame.check.scan(frame.buffers, CheckedBuffer::Ssao, band);
+            });
         });
+        frame.check.mark_scanned(CheckedBuffer::Ssao);
     }
 
     static void run_kernel(FrameContext& frame, ImageR32F& out, int step) {
