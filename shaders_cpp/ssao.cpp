@@ -76,8 +76,11 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
         // The range check fades out occluders much farther away than the radius, which would
         // otherwise darken silhouettes (halos): smoothstep(0, 1, radius / |dz|), which is 1
         // wherever |dz| <= radius.
+        // Most samples have no such occluder, so the fade is computed only where one does.
         const Float dz = abs(frag_pos.z - sample_depth);
-        const Float range = select(dz > u.radius, smoothstep01(u.radius / dz), Float{} + 1.0f);
+        const MaskOf<Float> far = occluded & (dz > u.radius);
+        Float range = Float{} + 1.0f;
+        if (any(far)) range = select(far, smoothstep01(u.radius / dz), range);
         occlusion += select(occluded, range, Float{} + 0.0f);
         if constexpr (kScalar<Float>)
             if (trace) {

@@ -38,7 +38,7 @@ struct SsaoSampleStep {
     glm::vec3 kernel{0.0f}, rotated{0.0f}, view_position{0.0f};
     int pixel_x = -1, pixel_y = -1;  // where it projects; -1 if behind the camera
     float scene_depth = 0.0f;        // view z of the surface stored there
-    float range = 0.0f;              // the range-check weight
+    float range = 0.0f;              // the range-check weight (worked out only where the sample is occluded; 1 elsewhere)
     bool occluded = false;
     const char* note = "";           // why it counts for nothing, when it does
 };
