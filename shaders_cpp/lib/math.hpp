@@ -17,16 +17,20 @@ inline namespace TESSERA_ISA_NAMESPACE {
 inline constexpr float kPi = 3.14159265358979f;
 inline constexpr float kHalfPi = 1.57079632679490f;
 
-// 2^x. Split x = n + f with n an integer and f in [-1/2, 1/2]; 2^f by its Taylor series in
-// f ln 2 to degree 7 (truncation error < 3e-9); 2^n by writing n into the exponent field.
-// Underflows to 0 below -126 (no denormals) and overflows to +infinity above 128; NaN gives NaN.
+// Round to the nearest integer (ties to even), for |x| < 2^22; NaN stays NaN.
 template <class Float>
-inline Float exp2(Float x) {
-    const Float xc = clamp(x, Float{} + -127.0f, Float{} + 128.0f);
-    // Round to nearest by the 1.5 * 2^23 trick: exact for |xc| <= 2^22.
-    const Float big = Float{} + 12582912.0f;
-    const Float n = (xc + big) - big;
-    const Float f = (xc - n) * 0.693147180559945f;
+inline Float round_nearest(Float x) {
+    const Float big = Float{} + 12582912.0f;  // 1.5 * 2^23
+    return (x + big) - big;
+}
+
+// 2^x where n = round(x) and -126 <= n <= 127 (a normal result, no special values): the
+// arithmetic exp2 below and the sRGB curve share. 2^f, f = x - n in [-1/2, 1/2], by its Taylor
+// series in f ln 2 to degree 7 (truncation error < 3e-9); 2^n by writing n into the exponent
+// field.
+template <class Float>
+inline Float exp2_normal(Float x, Float n) {
+    const Float f = (x - n) * 0.693147180559945f;
     Float p = Float{} + 1.0f / 5040.0f;
     p = p * f + 1.0f / 720.0f;
     p = p * f + 1.0f / 120.0f;
@@ -35,24 +39,29 @@ inline Float exp2(Float x) {
     p = p * f + 0.5f;
     p = p * f + 1.0f;
     p = p * f + 1.0f;
-    // 2^n as a float; n = -127 and 128 become 0 and infinity by the selects below.
-    const IntOf<Float> ni = simd::to_int(select(n > -127.0f, n, Float{} + 0.0f));
-    const Float scale = simd::from_bits<Float>((ni + 127) << 23);
-    Float r = p * scale;
+    const Float scale = simd::from_bits<Float>((simd::to_int(n) + 127) << 23);
+    return p * scale;
+}
+
+// 2^x. Underflows to 0 below -126 (no denormals) and overflows to +infinity above 128; NaN
+// gives NaN.
+template <class Float>
+inline Float exp2(Float x) {
+    const Float xc = clamp(x, Float{} + -127.0f, Float{} + 128.0f);
+    const Float n = round_nearest(xc);
+    // n = -127 and 128 become 0 and infinity by the selects below.
+    Float r = exp2_normal(xc, select(n > -127.0f, n, Float{} + 0.0f));
     r = select(n > -127.0f, r, Float{} + 0.0f);
     r = select(n < 128.0f, r, Float{} + __builtin_inff());
     return select(x == x, r, x);  // NaN stays NaN
 }
 
-// log2(x) for x > 0 (x = 0 gives -infinity, x < 0 or NaN gives NaN; denormals count as 0).
-// x = m 2^e with m in [sqrt(1/2), sqrt(2)); log2 m = 2 atanh(t) / ln 2, t = (m - 1) / (m + 1),
-// |t| <= 0.1716, by its odd series to t^11 (truncation error < 2e-10).
+// log2(x) for a positive normal x (no special values): the arithmetic log2 below and the
+// sRGB curve share. x = m 2^e with m in [sqrt(1/2), sqrt(2)); log2 m = 2 atanh(t) / ln 2,
+// t = (m - 1) / (m + 1), |t| <= 0.1716, by its odd series to t^11 (truncation error < 2e-10).
 template <class Float>
-inline Float log2(Float x) {
-    // Bit arithmetic on a positive normal float only (1 stands in for the rest, whose result
-    // the selects at the end replace), so no integer below can overflow.
-    const Float xs = select(x >= 1.17549435e-38f, min(x, Float{} + 3.40282347e+38f), Float{} + 1.0f);
-    const IntOf<Float> bits = simd::bits_of(xs);
+inline Float log2_normal(Float x) {
+    const IntOf<Float> bits = simd::bits_of(x);
     // Exponent and mantissa, with the mantissa moved into [sqrt(1/2), sqrt(2)).
     const IntOf<Float> shifted = bits - 0x3f3504f3;  // bits of sqrt(1/2)
     const IntOf<Float> e = shifted >> 23;
@@ -66,7 +75,16 @@ inline Float log2(Float x) {
     s = s * t2 + 1.0f / 3.0f;
     s = s * t2 + 1.0f;
     const Float log2_m = (t * s) * 2.88539008177793f;  // 2 / ln 2
-    Float r = simd::to_float<Float>(e) + log2_m;
+    return simd::to_float<Float>(e) + log2_m;
+}
+
+// log2(x) for x > 0 (x = 0 gives -infinity, x < 0 or NaN gives NaN; denormals count as 0).
+template <class Float>
+inline Float log2(Float x) {
+    // Bit arithmetic on a positive normal float only (1 stands in for the rest, whose result
+    // the selects at the end replace), so no integer in log2_normal can overflow.
+    const Float xs = select(x >= 1.17549435e-38f, min(x, Float{} + 3.40282347e+38f), Float{} + 1.0f);
+    Float r = log2_normal(xs);
     r = select(x >= 1.17549435e-38f, r, Float{} - __builtin_inff());  // 0 and denormals
     r = select(x >= 0.0f, r, Float{} + __builtin_nanf(""));           // negatives, NaN
     r = select(x <= 3.40282347e+38f, r, x);                           // +infinity, NaN
@@ -85,13 +103,6 @@ inline Float pow(Float x, Float y) {
 template <class Float>
 inline Float exp(Float x) {
     return exp2(x * 1.44269504088896f);
-}
-
-// Round to the nearest integer (ties to even), for |x| < 2^22; NaN stays NaN.
-template <class Float>
-inline Float round_nearest(Float x) {
-    const Float big = Float{} + 12582912.0f;  // 1.5 * 2^23
-    return (x + big) - big;
 }
 
 // sin and cos. x = k pi/2 + r with |r| <= pi/4 (pi/2 in three parts, Cody & Waite 1980, so r
@@ -168,9 +179,15 @@ inline Float smoothstep01(Float x) {
 }
 
 // The sRGB encoding curve (IEC 61966-2-1): linear [0, 1] to the display's non-linear [0, 1].
+// Above 1 it is 1 (a display's [0, 1]); NaN stays NaN. Where the power is taken, c is in
+// (0.0031308, 1], so c^(1/2.4) needs none of pow's special values: it is exp2_normal of
+// log2_normal, the same arithmetic as pow there, without the selects.
 template <class Float>
 inline Float linear_to_srgb(Float c) {
-    return select(c <= 0.0031308f, c * 12.92f, 1.055f * pow(c, Float{} + 1.0f / 2.4f) - 0.055f);
+    const Float x = select(c > 0.0031308f, min(c, Float{} + 1.0f), Float{} + 1.0f);  // a lane of the other branch: any normal value
+    const Float y = log2_normal(x) * (1.0f / 2.4f);
+    const Float encoded = 1.055f * exp2_normal(y, round_nearest(y)) - 0.055f;
+    return select(c == c, select(c <= 0.0031308f, c * 12.92f, encoded), c);
 }
 
 // The sRGB decoding curve: the display's non-linear [0, 1] back to linear.
