@@ -26,8 +26,8 @@ constexpr const char* kNames[kCheckedBuffers] = {"position", "normal", "ssao", "
 // (Float = float) or for four texels' values of one channel at a time (simd::F<4>). Each test
 // says where a texel is bad; `why` words the one reported.
 template <class Float>
-simd::MaskOf<Float> nonfinite(Float v) {
-    return (simd::abs(v) > 3.40282347e+38f) | (v != v);
+simd::MaskOf<Float> nonfinite(Float v) {  // every exponent bit set
+    return (simd::bits_of(v) & 0x7f800000) == 0x7f800000;
 }
 
 // Position, lighting: every channel finite (position's w, 0 or 1, included); a test of each
@@ -43,14 +43,15 @@ struct UnitInterval {
     template <class Float> static simd::MaskOf<Float> bad(const Float& v) { return (v < 0.0f) | (v > 1.0f) | (v != v); }
     static std::string why(const float* v) { return "is " + std::to_string(*v) + ", outside [0, 1]"; }
 };
-// Normal: finite, and unit length within 1e-3 (tested on its square, (1 +- 1e-3)^2), or zero
+// Normal: unit length within 1e-3 (tested on its square, (1 +- 1e-3)^2), or zero
 // where nothing was drawn.
 struct UnitNormal {
     static constexpr bool kPerFloat = false;
     template <class Float>
     static simd::MaskOf<Float> bad(const Float& x, const Float& y, const Float& z) {
         const Float len2 = x * x + y * y + z * z;
-        return nonfinite(x) | nonfinite(y) | nonfinite(z) | (((len2 < 0.998001f) | (len2 > 1.002001f)) & (len2 != 0.0f));
+        // A NaN or infinite channel makes the square NaN or infinite, which fails too.
+        return ((len2 < 0.998001f) | (len2 > 1.002001f) | (len2 != len2)) & (len2 != 0.0f);
     }
     static std::string why(const float* n) {
         if (nonfinite(n[0]) | nonfinite(n[1]) | nonfinite(n[2])) return "is not finite";

@@ -39,6 +39,18 @@ inline V deinterleave(const V (&v)[C]) {
     struct Pick {
         constexpr int operator()(int j) const { return C * j + Offset < 2 * W ? j : W + j; }
     };
+    if constexpr (W == 4 && C == 3) {
+        // SSE2 has no general two-source shuffle, only shufps (two lanes from each source, in
+        // place), and GCC spills the general ones to the stack: three shufps per channel.
+        const V a = v[0], b = v[1], c = v[2];  // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+        if constexpr (Offset == 0) {
+            return __builtin_shufflevector(__builtin_shufflevector(a, a, 0, 3, 4, 7), __builtin_shufflevector(b, c, 2, 2, 5, 5), 0, 1, 4, 6);
+        } else if constexpr (Offset == 1) {
+            return __builtin_shufflevector(__builtin_shufflevector(a, b, 1, 1, 4, 4), __builtin_shufflevector(b, c, 3, 3, 6, 6), 0, 2, 4, 6);
+        } else {
+            return __builtin_shufflevector(__builtin_shufflevector(a, b, 2, 2, 5, 5), __builtin_shufflevector(c, c, 0, 3, 4, 7), 0, 2, 4, 5);
+        }
+    }
     const V ab = shuffle<W, FromAB>(v[0], v[1]);
     if constexpr (C == 2) return ab;
     else if constexpr (C == 3) return shuffle<W, ThenC>(ab, v[2]);
