@@ -20,7 +20,6 @@ const char* stage_of(const std::string& buffer) {
 }
 
 constexpr std::uint64_t kNone = ~std::uint64_t{0};
-constexpr const char* kNames[kCheckedBuffers] = {"position", "normal", "ssao", "ssao_blur", "lighting"};
 
 // What each buffer must hold, written once over the lane type as a shader is: for one texel
 // (Float = float) or for four texels' values of one channel at a time (simd::F<4>). Each test
@@ -104,15 +103,16 @@ std::uint64_t first_bad(const Image<T>& img, const shaders::Block& block) {
     return kNone;
 }
 
-// Calls fn(rule, image) for the buffer, if the frame has it.
+// Calls fn(rule, image, name) for the buffer, if the frame has it: the one list of what is
+// checked, by which rule, under which name.
 template <class Fn>
 void with_buffer(const FrameBuffers& b, CheckedBuffer which, const Fn& fn) {
     switch (which) {
-    case CheckedBuffer::Position: if (b.position) fn(Finite{}, *b.position); break;
-    case CheckedBuffer::Normal: if (b.normal) fn(UnitNormal{}, *b.normal); break;
-    case CheckedBuffer::Ssao: if (b.ssao) fn(UnitInterval{}, *b.ssao); break;
-    case CheckedBuffer::SsaoBlur: if (b.ssao_blur) fn(UnitInterval{}, *b.ssao_blur); break;
-    case CheckedBuffer::Lighting: if (b.lighting) fn(Finite{}, *b.lighting); break;
+    case CheckedBuffer::Position: if (b.position) fn(Finite{}, *b.position, "position"); break;
+    case CheckedBuffer::Normal: if (b.normal) fn(UnitNormal{}, *b.normal, "normal"); break;
+    case CheckedBuffer::Ssao: if (b.ssao) fn(UnitInterval{}, *b.ssao, "ssao"); break;
+    case CheckedBuffer::SsaoBlur: if (b.ssao_blur) fn(UnitInterval{}, *b.ssao_blur, "ssao_blur"); break;
+    case CheckedBuffer::Lighting: if (b.lighting) fn(Finite{}, *b.lighting, "lighting"); break;
     }
 }
 
@@ -151,7 +151,7 @@ FrameCheck::FrameCheck() {
 }
 
 void FrameCheck::scan(const FrameBuffers& b, CheckedBuffer which, const shaders::Block& block) {
-    with_buffer(b, which, [&]<class Rule, class T>(Rule, const Image<T>& img) {
+    with_buffer(b, which, [&]<class Rule, class T>(Rule, const Image<T>& img, const char*) {
         const std::uint64_t found = first_bad<Rule>(img, block);
         std::atomic<std::uint64_t>& first = first_[static_cast<std::size_t>(which)];
         std::uint64_t seen = first.load(std::memory_order_relaxed);
@@ -180,9 +180,9 @@ std::optional<FrameCheckFailure> FrameCheck::finish(const FrameBuffers& b, const
         const std::uint64_t first = first_[static_cast<std::size_t>(i)].load(std::memory_order_relaxed);
         if (first == kNone) continue;
         failed = true;
-        f.buffer = kNames[i];
         f.x = static_cast<int>(first & 0xffffffffu), f.y = static_cast<int>(first >> 32);
-        with_buffer(b, which, [&]<class Rule, class T>(Rule, const Image<T>& img) {
+        with_buffer(b, which, [&]<class Rule, class T>(Rule, const Image<T>& img, const char* name) {
+            f.buffer = name;
             f.problem = Rule::why(reinterpret_cast<const float*>(&img.at(f.x, f.y)));
         });
     }

@@ -96,68 +96,61 @@ inline I<W> gather_words(const void* base, I<W> index) {
 
 // The first n elements of a vector from p (the other lanes zero), and back. Whole vectors go
 // by a fixed-size copy, part vectors of 4-byte elements by a masked load or store on AVX-512
-// and AVX2 (lanes past n are neither read nor written, so they cannot fault). An element loop
-// would not do: GCC turns it into a variable-size memcpy, which compiles to `rep movs` (tens of
-// cycles to start, several times a row kernel's whole per-vector work) into a stack slot that
-// the next load cannot forward from (measured: a tenth of the G-buffer shader's time).
+// and AVX2 (lanes past n are neither read nor written, so they cannot fault), and by copies of
+// a fixed size on SSE2. An element loop would not do: GCC turns it into a variable-size memcpy
+// call, which compiles to `rep movs` (tens of cycles to start, several times a row kernel's
+// whole per-vector work) and keeps the vector in a stack slot on every path, the full-vector
+// one included (measured: a tenth of the G-buffer shader's time, and 8 % of the frame).
+#if defined(__AVX2__)
+inline __m256i first_lanes8(int n) { return _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)); }
+#endif
+// n < 4 elements of Size bytes each, by copies of a fixed size (which compile to moves).
+template <std::size_t Size>
+inline void copy_first3(void* to, const void* from, int n) {
+    if (n == 3) __builtin_memcpy(to, from, 3 * Size);
+    else if (n == 2) __builtin_memcpy(to, from, 2 * Size);
+    else if (n == 1) __builtin_memcpy(to, from, Size);
+}
+
 template <class V, class T>
 inline V load_first(const T* p, int n) {
+    constexpr int W = static_cast<int>(sizeof(V) / sizeof(T));
     V v{};
-    if (n == static_cast<int>(sizeof(V) / sizeof(T))) {
+    if (n == W) {
         __builtin_memcpy(&v, p, sizeof v);
         return v;
     }
     if constexpr (sizeof(T) == 4) {
 #if defined(__AVX512F__)
-        if constexpr (sizeof(V) == 64) return reinterpret_cast<V>(_mm512_maskz_loadu_epi32(static_cast<__mmask16>((1u << n) - 1u), p));
+        if constexpr (W == 16) return reinterpret_cast<V>(_mm512_maskz_loadu_epi32(static_cast<__mmask16>((1u << n) - 1u), p));
 #endif
 #if defined(__AVX2__)
-        if constexpr (sizeof(V) == 32) {
-            const __m256i lanes = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-            return reinterpret_cast<V>(_mm256_maskload_epi32(reinterpret_cast<const int*>(p), lanes));
-        }
+        if constexpr (W == 8) return reinterpret_cast<V>(_mm256_maskload_epi32(reinterpret_cast<const int*>(p), first_lanes8(n)));
 #endif
     }
-    if constexpr (sizeof(V) / sizeof(T) == 4) {  // SSE2: copies of a fixed size, which are moves
-        if (n == 3) __builtin_memcpy(&v, p, 3 * sizeof(T));
-        else if (n == 2) __builtin_memcpy(&v, p, 2 * sizeof(T));
-        else if (n == 1) __builtin_memcpy(&v, p, sizeof(T));
-        return v;
-    }
-    for (int l = 0; l < n; ++l) v[l] = p[l];
+    if constexpr (W == 4) copy_first3<sizeof(T)>(&v, p, n);
+    else for (int l = 0; l < n; ++l) v[l] = p[l];
     return v;
 }
 
 template <class V, class T>
 inline void store_first(T* p, const V& v, int n) {
-    if (n == static_cast<int>(sizeof(V) / sizeof(T))) {
+    constexpr int W = static_cast<int>(sizeof(V) / sizeof(T));
+    if (n == W) {
         __builtin_memcpy(p, &v, sizeof v);
         return;
     }
     if constexpr (sizeof(T) == 4) {
 #if defined(__AVX512F__)
-        if constexpr (sizeof(V) == 64) {
-            _mm512_mask_storeu_epi32(p, static_cast<__mmask16>((1u << n) - 1u), reinterpret_cast<__m512i>(v));
-            return;
-        }
+        if constexpr (W == 16) return _mm512_mask_storeu_epi32(p, static_cast<__mmask16>((1u << n) - 1u), reinterpret_cast<__m512i>(v));
 #endif
 #if defined(__AVX2__)
-        if constexpr (sizeof(V) == 32) {
-            const __m256i lanes = _mm256_cmpgt_epi32(_mm256_set1_epi32(n), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-            _mm256_maskstore_epi32(reinterpret_cast<int*>(p), lanes, reinterpret_cast<__m256i>(v));
-            return;
-        }
+        if constexpr (W == 8) return _mm256_maskstore_epi32(reinterpret_cast<int*>(p), first_lanes8(n), reinterpret_cast<__m256i>(v));
 #endif
     }
-    if constexpr (sizeof(V) / sizeof(T) == 4) {
-        if (n == 3) __builtin_memcpy(p, &v, 3 * sizeof(T));
-        else if (n == 2) __builtin_memcpy(p, &v, 2 * sizeof(T));
-        else if (n == 1) __builtin_memcpy(p, &v, sizeof(T));
-        return;
-    }
-    for (int l = 0; l < n; ++l) p[l] = v[l];
+    if constexpr (W == 4) copy_first3<sizeof(T)>(p, &v, n);
+    else for (int l = 0; l < n; ++l) p[l] = v[l];
 }
-
 
 // ---- Type-generic operations: Float is float (one pixel) or F<W> (W pixels). ----
 
