@@ -233,13 +233,17 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     compute_corners(calls, first_vertex, codes.get(), window.get());
 
     std::deque<Worker> worker;  // (a Reservation does not move)
-    for (std::size_t k = 0; k < workers; ++k) worker.emplace_back(ledger_);
+    // Every worker's scratch is reserved here, before any triangle is set up, so that a budget
+    // too small for it is refused at the same reservation whichever worker starts first.
+    for (std::size_t k = 0; k < workers; ++k) {
+        worker.emplace_back(ledger_);
+        worker.back().scratch_memory.add(block_bytes(kChunk, kChunk * 3 * nv), "the set-up scratch blocks");
+    }
     std::vector<SetupBlock> out(items);
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
     pool_.parallel_for(workers, [&](std::size_t k) {
         Worker& w = worker[k];
-        w.scratch_memory.add(block_bytes(kChunk, kChunk * 3 * nv), "the set-up scratch blocks");
         w.scratch.triangles.reserve(kChunk);
         w.scratch.varyings.reserve(kChunk * 3 * nv);
         try {
