@@ -105,8 +105,17 @@ inline void load_planes(const float* in, int n, F<W> (&plane)[C]) {
 template <int W, int C, std::size_t... K>
 inline void store_planes(float* out, const F<W> (&plane)[C], int n, std::index_sequence<K...>) {
     const F<W> texels[C] = {interleave<W, C, static_cast<int>(K)>(plane)...};
-    if (n == W) std::memcpy(out, texels, sizeof texels);
-    else for (int i = 0; i < C * n; ++i) out[i] = texels[i / W][i % W];
+    if (n == W) {
+        std::memcpy(out, texels, sizeof texels);
+        return;
+    }
+    // A part vector's C n floats, by masked stores as load_planes reads them (an element loop
+    // went through a stack copy of the texels, float by float).
+    for (int k = 0; k < C; ++k) {
+        const int floats = C * n - k * W;
+        if (floats <= 0) break;
+        store_first(out + k * W, texels[k], floats > W ? W : floats);
+    }
 }
 
 template <int W, int C>

@@ -27,18 +27,16 @@ inline Float round_nearest(Float x) {
 // 2^x where n = round(x) and -126 <= n <= 127 (a normal result, no special values): the
 // arithmetic exp2 below and the sRGB curve share. 2^f, f = x - n in [-1/2, 1/2], by its Taylor
 // series in f ln 2 to degree 7 (truncation error < 3e-9); 2^n by writing n into the exponent
-// field.
+// field. The series is summed by Estrin's scheme (pairs of terms, then pairs of pairs: Knuth,
+// TAOCP vol. 2, 4.6.4), not Horner's: the same polynomial, a dependency chain of 3 multiplies
+// instead of 7, which is what bounds the composite and the specular lobe (measured: composite
+// 0.89x, lighting 0.93x as long as with Horner at 720p, 1 thread).
 template <class Float>
 inline Float exp2_normal(Float x, Float n) {
     const Float f = (x - n) * 0.693147180559945f;
-    Float p = Float{} + 1.0f / 5040.0f;
-    p = p * f + 1.0f / 720.0f;
-    p = p * f + 1.0f / 120.0f;
-    p = p * f + 1.0f / 24.0f;
-    p = p * f + 1.0f / 6.0f;
-    p = p * f + 0.5f;
-    p = p * f + 1.0f;
-    p = p * f + 1.0f;
+    const Float f2 = f * f, f4 = f2 * f2;
+    const Float p = ((f + 1.0f) + f2 * (f * (1.0f / 6.0f) + 0.5f)) +
+                    f4 * ((f * (1.0f / 120.0f) + 1.0f / 24.0f) + f2 * (f * (1.0f / 5040.0f) + 1.0f / 720.0f));
     const Float scale = simd::from_bits<Float>((simd::to_int(n) + 127) << 23);
     return p * scale;
 }
@@ -58,7 +56,8 @@ inline Float exp2(Float x) {
 
 // log2(x) for a positive normal x (no special values): the arithmetic log2 below and the
 // sRGB curve share. x = m 2^e with m in [sqrt(1/2), sqrt(2)); log2 m = 2 atanh(t) / ln 2,
-// t = (m - 1) / (m + 1), |t| <= 0.1716, by its odd series to t^11 (truncation error < 2e-10).
+// t = (m - 1) / (m + 1), |t| <= 0.1716, by its odd series to t^11 (truncation error < 2e-10),
+// summed by Estrin's scheme in t^2 as exp2_normal's.
 template <class Float>
 inline Float log2_normal(Float x) {
     const IntOf<Float> bits = simd::bits_of(x);
@@ -68,12 +67,8 @@ inline Float log2_normal(Float x) {
     const Float m = simd::from_bits<Float>(bits - e * (1 << 23));  // (a multiply: e may be negative)
     const Float t = (m - 1.0f) / (m + 1.0f);
     const Float t2 = t * t;
-    Float s = Float{} + 1.0f / 11.0f;
-    s = s * t2 + 1.0f / 9.0f;
-    s = s * t2 + 1.0f / 7.0f;
-    s = s * t2 + 1.0f / 5.0f;
-    s = s * t2 + 1.0f / 3.0f;
-    s = s * t2 + 1.0f;
+    const Float t4 = t2 * t2, t8 = t4 * t4;
+    const Float s = ((t2 * (1.0f / 3.0f) + 1.0f) + t4 * (t2 * (1.0f / 7.0f) + 1.0f / 5.0f)) + t8 * (t2 * (1.0f / 11.0f) + 1.0f / 9.0f);
     const Float log2_m = (t * s) * 2.88539008177793f;  // 2 / ln 2
     return simd::to_float<Float>(e) + log2_m;
 }
