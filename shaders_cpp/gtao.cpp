@@ -90,6 +90,7 @@ Float gtao_fragment(const Invocation<Float>& inv, const GtaoInputs& in, const Gt
     const Float radius_px = u.radius * ndc_per_unit * 0.5f * static_cast<float>(in.position.height());
     // Background, or a radius of less than a pixel (nothing to find): unoccluded.
     const MaskOf<Float> shaded = (frag.w != 0.0f) & (radius_px >= 1.0f);
+    if (!any(shaded)) return Float{} + 1.0f;  // no lane to shade: no slice is walked
 
     const IntOf<Float> noise_index = ((inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3)) * 3;
     const float* noise = &u.noise->front().x;

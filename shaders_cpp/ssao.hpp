@@ -64,9 +64,20 @@ inline glm::mat3 ssao_tbn(const glm::vec3& normal, const glm::vec3& noise) {
 template <class Float>
 Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const SsaoUniforms& u, SsaoTrace* trace);
 
+// The AO the frame stores at an invocation's pixels: the shader's where a surface was drawn,
+// 1 (unoccluded) on background. Where no lane has a surface the shader is not run at all, as a
+// GPU skips the work of a branch that no lane of a warp takes (glref's SSAO shader returns early
+// there too; the Cornell box's view is half background). The mask is applied here rather than
+// in the shader, so an edit to the shader shows on the same pixels whatever the lane width.
+template <class Float>
+Float ssao_shade(const Invocation<Float>& inv, const SsaoInputs& in, const SsaoUniforms& u, SsaoTrace* trace);
+// Where ssao_shade runs the shader: the lanes whose pixel has a surface.
+template <class Float>
+MaskOf<Float> ssao_runs(const Invocation<Float>& inv, const SsaoInputs& in);
+
 // AO at pixel (i, j) * step, one pixel, through the scalar instantiation.
 inline float ssao_at(int i, int j, const SsaoInputs& in, const SsaoUniforms& u, int step = 1, SsaoTrace* trace = nullptr) {
-    return ssao_fragment<float>(Invocation<float>{i, j, step, 1}, in, u, trace);
+    return ssao_shade<float>(Invocation<float>{i, j, step, 1}, in, u, trace);
 }
 
 // What the depth buffer SsaoInputs::view_depth holds for a G-buffer position texel.

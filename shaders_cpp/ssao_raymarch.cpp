@@ -57,6 +57,7 @@ Float raymarch_fragment(const Invocation<Float>& inv, const SsaoInputs& in, cons
     using vec3 = shaders::vec3<Float>;
     const vec4<Float> frag = texel(in.position, inv);
     const MaskOf<Float> covered = frag.w != 0.0f;  // background: nothing to occlude
+    if (!any(covered)) return Float{} + 1.0f;      // no lane has a surface: no ray is marched
     const vec3 normal = texel(in.normal, inv);
     // The rays start off the surface, as the ray-traced truth's do, so that the surface's own
     // pixels in the depth buffer do not block them. The depth buffer holds the surface at pixel

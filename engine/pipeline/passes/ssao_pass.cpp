@@ -143,6 +143,8 @@ private:
                 const shaders::Invocation<float> pixel{i, j, step, 1};
                 // One line: at --break-pixel, `finish` returns here and `step` enters the shader.
                 out.at(i, j) = (TESSERA_BREAK(stop, i * step, j * step), shaders::ssao_fragment<float>(pixel, in, u, nullptr));
+                // Background then gets ssao_shade's value, as on the lanes (which skip the shader there).
+                if (!shaders::ssao_runs<float>(pixel, in)) out.at(i, j) = shaders::ssao_shade<float>(pixel, in, u, nullptr);
             });
             return;
         }
