@@ -5,8 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "simd/interleave.hpp"
-#include "simd/lanes.hpp"
+#include "pipeline/frame_check_rules.hpp"
 
 namespace tessera {
 namespace {
@@ -21,73 +20,7 @@ const char* stage_of(const std::string& buffer) {
 
 constexpr std::uint64_t kNone = ~std::uint64_t{0};
 
-// What each buffer must hold, written once over the lane type as a shader is: for one texel
-// (Float = float) or for four texels' values of one channel at a time (simd::F<4>). Each test
-// says where a texel is bad; `why` words the one reported.
-template <class Float>
-simd::MaskOf<Float> nonfinite(Float v) {  // every exponent bit set
-    return (simd::bits_of(v) & 0x7f800000) == 0x7f800000;
-}
-
-// Position, lighting: every channel finite (position's w, 0 or 1, included); a test of each
-// float on its own, so it runs on the texels' floats as they lie.
-struct Finite {
-    static constexpr bool kPerFloat = true;
-    template <class Float> static simd::MaskOf<Float> bad(const Float& v) { return nonfinite(v); }
-    static std::string why(const float*) { return "is not finite"; }
-};
-// AO: in [0, 1], and not NaN.
-struct UnitInterval {
-    static constexpr bool kPerFloat = true;
-    template <class Float> static simd::MaskOf<Float> bad(const Float& v) { return (v < 0.0f) | (v > 1.0f) | (v != v); }
-    static std::string why(const float* v) { return "is " + std::to_string(*v) + ", outside [0, 1]"; }
-};
-// Normal: unit length within 1e-3 (tested on its square, (1 +- 1e-3)^2), or zero
-// where nothing was drawn.
-struct UnitNormal {
-    static constexpr bool kPerFloat = false;
-    template <class Float>
-    static simd::MaskOf<Float> bad(const Float& x, const Float& y, const Float& z) {
-        const Float len2 = x * x + y * y + z * z;
-        // A NaN or infinite channel makes the square NaN or infinite, which fails too.
-        return ((len2 < 0.998001f) | (len2 > 1.002001f) | (len2 != len2)) & (len2 != 0.0f);
-    }
-    static std::string why(const float* n) {
-        if (nonfinite(n[0]) | nonfinite(n[1]) | nonfinite(n[2])) return "is not finite";
-        return "is not unit length (" + std::to_string(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])) + ")";
-    }
-};
-
-template <class Rule, int C>
-bool texel_bad(const float* t) {
-    if constexpr (Rule::kPerFloat) {
-        bool bad = false;
-        for (int k = 0; k < C; ++k) bad |= static_cast<bool>(Rule::bad(t[k]));
-        return bad;
-    } else {
-        return Rule::bad(t[0], t[1], t[2]);
-    }
-}
-
-// Whether any of n texels of C floats from p is bad: four texels at a time, branch-free.
-template <class Rule, int C>
-bool any_bad(const float* p, int n) {
-    constexpr int W = 4;
-    simd::I<W> any{};
-    int x = 0;
-    for (; x + W <= n; x += W) {
-        simd::F<W> v[C];
-        __builtin_memcpy(v, p + C * x, sizeof v);
-        if constexpr (Rule::kPerFloat) {
-            for (int k = 0; k < C; ++k) any |= Rule::bad(v[k]);
-        } else {
-            any |= Rule::bad(simd::deinterleave<W, C, 0>(v), simd::deinterleave<W, C, 1>(v), simd::deinterleave<W, C, 2>(v));
-        }
-    }
-    bool bad = simd::any(any);
-    for (; x < n; ++x) bad |= texel_bad<Rule, C>(p + C * x);
-    return bad;
-}
+using check::Finite, check::UnitInterval, check::UnitNormal, check::texel_bad;
 
 // The least row << 32 | column of a bad texel in the block, or kNone.
 template <class Rule, class T>
@@ -96,7 +29,7 @@ std::uint64_t first_bad(const Image<T>& img, const shaders::Block& block) {
     const int x0 = std::max(0, block.i_begin), x1 = std::min(img.width(), block.i_end);
     for (int y = std::max(0, block.j_begin); y < std::min(img.height(), block.j_end); ++y) {
         const float* row = reinterpret_cast<const float*>(&img.at(0, y));
-        if (x1 <= x0 || !any_bad<Rule, C>(row + C * x0, x1 - x0)) continue;
+        if (x1 <= x0 || !check::any_bad_row(Rule::kId, C, row + C * x0, x1 - x0)) continue;
         for (int x = x0; x < x1; ++x)
             if (texel_bad<Rule, C>(row + C * x)) return static_cast<std::uint64_t>(y) << 32 | static_cast<std::uint32_t>(x);
     }

@@ -1,6 +1,8 @@
 // Which instruction set this CPU runs, and the dispatch of the rasterizer's visibility
-// kernels, each compiled for three instruction sets (kernels_<isa>.cpp) and chosen here, at run
-// time. The shaders' lane instantiations are dispatched by with_lane_type (dispatch.hpp).
+// kernels and of the frame check's row test, each compiled for three instruction sets
+// (kernels_<isa>.cpp) and chosen here, at run time. The shaders' lane instantiations are
+// dispatched by with_lane_type (dispatch.hpp).
+#include "pipeline/frame_check_rules.hpp"
 #include "simd/coverage_wide.hpp"
 
 namespace tessera::simd {
@@ -11,6 +13,9 @@ void resolve_row_avx512(const CoverageRow& row);
 void barycentrics_row_sse2(const BarycentricRow& row);
 void barycentrics_row_avx2(const BarycentricRow& row);
 void barycentrics_row_avx512(const BarycentricRow& row);
+bool any_bad_row_sse2(check::RuleId rule, int channels, const float* p, int n);
+bool any_bad_row_avx2(check::RuleId rule, int channels, const float* p, int n);
+bool any_bad_row_avx512(check::RuleId rule, int channels, const float* p, int n);
 
 std::vector<Isa> available_isas() {
     std::vector<Isa> isas;
@@ -50,3 +55,21 @@ void barycentrics_row(Isa isa, const BarycentricRow& row) {
 }
 
 }  // namespace tessera::simd
+
+namespace tessera::check {
+
+bool any_bad_row(RuleId rule, int channels, const float* p, int n) {
+    static const simd::Isa widest = simd::available_isas().front();
+    return any_bad_row_on(widest, rule, channels, p, n);
+}
+
+bool any_bad_row_on(simd::Isa isa, RuleId rule, int channels, const float* p, int n) {
+    switch (isa) {
+        case simd::Isa::Avx512x16: return simd::any_bad_row_avx512(rule, channels, p, n);
+        case simd::Isa::Avx2x8: return simd::any_bad_row_avx2(rule, channels, p, n);
+        case simd::Isa::Sse2x4: break;
+    }
+    return simd::any_bad_row_sse2(rule, channels, p, n);
+}
+
+}  // namespace tessera::check

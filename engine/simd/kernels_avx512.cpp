@@ -1,9 +1,14 @@
-// The rasterizer's vectorised visibility kernels compiled for avx512, 16 lanes (compile flags: engine/CMakeLists.txt).
+// The rasterizer's vectorised visibility kernels and the frame check's row test compiled for
+// avx512, 16 lanes (compile flags: engine/CMakeLists.txt).
+#include "pipeline/frame_check_rules.hpp"
 #include "simd/coverage_wide_isa.hpp"
 
 namespace tessera::simd {
 
 void resolve_row_avx512(const CoverageRow& row) { resolve_row_lanes<8>(row); }
 void barycentrics_row_avx512(const BarycentricRow& row) { barycentrics_row_lanes<8>(row); }
+bool any_bad_row_avx512(check::RuleId rule, int channels, const float* p, int n) {
+    return check::any_bad_row_lanes<16>(rule, channels, p, n);
+}
 
 }  // namespace tessera::simd

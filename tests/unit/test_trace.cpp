@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "debug/pixel_trace.hpp"
+#include "pipeline/frame_check_rules.hpp"
 #include "pipeline/frame_checks.hpp"
 #include "pipeline/renderer.hpp"
 #include "scene/analytic_scenes.hpp"
@@ -125,6 +126,39 @@ TEST(FrameChecks, AParallelScanFindsTheSameFirstPixel) {
 // cut into, in whatever order and on whatever threads they are scanned, the check names the
 // same first bad texel as the scan of the finished frame, in the body of a row's vectors or in
 // its last texels alike.
+// The row test runs on 4, 8 and 16 lanes (this CPU's widest, inside the passes): on every
+// instruction set this CPU has, it finds one bad texel wherever it lies, in a vector or in the
+// tail, and passes a row of good ones, for each rule.
+TEST(FrameChecks, TheRowTestFindsABadTexelAtEveryLaneWidth) {
+    using check::RuleId;
+    const auto row_bad = [](simd::Isa isa, RuleId rule, int channels, const std::vector<float>& row, int n) {
+        return check::any_bad_row_on(isa, rule, channels, row.data(), n);
+    };
+    struct Case {
+        RuleId rule;
+        int channels;
+        std::vector<float> good, bad;  // one texel each
+    };
+    const Case cases[] = {{RuleId::Finite, 4, {1.0f, -2.0f, 3.0f, 1.0f}, {1.0f, INFINITY, 3.0f, 1.0f}},
+                          {RuleId::Finite, 3, {0.5f, 0.25f, 8.0f}, {0.5f, 0.25f, NAN}},
+                          {RuleId::UnitInterval, 1, {0.75f}, {1.0001f}},
+                          {RuleId::UnitInterval, 1, {0.0f}, {NAN}},
+                          {RuleId::UnitNormal, 3, {0.0f, 0.6f, 0.8f}, {0.0f, 0.6f, 0.81f}},
+                          {RuleId::UnitNormal, 3, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -INFINITY}}};
+    for (const Case& c : cases)
+        for (const simd::Isa lanes : simd::available_isas())
+            for (const int n : {1, 3, 16, 37}) {
+                std::vector<float> row;
+                for (int x = 0; x < n; ++x) row.insert(row.end(), c.good.begin(), c.good.end());
+                EXPECT_FALSE(row_bad(lanes, c.rule, c.channels, row, n)) << simd::isa_name(lanes) << ", " << n << " texels";
+                for (int at = 0; at < n; ++at) {
+                    std::vector<float> one = row;
+                    std::copy(c.bad.begin(), c.bad.end(), one.begin() + at * c.channels);
+                    EXPECT_TRUE(row_bad(lanes, c.rule, c.channels, one, n)) << simd::isa_name(lanes) << ", bad texel " << at << " of " << n;
+                }
+            }
+}
+
 TEST(FrameChecks, BlocksScannedInAnyOrderFindTheSameFirstPixel) {
     const Scene scene = make_cornell_box();
     RenderSettings s = small();
