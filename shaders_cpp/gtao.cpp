@@ -92,9 +92,9 @@ Float gtao_fragment(const Invocation<Float>& inv, const GtaoInputs& in, const Gt
     const MaskOf<Float> shaded = (frag.w != 0.0f) & (radius_px >= 1.0f);
     if (!any(shaded)) return Float{} + 1.0f;  // no lane to shade: no slice is walked
 
-    const IntOf<Float> noise_index = ((inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3)) * 3;
-    const float* noise = &u.noise->front().x;
-    const Float noise_x = simd::gather<Float>(noise, noise_index), noise_y = simd::gather<Float>(noise + 1, noise_index);
+    const IntOf<Float> noise_index = (inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3);
+    const vec3 noise = texel_at<Float>(*u.noise, noise_index);
+    const Float noise_x = noise.x, noise_y = noise.y;
     const Float slice_jitter = atan2(noise_y, noise_x) / (2.0f * kPi) + 0.5f;
     const Float step_jitter = abs(noise_x);
     Float visibility = Float{} + 0.0f;

@@ -41,9 +41,7 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
     // differently, and the blur pass averages the 16 rotations away. (At half resolution it
     // tiles the grid of pixels AO is computed at.)
     const IntOf<Float> noise_index = (inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3);
-    const float* noise = &u.noise->front().x;
-    const vec3 random_vec{simd::gather<Float>(noise, noise_index * 3), simd::gather<Float>(noise + 1, noise_index * 3),
-                          simd::gather<Float>(noise + 2, noise_index * 3)};
+    const vec3 random_vec = texel_at<Float>(*u.noise, noise_index);
     const mat3<Float> tbn = ssao_tbn(normal, random_vec);
     if constexpr (kScalar<Float>)
         if (trace) *trace = {random_vec, tbn[0], tbn[1], {}, 1.0f};

@@ -78,10 +78,12 @@ Float raymarch_fragment(const Invocation<Float>& inv, const SsaoInputs& in, cons
     // so each pixel of a 4x4 block gets the directions at a different angle.
     const IntOf<Float> cell = (inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3);
     const float* rotation = &u.rotations->front().x;
-    const Float c = simd::gather<Float>(rotation, cell * 2), s = simd::gather<Float>(rotation + 1, cell * 2);
+    constexpr int kRotationFloats = 2 * kNoiseSize * kNoiseSize;
+    const Float c = simd::gather_table<kRotationFloats, Float>(rotation, cell * 2),
+                s = simd::gather_table<kRotationFloats, Float>(rotation, cell * 2 + 1);
     const vec3 t0 = any_perpendicular(normal), b0 = cross(normal, t0);
     const vec3 tangent = t0 * c + b0 * s, bitangent = b0 * c - t0 * s;
-    const Float start = simd::gather<Float>(kBayer4, cell);
+    const Float start = simd::gather_table<16, Float>(kBayer4, cell);
 
     // A point along a ray, o + d t, is c + a t in homogeneous pixel coordinates (the projection
     // is linear): one point and one direction per ray, one reciprocal of w per step.

@@ -74,6 +74,29 @@ inline F<W> gather(const float* base, I<W> index) {
     return r;
 }
 
+// base[index[l]] for every lane l, from a table of N <= 48 floats (each index below N). On
+// AVX-512 the table is held in three registers and read by register permutes, which take a few
+// cycles where a 16-lane gather takes about 20; elsewhere, a gather. The same values either way.
+template <int N, int W>
+inline F<W> gather_table(const float* base, I<W> index) {
+    static_assert(N > 0 && N <= 48);
+#if defined(__AVX512F__)
+    if constexpr (W == 16) {
+        const auto part = [&](int first) {  // floats first .. first + 15 of the table, those that exist
+            const int n = N - first < 0 ? 0 : (N - first > 16 ? 16 : N - first);
+            return _mm512_maskz_loadu_ps(static_cast<__mmask16>((1u << n) - 1u), base + first);
+        };
+        const __m512i i = reinterpret_cast<__m512i>(index);
+        const __m512 low = _mm512_permutex2var_ps(part(0), i, part(16));  // entries 0..31 (index bits 0..4)
+        if constexpr (N <= 32) return reinterpret_cast<F<W>>(low);
+        // entries 32..47 (index bits 0..3); the masked form, as for gather (GCC 12's reads an undefined register)
+        const __m512 high = _mm512_maskz_permutexvar_ps(static_cast<__mmask16>(0xFFFF), i, part(32));
+        return reinterpret_cast<F<W>>(_mm512_mask_blend_ps(_mm512_cmpge_epi32_mask(i, _mm512_set1_epi32(32)), low, high));
+    }
+#endif
+    return gather<W>(base, index);
+}
+
 // The 32-bit words at byte offsets 4 * index[l] from base (e.g. RGBA8 texels), as integers.
 template <int W>
 inline I<W> gather_words(const void* base, I<W> index) {
@@ -276,6 +299,11 @@ template <class Float>
 inline Float gather(const float* base, IntOf<Float> index) {
     if constexpr (kScalar<Float>) return base[index];
     else return gather<kWidth<Float>>(base, index);
+}
+template <int N, class Float>
+inline Float gather_table(const float* base, IntOf<Float> index) {
+    if constexpr (kScalar<Float>) return base[index];
+    else return gather_table<N, kWidth<Float>>(base, index);
 }
 
 }  // namespace TESSERA_ISA_NAMESPACE

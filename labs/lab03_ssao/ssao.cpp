@@ -36,9 +36,7 @@ Float ssao_fragment(const Invocation<Float>& inv, const SsaoInputs& in, const Ss
     const vec3 normal = texel(in.normal, inv);
     // Given: this pixel's noise vector, from the 4x4 texture tiled over the screen.
     const IntOf<Float> noise_index = (inv.cell_y() & 3) * kNoiseSize + (inv.cell_x() & 3);
-    const float* noise = &u.noise->front().x;
-    const vec3 random_vec{simd::gather<Float>(noise, noise_index * 3), simd::gather<Float>(noise + 1, noise_index * 3),
-                          simd::gather<Float>(noise + 2, noise_index * 3)};
+    const vec3 random_vec = texel_at<Float>(*u.noise, noise_index);
     const mat3<Float> tbn = ssao_tbn(normal, random_vec);
     // TODO 2: the lecture's SSAO estimate at frag_pos from the samples of *u.kernel, oriented
     // by the TBN and scaled by u.radius (README, steps 2-6). What the engine gives you:

@@ -4,6 +4,7 @@
 // for W pixels of a row at once. The loads and stores themselves are the engine's machinery
 // (engine/simd/): whole vectors split into channels where the lanes' pixels are adjacent.
 #include <algorithm>
+#include <array>
 
 #include "core/color.hpp"
 #include "core/image.hpp"
@@ -108,6 +109,17 @@ inline vec3<Float> texel_srgb8(const ImageRGBA8& image, const Invocation<Float>&
         return {simd::gather<Float>(table, word & 0xff), simd::gather<Float>(table, (word >> 8) & 0xff),
                 simd::gather<Float>(table, (word >> 16) & 0xff)};
     }
+}
+
+// Texel `index` of each lane from a small texture held as an array of N vec3 (the SSAO noise:
+// 16 texels), which must be valid. (simd::gather_table: register permutes where it fits.)
+template <class Float, std::size_t N>
+inline vec3<Float> texel_at(const std::array<glm::vec3, N>& texture, IntOf<Float> index) {
+    constexpr int kFloats = static_cast<int>(3 * N);
+    const float* t = &texture.front().x;
+    const IntOf<Float> x = index * 3;
+    return {simd::gather_table<kFloats, Float>(t, x), simd::gather_table<kFloats, Float>(t, x + 1),
+            simd::gather_table<kFloats, Float>(t, x + 2)};
 }
 
 // The texel at (x, y) of each lane, which must lie inside the image (texelFetch anywhere).
