@@ -35,6 +35,29 @@ inline void edges_at_lanes(const std::int64_t edge[3], const std::int64_t step[3
     }
 }
 
+// depth[l] = z[l] and owner[l] = index[l] where pass[l] is set (lanes below n only: pass is
+// clear past the row's end): one masked store each where the instruction set has one.
+template <class F, class I32>
+inline void store_passed(float* depth, std::uint32_t* owner, F z, I32 index, I32 pass, int n) {
+#if defined(__AVX2__)
+    if constexpr (sizeof(F) == 32) {
+        _mm256_maskstore_ps(depth, reinterpret_cast<__m256i>(pass), reinterpret_cast<__m256>(z));
+        _mm256_maskstore_epi32(reinterpret_cast<int*>(owner), reinterpret_cast<__m256i>(pass), reinterpret_cast<__m256i>(index));
+        return;
+    }
+    if constexpr (sizeof(F) == 16) {
+        _mm_maskstore_ps(depth, reinterpret_cast<__m128i>(pass), reinterpret_cast<__m128>(z));
+        _mm_maskstore_epi32(reinterpret_cast<int*>(owner), reinterpret_cast<__m128i>(pass), reinterpret_cast<__m128i>(index));
+        return;
+    }
+#endif
+    for (int l = 0; l < n; ++l)
+        if (pass[l]) {
+            depth[l] = z[l];
+            owner[l] = static_cast<std::uint32_t>(index[l]);
+        }
+}
+
 template <int W>
 void resolve_row_lanes(const CoverageRow& r) {
     using I = typename Wide64<W>::I;
@@ -58,11 +81,7 @@ void resolve_row_lanes(const CoverageRow& r) {
         I32 pass = __builtin_convertvector(covered, I32);
         if (r.depth_func == 0) pass &= z < stored;
         if (r.depth_func == 1) pass &= z > stored;
-        for (int l = 0; l < n; ++l)
-            if (pass[l]) {
-                r.depth[x + l] = z[l];
-                r.owner[x + l] = r.index;
-            }
+        store_passed(r.depth + x, r.owner + x, z, I32{} + static_cast<std::int32_t>(r.index), pass, n);
     }
 }
 

@@ -104,11 +104,13 @@ inline void load_planes(const float* in, int n, F<W> (&plane)[C]) {
 // Stores n <= W pixels' texels of C floats each from the planes, whole vectors at a time.
 template <int W, int C, std::size_t... K>
 inline void store_planes(float* out, const F<W> (&plane)[C], int n, std::index_sequence<K...>) {
-    const F<W> texels[C] = {interleave<W, C, static_cast<int>(K)>(plane)...};
     if (n == W) {
-        std::memcpy(out, texels, sizeof texels);
+        // Each vector straight from its shuffle to the buffer: a memcpy of the array went
+        // through a stack copy of it.
+        ((__builtin_memcpy(out + K * W, &static_cast<const F<W>&>(interleave<W, C, static_cast<int>(K)>(plane)), sizeof(F<W>))), ...);
         return;
     }
+    const F<W> texels[C] = {interleave<W, C, static_cast<int>(K)>(plane)...};
     // A part vector's C n floats, by masked stores as load_planes reads them (an element loop
     // went through a stack copy of the texels, float by float).
     for (int k = 0; k < C; ++k) {
