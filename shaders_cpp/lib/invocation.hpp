@@ -61,13 +61,22 @@ inline Float interpolate_derivative(Float w0, Float w1, Float w2, const float (&
 template <class Float, class Fn>
 inline void for_each_invocation(const Block& b, Fn&& fn) {
     constexpr int W = simd::kWidth<Float>;
-    for (int j = b.j_begin; j < b.j_end; ++j)
-        for (int i0 = b.i_begin; i0 < b.i_end; i0 += W) {
+    for (int j = b.j_begin; j < b.j_end; ++j) {
+        int i0 = b.i_begin;
+        for (; i0 + 2 * W <= b.i_end; i0 += 2 * W) {
+            Invocation<Float> a, c;
+            a.i0 = i0, a.j = j, a.step = b.step, a.count = W;
+            c.i0 = i0 + W, c.j = j, c.step = b.step, c.count = W;
+            fn(a);
+            fn(c);
+        }
+        for (; i0 < b.i_end; i0 += W) {
             Invocation<Float> inv;
             inv.i0 = i0, inv.j = j, inv.step = b.step;
             inv.count = b.i_end - i0 < W ? b.i_end - i0 : W;
             fn(inv);
         }
+    }
 }
 
 }  // namespace TESSERA_ISA_NAMESPACE
