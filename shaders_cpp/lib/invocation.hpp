@@ -57,7 +57,9 @@ inline Float interpolate_derivative(Float w0, Float w1, Float w2, const float (&
     return inv_q * (((Float{} + c0) - v) * dq[0] + ((Float{} + c1) - v) * dq[1] + ((Float{} + c2) - v) * dq[2]);
 }
 
-// Every invocation of a block, row by row, left to right.
+// Every invocation of a block, row by row, left to right. Full invocations go two per step, so
+// that the core sees two independent chains of dependent operations at once: the composite and
+// the blur are bound by such a chain's latency (docs/performance.md, step 21).
 template <class Float, class Fn>
 inline void for_each_invocation(const Block& b, Fn&& fn) {
     constexpr int W = simd::kWidth<Float>;
