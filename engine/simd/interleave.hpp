@@ -107,7 +107,7 @@ inline void store_planes(float* out, const F<W> (&plane)[C], int n, std::index_s
     if (n == W) {
         // Each vector straight from its shuffle to the buffer: a memcpy of the array went
         // through a stack copy of it.
-        ((__builtin_memcpy(out + K * W, &static_cast<const F<W>&>(interleave<W, C, static_cast<int>(K)>(plane)), sizeof(F<W>))), ...);
+        (store_first(out + K * W, interleave<W, C, static_cast<int>(K)>(plane), W), ...);
         return;
     }
     const F<W> texels[C] = {interleave<W, C, static_cast<int>(K)>(plane)...};

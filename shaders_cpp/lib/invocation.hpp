@@ -64,20 +64,16 @@ template <class Float, class Fn>
 inline void for_each_invocation(const Block& b, Fn&& fn) {
     constexpr int W = simd::kWidth<Float>;
     for (int j = b.j_begin; j < b.j_end; ++j) {
-        int i0 = b.i_begin;
-        for (; i0 + 2 * W <= b.i_end; i0 += 2 * W) {
-            Invocation<Float> a, c;
-            a.i0 = i0, a.j = j, a.step = b.step, a.count = W;
-            c.i0 = i0 + W, c.j = j, c.step = b.step, c.count = W;
-            fn(a);
-            fn(c);
-        }
-        for (; i0 < b.i_end; i0 += W) {
+        // (A full invocation's count is the constant W, which lets the shader drop its
+        // part-vector paths there.)
+        const auto at = [&](int i0, int count) {
             Invocation<Float> inv;
-            inv.i0 = i0, inv.j = j, inv.step = b.step;
-            inv.count = b.i_end - i0 < W ? b.i_end - i0 : W;
-            fn(inv);
-        }
+            inv.i0 = i0, inv.j = j, inv.step = b.step, inv.count = count;
+            return inv;
+        };
+        int i0 = b.i_begin;
+        for (; i0 + 2 * W <= b.i_end; i0 += 2 * W) fn(at(i0, W)), fn(at(i0 + W, W));
+        for (; i0 < b.i_end; i0 += W) fn(at(i0, b.i_end - i0 < W ? b.i_end - i0 : W));
     }
 }
 
