@@ -58,7 +58,11 @@ struct RenderSettings {
     int width = 1280;
     int height = 720;
     unsigned threads = 0;   // worker threads; 0 = everything on the calling thread
-    int tile = 64;          // tile edge in pixels
+    // Tile edge in pixels. 128 rather than 64: at 1280x720 on one thread the Cornell box's
+    // G-buffer takes 0.87x as long (docs/performance.md, step 22): half the tile rows, so half
+    // the per-row and per-run work of the tile loop and background runs twice as long. The
+    // image is the same for any tile size.
+    int tile = 128;
     int camera = -1;        // index into Scene::cameras; -1 = the first (or the default camera)
     bool cull_back_faces = true;
     DepthMode depth = DepthMode::Standard;

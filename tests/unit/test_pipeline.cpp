@@ -109,7 +109,7 @@ TEST_P(SceneTest, BitIdenticalForAnyThreadCountTileSizeAndLaneWidth) {
     const FrameResult ref = render_frame(scene, small(0, 64));
     expect_paths(ref, "scalar", "threads 0");
     for (unsigned threads : {0u, 1u, 2u, 4u, 8u})
-        for (int tile : {16, 64}) {
+        for (int tile : {16, 64, 128}) {
             if (threads == 0 && tile == 64) continue;
             const FrameResult f = render_frame(scene, small(threads, tile));
             const std::string what = "threads " + std::to_string(threads) + " tile " + std::to_string(tile);
