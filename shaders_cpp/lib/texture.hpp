@@ -167,6 +167,23 @@ inline void store(ImageRGBA32F& out, const Invocation<Float>& inv, const vec4<Fl
     }
 }
 
+namespace texture_detail {
+// The lanes' lookups, one lane at a time, out of line, with the coordinates passed by value.
+// Indexing a vector by lane, and the calls, need the coordinates in memory: inlined into the
+// shader, they kept the shader's whole input there on every path, textured or not
+// (docs/performance.md, step 23).
+template <class Float>
+[[gnu::noinline]] vec4<Float> sample_lanes(const TextureBinding& tex, vec2<Float> uv, vec2<Float> duv_dx, vec2<Float> duv_dy) {
+    vec4<Float> r{};
+    for (int l = 0; l < kWidth<Float>; ++l) {
+        const glm::vec4 t = texture_grad(tex, glm::vec2(uv.x[l], uv.y[l]), glm::vec2(duv_dx.x[l], duv_dx.y[l]),
+                                         glm::vec2(duv_dy.x[l], duv_dy.y[l]));
+        r.x[l] = t.r, r.y[l] = t.g, r.z[l] = t.b, r.w[l] = t.a;
+    }
+    return r;
+}
+}  // namespace texture_detail
+
 // GLSL's textureGrad(sampler, uv, dFdx(uv), dFdy(uv)) for each lane: the texture unit
 // (shaders_cpp/texture.cpp: wrap modes, level of detail, filtering), run for one lane's
 // coordinates at a time, as a GPU's texture unit serves each lane of a warp.
@@ -176,13 +193,7 @@ inline vec4<Float> sample(const TextureBinding& tex, const vec2<Float>& uv, cons
         const glm::vec4 t = texture_grad(tex, glm::vec2(uv.x, uv.y), glm::vec2(duv_dx.x, duv_dx.y), glm::vec2(duv_dy.x, duv_dy.y));
         return {t.r, t.g, t.b, t.a};
     } else {
-        vec4<Float> r{};
-        for (int l = 0; l < kWidth<Float>; ++l) {
-            const glm::vec4 t = texture_grad(tex, glm::vec2(uv.x[l], uv.y[l]), glm::vec2(duv_dx.x[l], duv_dx.y[l]),
-                                             glm::vec2(duv_dy.x[l], duv_dy.y[l]));
-            r.x[l] = t.r, r.y[l] = t.g, r.z[l] = t.b, r.w[l] = t.a;
-        }
-        return r;
+        return texture_detail::sample_lanes(tex, uv, duv_dx, duv_dy);
     }
 }
 
