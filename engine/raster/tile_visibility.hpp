@@ -58,7 +58,7 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
 }
 
 // Phase 1 for one triangle: coverage and depth test over its part of the tile; the pixels it
-// wins get `owner` = index. With an instruction set, each row runs vectorised
+// wins get `owner` = index. With an instruction set, its rows run vectorised, in one call
 // (simd/coverage_wide.hpp), with the same result. `covers`, where given, is the fragment
 // shader's own test (alpha MASK), asked of each fragment that passes the depth test, with the
 // fragment shade_point makes; such a triangle runs one pixel at a time.
@@ -73,24 +73,31 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
     std::int64_t step[3];
     for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;
     const int stride = rect.x1 - rect.x0;
+    const std::int64_t px0 = x0 * kSubpixelScale + kHalfPixel;
+    if (isa && covers == nullptr) {
+        simd::CoverageRect r;
+        const std::int64_t py0 = y0 * kSubpixelScale + kHalfPixel;
+        for (int i = 0; i < 3; ++i) {
+            r.edge[i] = edge_value(t, i, px0, py0), r.step[i] = step[i], r.bias[i] = t.bias[i], r.z[i] = t.z[i];
+            r.step_y[i] = (t.x[(i + 2) % 3] - t.x[(i + 1) % 3]) * kSubpixelScale;  // edge_value's slope in y
+        }
+        r.inv_area = inv_area;
+        r.count = x1 - x0;
+        r.rows = y1 - y0;
+        r.depth_func = depth_func == DepthFunc::Less ? 0 : (depth_func == DepthFunc::Greater ? 1 : 2);
+        r.depth = &depth.at(x0, y0);
+        r.depth_stride = depth.width();
+        r.owner = owner + static_cast<std::ptrdiff_t>(y0 - rect.y0) * stride + (x0 - rect.x0);
+        r.owner_stride = stride;
+        r.index = index;
+        simd::resolve_rect(*isa, r);
+        return;
+    }
     for (int y = y0; y < y1; ++y) {
         const std::int64_t py = y * kSubpixelScale + kHalfPixel;
-        const std::int64_t px0 = x0 * kSubpixelScale + kHalfPixel;
         std::int64_t e[3] = {edge_value(t, 0, px0, py), edge_value(t, 1, px0, py), edge_value(t, 2, px0, py)};
         float* depth_row = &depth.at(0, y);
         std::uint32_t* owner_row = owner + static_cast<std::ptrdiff_t>(y - rect.y0) * stride - rect.x0;
-        if (isa && covers == nullptr) {
-            simd::CoverageRow row;
-            for (int i = 0; i < 3; ++i) row.edge[i] = e[i], row.step[i] = step[i], row.bias[i] = t.bias[i], row.z[i] = t.z[i];
-            row.inv_area = inv_area;
-            row.count = x1 - x0;
-            row.depth_func = depth_func == DepthFunc::Less ? 0 : (depth_func == DepthFunc::Greater ? 1 : 2);
-            row.depth = depth_row + x0;
-            row.owner = owner_row + x0;
-            row.index = index;
-            simd::resolve_row(*isa, row);
-            continue;
-        }
         for (int x = x0; x < x1; ++x, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
             if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
             const double b0 = static_cast<double>(e[0]) * inv_area, b1 = static_cast<double>(e[1]) * inv_area,

@@ -59,29 +59,38 @@ inline void store_passed(float* depth, std::uint32_t* owner, F z, I32 index, I32
 }
 
 template <int W>
-void resolve_row_lanes(const CoverageRow& r) {
+void resolve_rect_lanes(const CoverageRect& r) {
     using I = typename Wide64<W>::I;
     using D = typename Wide64<W>::D;
     using F = typename Wide64<W>::F;
     using I32 = typename Wide64<W>::I32;
     const I lane = lanes64<W>();
-    I e[3], step[3];
-    edges_at_lanes<W>(r.edge, r.step, lane, e, step);
+    I lane_step[3], step[3];
+    const std::int64_t zero[3] = {0, 0, 0};
+    edges_at_lanes<W>(zero, r.step, lane, lane_step, step);
     const double z0 = r.z[0], z1 = r.z[1], z2 = r.z[2];
-    for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
-        const I covered = ((e[0] + r.bias[0]) >= 0) & ((e[1] + r.bias[1]) >= 0) & ((e[2] + r.bias[2]) >= 0) & (lane < (r.count - x));
-        bool any = false;
-        for (int l = 0; l < W; ++l) any |= covered[l] != 0;
-        if (!any) continue;
-        const D b0 = __builtin_convertvector(e[0], D) * r.inv_area, b1 = __builtin_convertvector(e[1], D) * r.inv_area,
-                b2 = __builtin_convertvector(e[2], D) * r.inv_area;
-        const F z = __builtin_convertvector(b0 * z0 + b1 * z1 + b2 * z2, F);
-        const int n = r.count - x < W ? r.count - x : W;
-        const F stored = load_first<F>(r.depth + x, n);
-        I32 pass = __builtin_convertvector(covered, I32);
-        if (r.depth_func == 0) pass &= z < stored;
-        if (r.depth_func == 1) pass &= z > stored;
-        store_passed(r.depth + x, r.owner + x, z, I32{} + static_cast<std::int32_t>(r.index), pass, n);
+    std::int64_t row_edge[3] = {r.edge[0], r.edge[1], r.edge[2]};
+    for (int y = 0; y < r.rows; ++y) {
+        // Each row's values from its exact first pixel (integer sums are exact).
+        I e[3] = {row_edge[0] + lane_step[0], row_edge[1] + lane_step[1], row_edge[2] + lane_step[2]};
+        float* depth = r.depth + y * r.depth_stride;
+        std::uint32_t* owner = r.owner + y * r.owner_stride;
+        for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
+            const I covered = ((e[0] + r.bias[0]) >= 0) & ((e[1] + r.bias[1]) >= 0) & ((e[2] + r.bias[2]) >= 0) & (lane < (r.count - x));
+            bool any = false;
+            for (int l = 0; l < W; ++l) any |= covered[l] != 0;
+            if (!any) continue;
+            const D b0 = __builtin_convertvector(e[0], D) * r.inv_area, b1 = __builtin_convertvector(e[1], D) * r.inv_area,
+                    b2 = __builtin_convertvector(e[2], D) * r.inv_area;
+            const F z = __builtin_convertvector(b0 * z0 + b1 * z1 + b2 * z2, F);
+            const int n = r.count - x < W ? r.count - x : W;
+            const F stored = load_first<F>(depth + x, n);
+            I32 pass = __builtin_convertvector(covered, I32);
+            if (r.depth_func == 0) pass &= z < stored;
+            if (r.depth_func == 1) pass &= z > stored;
+            store_passed(depth + x, owner + x, z, I32{} + static_cast<std::int32_t>(r.index), pass, n);
+        }
+        for (int k = 0; k < 3; ++k) row_edge[k] += r.step_y[k];
     }
 }
 
