@@ -50,8 +50,9 @@ TESSERA_SCALAR_ONLY(void gbuffer_store(const GBufferTargets& out, int x, int y, 
     store_fragment<float>(out, Invocation<float>{x, y, 1, 1}, o);
 })
 
+// The run's pixels, W at a time (or one).
 template <class Float>
-void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
+inline void shade_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
     constexpr int W = kWidth<Float>;
     // Without a texture or vertex colours the albedo is the material's base colour in every lane: its codes are
     // encoded once (the same function on the same value, so the same bits), and kept while
@@ -93,6 +94,26 @@ void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTar
         inv.i0 = r.x + i, inv.j = r.y, inv.count = n;
         store_fragment(out, inv, gbuffer_fragment(in, u), flat_albedo ? &flat : nullptr);
     }
+}
+
+// On lanes, a draw that binds no texture runs the same shader compiled knowing that, as a
+// GPU driver compiles a shader once per set of bound resources: in that copy the texture
+// paths fold away, and nothing keeps the shader's input and output in memory (at 720p on 1
+// thread the Cornell box's G-buffer took 0.94x as long: docs/performance.md, step 24).
+// `flatten` inlines the shader into both copies.
+template <class Float>
+[[gnu::flatten]] void shade_run_lanes(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
+    if (u.textured()) return shade_run<Float>(r, u, out);
+    GBufferUniforms untextured = u;
+    untextured.base_color_texture = untextured.emissive_texture = untextured.occlusion_texture = TextureBinding{};
+    untextured.metallic_roughness_texture = untextured.normal_texture = TextureBinding{};
+    shade_run<Float>(r, untextured, out);
+}
+
+template <class Float>
+void gbuffer_run(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
+    if constexpr (kScalar<Float>) shade_run<Float>(r, u, out);
+    else shade_run_lanes<Float>(r, u, out);
 }
 TESSERA_SHADER_ENTRY(gbuffer_run, const GBufferRun&, const GBufferUniforms&, const GBufferTargets&)
 

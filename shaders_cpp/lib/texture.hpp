@@ -168,12 +168,14 @@ inline void store(ImageRGBA32F& out, const Invocation<Float>& inv, const vec4<Fl
 }
 
 namespace texture_detail {
-// The lanes' lookups, one lane at a time, out of line, with the coordinates passed by value.
-// Indexing a vector by lane, and the calls, need the coordinates in memory: inlined into the
-// shader, they kept the shader's whole input there on every path, textured or not
-// (docs/performance.md, step 23).
+// The lanes' lookups, one lane at a time, out of line, with the binding and the coordinates
+// passed by value. Indexing a vector by lane, and the calls, need the coordinates in memory:
+// inlined into the shader, they kept the shader's whole input there on every path, textured
+// or not; and a binding by reference would keep the shader's uniforms in memory, where the
+// G-buffer's copy for untextured draws must see its bindings empty (docs/performance.md,
+// steps 23 and 24).
 template <class Float>
-[[gnu::noinline]] vec4<Float> sample_lanes(const TextureBinding& tex, vec2<Float> uv, vec2<Float> duv_dx, vec2<Float> duv_dy) {
+[[gnu::noinline]] vec4<Float> sample_lanes(const TextureBinding tex, vec2<Float> uv, vec2<Float> duv_dx, vec2<Float> duv_dy) {
     vec4<Float> r{};
     for (int l = 0; l < kWidth<Float>; ++l) {
         const glm::vec4 t = texture_grad(tex, glm::vec2(uv.x[l], uv.y[l]), glm::vec2(duv_dx.x[l], duv_dx.y[l]),
