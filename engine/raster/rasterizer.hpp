@@ -19,6 +19,7 @@
 #include "raster/setup_list.hpp"
 #include "raster/tile_raster.hpp"
 #include "raster/tile_visibility.hpp"
+#include "simd/stream.hpp"
 
 namespace tessera::raster {
 
@@ -146,6 +147,7 @@ void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Back
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
         rasterize_tile_visible(rect, bins.tile(i), triangles_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
                                background, sink);
+        simd::stream_fence();  // the background may have been written by non-temporal stores
     });
 }
 

@@ -13,19 +13,21 @@
 #include "raster/rasterizer.hpp"
 #include "shaders_cpp/gbuffer.hpp"
 #include "simd/dispatch.hpp"
+#include "simd/stream.hpp"
 
 namespace tessera {
 namespace {
 
 // Pixels x .. x + count - 1 of row y of one target: its clear value. A value of zero bytes is
-// written by memset, which stores whole vectors, where GCC compiles fill_n of a 12-byte vec3
-// to two stores per texel (the Cornell box's view is half background: at 720p on 1 thread the
-// G-buffer pass takes 0.2 ms less).
+// written by whole vectors (GCC compiles fill_n of a 12-byte vec3 to two stores per texel),
+// its whole cache lines without reading them first (simd/stream.hpp): the Cornell box's view
+// is half background, and at 720p on 1 thread the G-buffer pass takes 0.94x as long as with
+// memset (docs/performance.md, step 25). The rasterizer fences each tile's stores.
 template <class T>
 void clear_run(Image<T>* target, int x, int y, int count, const T& value) {
     if (!target) return;
     constexpr T zero{};
-    if (std::memcmp(&value, &zero, sizeof(T)) == 0) std::memset(static_cast<void*>(&target->at(x, y)), 0, sizeof(T) * static_cast<std::size_t>(count));
+    if (std::memcmp(&value, &zero, sizeof(T)) == 0) simd::stream_zero(&target->at(x, y), sizeof(T) * static_cast<std::size_t>(count));
     else std::fill_n(&target->at(x, y), count, value);
 }
 
