@@ -32,7 +32,7 @@ GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUn
 // taken to view space by the TBN frame: the tangent made orthogonal to the interpolated normal
 // n (Gram-Schmidt), the bitangent w cross(n, t). Where the tangent is parallel to n or zero
 // (degenerate input) there is no frame, and n stays. n and in come by value: by reference they
-// kept the caller's whole input and output in memory, textured or not (docs/performance.md, 23).
+// kept the caller's whole input and output in memory, textured or not (performance.md, step 23).
 template <class Float>
 vec3<Float> perturb_normal(const vec3<Float> n, const GBufferFragmentIn<Float> in, const GBufferUniforms& u) {
     const vec3<Float> t0 = in.view_tangent.xyz();

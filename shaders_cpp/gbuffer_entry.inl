@@ -99,7 +99,7 @@ inline void shade_run(const GBufferRun& r, const GBufferUniforms& u, const GBuff
 // On lanes, a draw that binds no texture runs the same shader compiled knowing that, as a
 // GPU driver compiles a shader once per set of bound resources: in that copy the texture
 // paths fold away, and nothing keeps the shader's input and output in memory (at 720p on 1
-// thread the Cornell box's G-buffer took 0.94x as long: docs/performance.md, step 24).
+// thread the Cornell box's G-buffer took 0.92x as long: docs/performance.md, step 24).
 // `flatten` inlines the shader into both copies.
 template <class Float>
 [[gnu::flatten]] void shade_run_lanes(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {

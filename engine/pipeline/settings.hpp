@@ -59,7 +59,7 @@ struct RenderSettings {
     int height = 720;
     unsigned threads = 0;   // worker threads; 0 = everything on the calling thread
     // Tile edge in pixels. 128 rather than 64: at 1280x720 on one thread the Cornell box's
-    // G-buffer takes 0.87x as long (docs/performance.md, step 22): half the tile rows, so half
+    // G-buffer takes 0.91x as long (docs/performance.md, step 22): half the tile rows, so half
     // the per-row and per-run work of the tile loop and background runs twice as long. The
     // image is the same for any tile size.
     int tile = 128;

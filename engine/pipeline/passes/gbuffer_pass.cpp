@@ -21,8 +21,8 @@ namespace {
 // Pixels x .. x + count - 1 of row y of one target: its clear value. A value of zero bytes is
 // written by whole vectors (GCC compiles fill_n of a 12-byte vec3 to two stores per texel),
 // its whole cache lines without reading them first (simd/stream.hpp): the Cornell box's view
-// is half background, and at 720p on 1 thread the G-buffer pass takes 0.94x as long as with
-// memset (docs/performance.md, step 25). The rasterizer fences each tile's stores.
+// is half background, and on 1 thread the G-buffer pass takes 0.97x as long as with memset at
+// 720p, 0.94x at 1080p (docs/performance.md, step 25). The rasterizer fences each tile's stores.
 template <class T>
 void clear_run(Image<T>* target, int x, int y, int count, const T& value) {
     if (!target) return;
