@@ -12,6 +12,7 @@
 #include "core/rng.hpp"
 #include "raster/setup.hpp"
 #include "raster/tile_visibility.hpp"
+#include "simd/stream.hpp"
 
 namespace tessera {
 namespace {
@@ -95,5 +96,23 @@ TEST(RasterWide, VisibilityEqualsTheScalarLoopBitForBit) {
     }
 }
 
+// The G-buffer background's zeroing (simd/stream.hpp): whole lines by non-temporal stores and
+// the partial lines at either end by memset, so exactly the span, at every alignment and
+// length around the line size and the 256-byte threshold, and no byte either side.
+TEST(StreamZero, ZeroesExactlyTheSpanAtEveryAlignment) {
+    alignas(64) static unsigned char buffer[4096];
+    for (std::size_t offset = 0; offset < 64; ++offset)
+        for (std::size_t n : {0u, 1u, 63u, 64u, 65u, 255u, 256u, 257u, 319u, 320u, 321u, 512u, 1000u, 1536u, 2048u}) {
+            std::memset(buffer, 0xAB, sizeof buffer);
+            simd::stream_zero(buffer + 64 + offset, n);
+            simd::stream_fence();
+            for (std::size_t i = 0; i < sizeof buffer; ++i) {
+                const bool inside = i >= 64 + offset && i < 64 + offset + n;
+                ASSERT_EQ(buffer[i], inside ? 0 : 0xAB) << "offset " << offset << ", n " << n << ", byte " << i;
+            }
+        }
+}
+
 }  // namespace
 }  // namespace tessera
+
