@@ -40,6 +40,14 @@ struct GBufferUniforms {
 
     // Whether the draw reads any texture: only then are its UVs' derivatives computed.
     bool textured() const { return base_color_texture || emissive_texture || occlusion_texture || metallic_roughness_texture || normal_texture; }
+    // These uniforms with every binding textured() reads empty: where textured() is false, the
+    // same values, but seen as empty by the compiler (the G-buffer's lane instantiation for
+    // untextured draws, gbuffer_entry.inl).
+    GBufferUniforms without_textures() const {
+        GBufferUniforms u = *this;
+        u.base_color_texture = u.emissive_texture = u.occlusion_texture = u.metallic_roughness_texture = u.normal_texture = {};
+        return u;
+    }
 };
 
 struct GBufferVertexInput {

@@ -103,11 +103,8 @@ inline void shade_run(const GBufferRun& r, const GBufferUniforms& u, const GBuff
 // `flatten` inlines the shader into both copies.
 template <class Float>
 [[gnu::flatten]] void shade_run_lanes(const GBufferRun& r, const GBufferUniforms& u, const GBufferTargets& out) {
-    if (u.textured()) return shade_run<Float>(r, u, out);
-    GBufferUniforms untextured = u;
-    untextured.base_color_texture = untextured.emissive_texture = untextured.occlusion_texture = TextureBinding{};
-    untextured.metallic_roughness_texture = untextured.normal_texture = TextureBinding{};
-    shade_run<Float>(r, untextured, out);
+    if (u.textured()) shade_run<Float>(r, u, out);
+    else shade_run<Float>(r, u.without_textures(), out);
 }
 
 template <class Float>
