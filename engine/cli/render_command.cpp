@@ -50,7 +50,7 @@ int run_render(RenderCommandOptions& o) {
     if (o.quiet) return 0;
     double total = 0.0;
     std::printf("tessera: %s, %dx%d, %u thread(s), %dx%d tiles, camera '%s'\n", scene.source.c_str(), s.width, s.height,
-                s.threads, s.tile, s.tile, frame.report.camera.c_str());
+                s.threads, s.tile.width, s.tile.height, frame.report.camera.c_str());
     for (const auto& p : frame.report.passes) {
         std::printf("  %-12s %9.2f ms\n", p.name.c_str(), p.ms);
         total += p.ms;

@@ -1,8 +1,12 @@
 #include "cli/render_options.hpp"
 
+#include <cctype>
+#include <stdexcept>
 #include <thread>
 
 #include <CLI/CLI.hpp>
+
+#include "core/error.hpp"
 
 namespace tessera::cli {
 
@@ -58,7 +62,7 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
     cmd->add_option("--height", o->settings.height, "image height in pixels")->capture_default_str();
     cmd->add_option("--threads", o->settings.threads, "worker threads; 0 runs everything on the calling thread")
         ->capture_default_str();
-    cmd->add_option("--tile", o->settings.tile, "tile edge in pixels")->capture_default_str();
+    cmd->add_option("--tile", o->tile, "tile size in pixels: WxH, or N for NxN (the image is the same for any)")->capture_default_str();
     cmd->add_flag("--scalar-shaders", o->settings.scalar_shaders,
                   "run every shader one pixel at a time (its scalar instantiation: the same image, slower)");
     cmd->add_option("--lanes", o->settings.lanes,
@@ -85,8 +89,31 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
     cmd->add_option("--max-triangles", o->settings.max_triangles, "refuse scenes with more triangles")->capture_default_str();
 }
 
+namespace {
+
+// "WxH" or "N" (N x N); validate() checks the range.
+raster::TileSize parse_tile(const std::string& text) {
+    const auto number = [&](const std::string& part) {
+        std::size_t used = 0;
+        int v = -1;
+        try {
+            v = part.empty() || !std::isdigit(static_cast<unsigned char>(part[0])) ? -1 : std::stoi(part, &used);
+        } catch (const std::exception&) {
+            v = -1;
+        }
+        if (v < 0 || used != part.size()) throw InputError("--tile '" + text + "': expected WxH or N, in pixels");
+        return v;
+    };
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) return raster::TileSize(number(text));
+    return {number(text.substr(0, x)), number(text.substr(x + 1))};
+}
+
+}  // namespace
+
 RenderSettings resolve_render_settings(RenderOptions& o) {
     RenderSettings& s = o.settings;
+    s.tile = parse_tile(o.tile);
     s.ssao.enabled = !o.no_ssao;
     for (AoMethod m : {AoMethod::Kernel, AoMethod::Gtao, AoMethod::RayMarch})
         if (o.method == ao_method_name(m)) s.ssao.method = m;

@@ -28,6 +28,7 @@ struct RenderOptions {
     std::string ao_apply = "ambient";
     std::string texture_filter = "sampler";
     std::string brdf = "auto";
+    std::string tile = "2048x16";  // N (a square) or WxH; RenderSettings::tile says why this default
     bool no_ssao = false;
 };
 

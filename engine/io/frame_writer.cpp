@@ -15,7 +15,7 @@ std::string frame_report_json(const FrameReport& r) {
     j["width"] = r.width;
     j["height"] = r.height;
     j["threads"] = r.threads;
-    j["tile"] = r.tile;
+    j["tile"] = {{"width", r.tile.width}, {"height", r.tile.height}};
     j["depth"] = r.depth_mode;
     j["passes"] = nlohmann::ordered_json::array();
     for (const auto& p : r.passes) j["passes"].push_back({{"name", p.name}, {"ms", p.ms}});

@@ -78,7 +78,7 @@ struct FrameReport {
     std::vector<std::pair<std::string, std::string>> shader_paths;
     TriangleCounts triangles;
     unsigned threads = 0;
-    int tile = 0;
+    raster::TileSize tile{0};
     int width = 0, height = 0;
     std::string scene;
     std::string camera;

@@ -77,7 +77,7 @@ std::uint64_t texel_bytes(const std::string& format) {
 }
 
 // What the frame holds whatever its size: the pass list, the report, each draw's uniforms and
-// draw call, the pool's tasks, each worker's tile scratch (tile_visibility.hpp). Measured by
+// draw call, the pool's tasks (the tiles' scratch is reserved by the rasterizer). Measured by
 // tests/memory (tens of KiB for the test scenes) and rounded well up.
 constexpr std::uint64_t kBookkeepingBytes = 1u << 20;
 constexpr std::uint64_t kPerDrawBytes = 2048;

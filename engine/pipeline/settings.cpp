@@ -36,7 +36,13 @@ void validate(const RenderSettings& s) {
         bad("--width " + std::to_string(s.width) + ": must be in [1, " + std::to_string(raster::kMaxViewport) + "]");
     if (s.height < 1 || s.height > raster::kMaxViewport)
         bad("--height " + std::to_string(s.height) + ": must be in [1, " + std::to_string(raster::kMaxViewport) + "]");
-    if (s.tile < 8 || s.tile > 1024) bad("--tile " + std::to_string(s.tile) + ": must be in [8, 1024]");
+    using namespace raster;
+    const TileSize t = s.tile;
+    if (t.width < kMinTileEdge || t.width > kMaxTileWidth || t.height < kMinTileEdge || t.height > kMaxTileHeight ||
+        long{t.width} * t.height > kMaxTilePixels)
+        bad("--tile " + std::to_string(t.width) + "x" + std::to_string(t.height) + ": width must be in [" + std::to_string(kMinTileEdge) +
+            ", " + std::to_string(kMaxTileWidth) + "], height in [" + std::to_string(kMinTileEdge) + ", " +
+            std::to_string(kMaxTileHeight) + "], at most " + std::to_string(kMaxTilePixels) + " pixels");
     if (s.lanes != "auto") {
         // Built with append: GCC 12 warns falsely on "literal" + std::string here (bug 105329).
         std::string message = "--lanes ";

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "raster/tile_size.hpp"
 #include "shaders_cpp/ao_apply.hpp"
 #include "shaders_cpp/ssao_kernel.hpp"
 
@@ -58,11 +59,12 @@ struct RenderSettings {
     int width = 1280;
     int height = 720;
     unsigned threads = 0;   // worker threads; 0 = everything on the calling thread
-    // Tile edge in pixels. 128 rather than 64: at 1280x720 on one thread the Cornell box's
-    // G-buffer takes 0.91x as long (docs/performance.md, step 22): half the tile rows, so half
-    // the per-row and per-run work of the tile loop and background runs twice as long. The
-    // image is the same for any tile size.
-    int tile = 128;
+    // Tiles wide and short, 2048x16 (at most a course's image wide, so in practice bands of
+    // 16 rows): the G-buffer writes some 50 bytes a pixel into row-major images, and its
+    // stores stream best along long rows. At 1280x720 the Cornell box's G-buffer takes 0.88x
+    // the time of 128x128 tiles on 1 thread and 0.81x on 2 (docs/performance.md, step 26).
+    // The image is the same for any tile size.
+    raster::TileSize tile{2048, 16};
     int camera = -1;        // index into Scene::cameras; -1 = the first (or the default camera)
     bool cull_back_faces = true;
     DepthMode depth = DepthMode::Standard;

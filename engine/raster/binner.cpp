@@ -7,9 +7,9 @@ namespace {
 
 // fn(tile index) for every tile triangle t's bounding box touches, in row-major order.
 template <class Fn>
-void for_each_tile_of(const SetupTriangle& t, const TileGrid& grid, const TileDivider& div, const Fn& fn) {
-    const int cols = grid.cols(), x0 = div(t.min_x), x1 = div(t.max_x), y1 = div(t.max_y);
-    for (int ty = div(t.min_y); ty <= y1; ++ty)
+void for_each_tile_of(const SetupTriangle& t, const TileGrid& grid, const TileDivider& across, const TileDivider& down, const Fn& fn) {
+    const int cols = grid.cols(), x0 = across(t.min_x), x1 = across(t.max_x), y1 = down(t.max_y);
+    for (int ty = down(t.min_y); ty <= y1; ++ty)
         for (int tx = x0; tx <= x1; ++tx) fn(static_cast<std::size_t>(ty * cols + tx));
 }
 
@@ -45,9 +45,9 @@ BinCount count_bins(const SetupList& list, const TileGrid& grid, std::size_t ran
     c.slots.assign(c.ranges * tiles, 0);
     for_each_range(c.ranges, pool, [&](std::size_t r) {
         std::uint64_t* counts = c.slots.data() + r * tiles;
-        const TileDivider div(grid.tile);
+        const TileDivider across(grid.tile.width), down(grid.tile.height);
         for_each_triangle_of_range(list, r, c.ranges, [&](std::uint32_t, const SetupTriangle& t) {
-            for_each_tile_of(t, grid, div, [&](std::size_t tile) { ++counts[tile]; });
+            for_each_tile_of(t, grid, across, down, [&](std::size_t tile) { ++counts[tile]; });
         });
     });
     // Tile by tile, range by range: each range's references follow the earlier ranges' in every
@@ -74,9 +74,9 @@ Bins fill_bins(const SetupList& list, const TileGrid& grid, BinCount&& count, Th
     bins.refs.resize(static_cast<std::size_t>(count.references));
     for_each_range(count.ranges, pool, [&](std::size_t r) {
         std::uint64_t* next = count.slots.data() + r * tiles;  // this range's own row
-        const TileDivider div(grid.tile);
+        const TileDivider across(grid.tile.width), down(grid.tile.height);
         for_each_triangle_of_range(list, r, count.ranges, [&](std::uint32_t ref, const SetupTriangle& t) {
-            for_each_tile_of(t, grid, div, [&](std::size_t tile) { bins.refs[next[tile]++] = ref; });
+            for_each_tile_of(t, grid, across, down, [&](std::size_t tile) { bins.refs[next[tile]++] = ref; });
         });
     });
     return bins;

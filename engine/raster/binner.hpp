@@ -14,21 +14,22 @@
 
 #include "core/thread_pool.hpp"
 #include "raster/setup_list.hpp"
+#include "raster/tile_size.hpp"
 
 namespace tessera::raster {
 
 struct TileGrid {
     int width = 0, height = 0;  // viewport, pixels
-    int tile = 64;              // tile edge, pixels
-    int cols() const { return (width + tile - 1) / tile; }
-    int rows() const { return (height + tile - 1) / tile; }
+    TileSize tile;
+    int cols() const { return (width + tile.width - 1) / tile.width; }
+    int rows() const { return (height + tile.height - 1) / tile.height; }
     int count() const { return cols() * rows(); }
 };
 
 // floor(p / tile) for a pixel coordinate p in [0, kMaxViewport) by one multiplication instead
 // of a division (binning divides four bounds per triangle, twice): with m = floor(2^32 / tile) + 1,
 // m tile = 2^32 + e with 0 < e <= tile, so p m / 2^32 exceeds p / tile by less than p / 2^32,
-// which leaves the floor unchanged while p tile < 2^32 (here below 2^24).
+// which leaves the floor unchanged while p tile < 2^32 (here below 2^26: p < 2^14, a tile edge at most 2^12).
 struct TileDivider {
     explicit TileDivider(int tile) : m((std::uint64_t{1} << 32) / static_cast<std::uint64_t>(tile) + 1) {}
     int operator()(int p) const { return static_cast<int>((static_cast<std::uint64_t>(p) * m) >> 32); }

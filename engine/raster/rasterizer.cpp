@@ -80,8 +80,8 @@ struct Rasterizer::Worker {
     Reservation kept, scratch_memory;
 };
 
-Rasterizer::Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
-    : viewport_(viewport), grid_{viewport.width, viewport.height, tile_size}, varying_count_(varying_count), pool_(pool),
+Rasterizer::Rasterizer(Viewport viewport, TileSize tile, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
+    : viewport_(viewport), grid_{viewport.width, viewport.height, tile}, varying_count_(varying_count), pool_(pool),
       ledger_(ledger), held_(ledger) {}
 
 Bins Rasterizer::bin(Reservation& memory) const {

@@ -60,7 +60,7 @@ class Rasterizer {
 public:
     // With a ledger, every allocation of set-up triangles and bins is reserved in it first
     // (core/memory_ledger.hpp), and refused there if it would pass the frame's budget.
-    Rasterizer(Viewport viewport, int tile_size, int varying_count, ThreadPool& pool, MemoryLedger* ledger = nullptr);
+    Rasterizer(Viewport viewport, TileSize tile, int varying_count, ThreadPool& pool, MemoryLedger* ledger = nullptr);
 
     void draw(std::uint32_t draw_id, const DrawInput& input);
     // Several draws at once, in this order: the same triangles as one draw() after another, but
@@ -106,8 +106,8 @@ private:
     // Tile i of the grid, in row-major order, clipped to the viewport.
     TileRect tile_rect(std::size_t i) const {
         const int cols = grid_.cols(), tx = static_cast<int>(i) % cols, ty = static_cast<int>(i) / cols;
-        return {tx * grid_.tile, ty * grid_.tile, std::min((tx + 1) * grid_.tile, viewport_.width),
-                std::min((ty + 1) * grid_.tile, viewport_.height)};
+        const TileSize s = grid_.tile;
+        return {tx * s.width, ty * s.height, std::min((tx + 1) * s.width, viewport_.width), std::min((ty + 1) * s.height, viewport_.height)};
     }
 
     Viewport viewport_;
@@ -140,6 +140,10 @@ template <class Background, class Sink>
 void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
                                  std::optional<simd::Isa> isa) {
     Reservation memory(ledger_);
+    // Each thread's tile scratch (tile_visibility.hpp): an owner per pixel, 3 weights per column.
+    const std::uint64_t scratch = (std::uint64_t{4} * grid_.tile.width * grid_.tile.height + 12u * grid_.tile.width) *
+                                  (pool_.thread_count() + 1u);
+    memory.add(scratch, "the tiles' scratch");
     const Bins bins = bin(memory);
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {

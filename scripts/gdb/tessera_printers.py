@@ -87,8 +87,9 @@ class TileGridPrinter:
         self.val = val
 
     def to_string(self):
-        w, h, t = int(self.val["width"]), int(self.val["height"]), int(self.val["tile"])
-        return "%dx%d px in %dx%d tiles of %d px" % (w, h, (w + t - 1) // t, (h + t - 1) // t, t)
+        w, h = int(self.val["width"]), int(self.val["height"])
+        tw, th = int(self.val["tile"]["width"]), int(self.val["tile"]["height"])
+        return "%dx%d px in %dx%d tiles of %dx%d px" % (w, h, (w + tw - 1) // tw, (h + th - 1) // th, tw, th)
 
 
 class FragmentPrinter:

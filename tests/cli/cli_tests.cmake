@@ -50,6 +50,8 @@ tessera_cli_test(memory_budget 2 "more than the memory budget of 10 MiB" ${cli_o
 tessera_cli_test(memory_default 2 "more than the memory budget" ${cli_out}/huge render cornell --width 16384 --height 16384 --memory-budget 4096 --out ${cli_out}/huge)
 tessera_cli_test(threads_too_many 2 "--threads 1000" ${cli_out}/thr render cornell --threads 1000 --out ${cli_out}/thr)
 tessera_cli_test(tile_too_small 2 "--tile 4" ${cli_out}/tile render cornell --tile 4 --out ${cli_out}/tile)
+tessera_cli_test(tile_too_large 2 "height in [8, 1024], at most 1048576 pixels" ${cli_out}/tile2 render cornell --tile 4096x1024 --out ${cli_out}/tile2)
+tessera_cli_test(tile_syntax 2 "--tile '64by8': expected WxH or N" ${cli_out}/tile3 render cornell --tile 64by8 --out ${cli_out}/tile3)
 
 # SIGINT/SIGTERM during rendering and during writing leave no temporary or partial file.
 add_test(NAME cli.interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh $<TARGET_FILE:tessera> ${cli_out}/interrupt)

@@ -27,7 +27,7 @@ using test::count_nonfinite;
 
 const std::string kScenes = TESSERA_TEST_SCENES_DIR;
 
-RenderSettings small(unsigned threads = 2, int tile = 64) {
+RenderSettings small(unsigned threads = 2, raster::TileSize tile = 64) {
     RenderSettings s;
     s.width = 120;
     s.height = 80;
@@ -108,11 +108,14 @@ TEST_P(SceneTest, BitIdenticalForAnyThreadCountTileSizeAndLaneWidth) {
     const Scene scene = load();
     const FrameResult ref = render_frame(scene, small(0, 64));
     expect_paths(ref, "scalar", "threads 0");
+    // Squares, the default's bands (wider than the image), and a rectangle taller than wide.
     for (unsigned threads : {0u, 1u, 2u, 4u, 8u})
-        for (int tile : {16, 64, 128}) {
-            if (threads == 0 && tile == 64) continue;
+        for (const raster::TileSize tile : {raster::TileSize(16), raster::TileSize(64), raster::TileSize(128), RenderSettings{}.tile,
+                                            raster::TileSize(24, 40)}) {
+            if (threads == 0 && tile == raster::TileSize(64)) continue;
             const FrameResult f = render_frame(scene, small(threads, tile));
-            const std::string what = "threads " + std::to_string(threads) + " tile " + std::to_string(tile);
+            const std::string what =
+                "threads " + std::to_string(threads) + " tile " + std::to_string(tile.width) + "x" + std::to_string(tile.height);
             expect_paths(f, threads == 0 ? "scalar" : simd::isa_name(simd::available_isas().front()), what);
             expect_identical(ref.buffers, f.buffers, what);
         }

@@ -223,10 +223,10 @@ TEST(SetupBlocks, ReferencesNameTheTrianglesInOrder) {
     EXPECT_EQ(empty.blocks(), 0u);
 }
 
-// The binner's multiply-for-divide is the integer quotient, for every tile size the settings
+// The binner's multiply-for-divide is the integer quotient, for every tile edge the settings
 // allow and every pixel of the largest viewport.
 TEST(Binning, TileDividerIsTheQuotient) {
-    for (int tile = 8; tile <= 1024; ++tile) {
+    for (int tile = raster::kMinTileEdge; tile <= raster::kMaxTileWidth; ++tile) {
         const raster::TileDivider div(tile);
         for (int p = 0; p < raster::kMaxViewport; ++p)
             if (div(p) != p / tile) FAIL() << p << " / " << tile << ": " << div(p);
@@ -238,7 +238,7 @@ TEST(Binning, TileDividerIsTheQuotient) {
 // touches, and exactly as many references as the count said.
 TEST(Binning, RangesAndThreadsGiveTheSerialLists) {
     const raster::Viewport vp{333, 201};
-    const raster::TileGrid grid{vp.width, vp.height, 32};
+    const raster::TileGrid grid{vp.width, vp.height, {48, 20}};  // not square: columns and rows divide apart
     Pcg32 rng(3);
     std::vector<raster::SetupTriangle> tris;
     while (tris.size() < 20000) {
@@ -256,8 +256,8 @@ TEST(Binning, RangesAndThreadsGiveTheSerialLists) {
     // The lists as the definition says: triangle by triangle, appended to each tile it touches.
     std::vector<std::vector<std::uint32_t>> expected(static_cast<std::size_t>(grid.count()));
     for (std::uint32_t i = 0; i < tris.size(); ++i)
-        for (int ty = tris[i].min_y / grid.tile; ty <= tris[i].max_y / grid.tile; ++ty)
-            for (int tx = tris[i].min_x / grid.tile; tx <= tris[i].max_x / grid.tile; ++tx)
+        for (int ty = tris[i].min_y / grid.tile.height; ty <= tris[i].max_y / grid.tile.height; ++ty)
+            for (int tx = tris[i].min_x / grid.tile.width; tx <= tris[i].max_x / grid.tile.width; ++tx)
                 expected[static_cast<std::size_t>(ty * grid.cols() + tx)].push_back(raster::SetupList::reference(i / block, i % block));
     for (const unsigned threads : {0u, 1u, 2u, 5u})
         for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(list, threads)}) {
