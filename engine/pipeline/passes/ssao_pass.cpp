@@ -39,18 +39,16 @@ std::optional<simd::Isa> ssao_path(FrameContext& frame) {
     return isa;
 }
 
-// fn(block) for every block of 64 x 16 cells of the AO grid `out`, in parallel. Blocks keep the
-// depth their samples read (a radius around the block) in the core's cache, where whole rows
-// of the screen would not. Each block's pixels of the G-buffer's position and normal, which
-// the shader has just read, and of the AO it wrote (at full resolution) are then checked.
+// fn(block) for every band of the AO grid `out`, in parallel: whole rows, as every screen pass
+// runs. Blocks of 64 x 16 cells, which kept the depth the samples read (a radius around the
+// block) in the core's cache, were slower: at 1920x1080 SSAO-16 on 1 thread they took 1.09x
+// the time of bands, which read the G-buffer's position and normal along whole rows
+// (docs/performance.md, step 27). Each band's pixels of the position and normal, which the
+// shader has just read, and of the AO it wrote (at full resolution) are then checked.
 template <class Fn>
-void for_each_block(FrameContext& frame, const ImageR32F& out, int step, const Fn& fn) {
-    constexpr int kBlockW = 64, kBlockH = 16;
-    const int cols = (out.width() + kBlockW - 1) / kBlockW, rows = (out.height() + kBlockH - 1) / kBlockH;
-    frame.pool.parallel_for(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), [&](std::size_t k) {
-        const int i0 = static_cast<int>(k % static_cast<std::size_t>(cols)) * kBlockW;
-        const int j0 = static_cast<int>(k / static_cast<std::size_t>(cols)) * kBlockH;
-        const shaders::Block block{i0, std::min(out.width(), i0 + kBlockW), j0, std::min(out.height(), j0 + kBlockH), step};
+void for_each_ao_band(FrameContext& frame, const ImageR32F& out, int step, const Fn& fn) {
+    for_each_band(frame.pool, out.width(), out.height(), [&](const shaders::Block& cells) {
+        const shaders::Block block{cells.i_begin, cells.i_end, cells.j_begin, cells.j_end, step};
         fn(block);
         const shaders::Block pixels{block.i_begin * step, block.i_end * step, block.j_begin * step, block.j_end * step, 1};
         frame.check.scan(frame.buffers, CheckedBuffer::Position, pixels);
@@ -149,7 +147,7 @@ private:
             return;
         }
         simd::with_lane_type(isa, [&]<class Float>() {
-            for_each_block(frame, out, step, [&](const shaders::Block& block) { shaders::ssao_block<Float>(block, in, u, out, nullptr); });
+            for_each_ao_band(frame, out, step, [&](const shaders::Block& block) { shaders::ssao_block<Float>(block, in, u, out, nullptr); });
         });
     }
 
@@ -174,7 +172,7 @@ private:
             return;
         }
         simd::with_lane_type(isa, [&]<class Float>() {
-            for_each_block(frame, out, step, [&](const shaders::Block& block) { shaders::raymarch_block<Float>(block, in, u, out); });
+            for_each_ao_band(frame, out, step, [&](const shaders::Block& block) { shaders::raymarch_block<Float>(block, in, u, out); });
         });
     }
 
@@ -197,7 +195,7 @@ private:
             return;
         }
         simd::with_lane_type(isa, [&]<class Float>() {
-            for_each_block(frame, out, step, [&](const shaders::Block& block) { shaders::gtao_block<Float>(block, in, g, out); });
+            for_each_ao_band(frame, out, step, [&](const shaders::Block& block) { shaders::gtao_block<Float>(block, in, g, out); });
         });
     }
 };
