@@ -1,7 +1,6 @@
 #include "cli/render_options.hpp"
 
-#include <cctype>
-#include <stdexcept>
+#include <charconv>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -94,14 +93,9 @@ namespace {
 // "WxH" or "N" (N x N); validate() checks the range.
 raster::TileSize parse_tile(const std::string& text) {
     const auto number = [&](const std::string& part) {
-        std::size_t used = 0;
         int v = -1;
-        try {
-            v = part.empty() || !std::isdigit(static_cast<unsigned char>(part[0])) ? -1 : std::stoi(part, &used);
-        } catch (const std::exception&) {
-            v = -1;
-        }
-        if (v < 0 || used != part.size()) throw InputError("--tile '" + text + "': expected WxH or N, in pixels");
+        const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), v);
+        if (error != std::errc{} || end != part.data() + part.size() || v < 0) throw InputError("--tile '" + text + "': expected WxH or N, in pixels");
         return v;
     };
     const std::size_t x = text.find('x');

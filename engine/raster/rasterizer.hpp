@@ -140,10 +140,7 @@ template <class Background, class Sink>
 void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
                                  std::optional<simd::Isa> isa) {
     Reservation memory(ledger_);
-    // Each thread's tile scratch (tile_visibility.hpp): an owner per pixel, 3 weights per column.
-    const std::uint64_t scratch = (std::uint64_t{4} * grid_.tile.width * grid_.tile.height + 12u * grid_.tile.width) *
-                                  (pool_.thread_count() + 1u);
-    memory.add(scratch, "the tiles' scratch");
+    memory.add(tile_scratch_bytes(grid_.tile) * (pool_.thread_count() + 1u), "the tiles' scratch");  // each thread's, and the caller's
     const Bins bins = bin(memory);
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {

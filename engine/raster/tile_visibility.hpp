@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "raster/tile_raster.hpp"
+#include "raster/tile_size.hpp"
 #include "simd/coverage_wide.hpp"
 
 namespace tessera::raster {
@@ -114,6 +115,12 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
             owner_row[x] = index;
         }
     }
+}
+
+// What rasterize_tile_visible keeps per thread for tiles of size s: an owner index per pixel
+// and the row's three barycentric weights per column (the thread_local vectors below).
+constexpr std::uint64_t tile_scratch_bytes(TileSize s) {
+    return sizeof(std::uint32_t) * std::uint64_t(s.width) * std::uint64_t(s.height) + 3 * sizeof(float) * std::uint64_t(s.width);
 }
 
 template <class Background, class Sink>
