@@ -16,15 +16,6 @@ namespace {
 
 constexpr std::size_t kChunk = 2048;  // triangles per front-end work item
 
-// Subtracts from the three corners' values of one varying the same multiple of its period.
-void rebase(float* corners, std::size_t stride, const PeriodicVarying& pv) {
-    float* v[3] = {corners + pv.index, corners + stride + pv.index, corners + 2 * stride + pv.index};
-    const float lo = std::min({*v[0], *v[1], *v[2]});
-    if (!std::isfinite(lo)) return;
-    const float shift = std::floor(lo / pv.period) * pv.period;
-    for (float* p : v) *p -= shift;  // exact when |v| < 2^24: both are integers or nearby
-}
-
 // Triangles [first, end) of one draw call; a work item is one or more segments, of 2048
 // triangles in all (fewer at the end), so a scene of many small draws makes few blocks.
 struct Segment {
@@ -74,6 +65,14 @@ std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
 // that of the blocks it has kept.
 struct Rasterizer::Worker {
     explicit Worker(MemoryLedger* ledger) : kept(ledger), scratch_memory(ledger) {}
+    // Room in the scratch block for `triangles` and `floats`, reserved before it is allocated.
+    void grow(std::size_t triangles, std::size_t floats) {
+        const std::uint64_t before = block_bytes(scratch.triangles.capacity(), scratch.varyings.capacity());
+        scratch_memory.add(block_bytes(triangles, floats), "the set-up scratch blocks");
+        scratch.triangles.reserve(triangles);
+        scratch.varyings.reserve(floats);
+        scratch_memory.release(before);
+    }
     SetupBlock scratch;
     ClipScratch clip;
     RasterStats stats;
@@ -82,7 +81,9 @@ struct Rasterizer::Worker {
 
 Rasterizer::Rasterizer(Viewport viewport, TileSize tile, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
     : viewport_(viewport), grid_{viewport.width, viewport.height, tile}, varying_count_(varying_count), pool_(pool),
-      ledger_(ledger), held_(ledger) {}
+      ledger_(ledger), held_(ledger) {
+    triangles_.set_varying_count(varying_count);
+}
 
 Bins Rasterizer::bin(Reservation& memory) const {
     const std::size_t ranges = bin_ranges(triangles_, pool_.thread_count());
@@ -96,7 +97,7 @@ void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& input) { draw_all(
 
 // One segment of one draw: assemble, cull, clip and set up its triangles into the worker's
 // scratch block.
-void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::size_t end, const Outcode* codes,
+void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std::size_t first, std::size_t end, const Outcode* codes,
                                 const WindowVertex* window, Worker& w) const {
     const DrawInput& in = call.input;
     const auto nv = static_cast<std::size_t>(varying_count_);
@@ -105,29 +106,30 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
     ClipScratch& polygon = w.clip;
     SetupTriangle t;
     int order[3];
-    // Keeps the triangle `setup` made (t, order) from the corners' varyings `vary`.
-    auto keep = [&](SetupResult setup, const float* vary[3], std::uint32_t prim) {
+    // Keeps the triangle `setup` made (t, order): an unclipped one (vary null) names its
+    // vertices, a clipped one's corners `vary` are copied into the block.
+    auto keep = [&](SetupResult setup, const float* const* vary, std::uint32_t prim) {
         if (setup == SetupResult::ZeroArea || setup == SetupResult::BackFacing) {
             ++w.stats.culled;
             return;
         }
         if (setup == SetupResult::OutsideViewport) return;
-        if (o.triangles.size() == o.triangles.capacity()) {
-            // Only clipping fans outgrow the scratch's 2048: it doubles, old and new held for a moment.
-            const std::size_t cap = o.triangles.capacity() * 2;
-            const std::uint64_t before = block_bytes(o.triangles.capacity(), o.varyings.capacity());
-            w.scratch_memory.add(block_bytes(cap, cap * 3 * nv), "the set-up scratch blocks");
-            o.triangles.reserve(cap);
-            o.varyings.reserve(cap * 3 * nv);
-            w.scratch_memory.release(before);
-        }
+        // Only clipping fans outgrow the scratch's 2048 triangles, and only they have corners
+        // to keep: either array doubles, old and new held for a moment.
+        if (o.triangles.size() == o.triangles.capacity()) w.grow(o.triangles.capacity() * 2, o.varyings.capacity());
         t.draw = call.id;
         t.primitive = prim;
-        t.varyings = static_cast<std::uint32_t>(o.varyings.size());
-        float* corners = o.varyings.extend(3 * nv);
-        for (int k = 0; k < 3; ++k)
-            for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(k) * nv + j] = vary[order[k]][j];
-        for (const PeriodicVarying& pv : in.periodic) rebase(corners, nv, pv);
+        if (vary == nullptr) {
+            t.corners = source | (order[1] == 2 ? kSwappedCorners : 0);
+        } else {
+            if (o.varyings.size() + 3 * nv > o.varyings.capacity())
+                w.grow(o.triangles.capacity(), std::max<std::size_t>(2 * o.varyings.capacity(), 64 * 3 * nv));
+            t.corners = kClippedCorners | static_cast<std::uint32_t>(o.varyings.size());
+            float* corners = o.varyings.extend(3 * nv);
+            for (int k = 0; k < 3; ++k)
+                for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(k) * nv + j] = vary[order[k]][j];
+            rebase_periodic(corners, nv, in.periodic);
+        }
         o.triangles.push_back(t);
     };
     for (std::size_t tri = first; tri < end; ++tri) {
@@ -138,8 +140,6 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
             ++w.stats.nonfinite;
             continue;
         }
-        const float* vary[3] = {in.varyings.data() + i[0] * nv, in.varyings.data() + i[1] * nv,
-                                in.varyings.data() + i[2] * nv};
         const ClipResult cls = classify(code[0], code[1], code[2]);
         if (cls == ClipResult::Outside) {
             ++w.stats.culled;
@@ -150,7 +150,7 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
                 ++w.stats.culled;  // as setup_triangle from clip space calls it: zero area
                 continue;
             }
-            keep(setup_triangle(window[i[0]], window[i[1]], window[i[2]], viewport_, in.cull, in.front, t, order), vary,
+            keep(setup_triangle(window[i[0]], window[i[1]], window[i[2]], viewport_, in.cull, in.front, t, order), nullptr,
                  static_cast<std::uint32_t>(tri));
             continue;
         }
@@ -159,7 +159,8 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::size_t first, std::si
         polygon.varyings.clear();
         for (int k = 0; k < 3; ++k) {
             polygon.in.push_back({in.clip[i[k]], polygon.varyings.size()});
-            polygon.varyings.insert(polygon.varyings.end(), vary[k], vary[k] + nv);
+            const float* vary = in.varyings.data() + i[k] * nv;
+            polygon.varyings.insert(polygon.varyings.end(), vary, vary + nv);
         }
         clip_polygon(polygon, varying_count_, planes);
         // Fan triangulation of the clipped convex polygon; its new corners are set up from clip space.
@@ -212,7 +213,6 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // submitted triangle (on the 1 M-triangle grid, 52 % are culled). (Shrinking the block in
     // place with realloc instead of copying it left the heap fragmented: 259 MiB of private
     // memory on the 1 M-triangle grid, against 175 MiB with the copy.)
-    const auto nv = static_cast<std::uint64_t>(varying_count_);
     const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(pool_.thread_count(), items));
     Reservation bookkeeping(ledger_, items * sizeof(SetupBlock) + plan.segments.capacity() * sizeof(Segment) +
                                          plan.first.capacity() * sizeof(std::size_t) + workers * sizeof(Worker),
@@ -220,6 +220,18 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     if (triangles_.capacity() < triangles_.blocks() + items) {
         held_.add((triangles_.blocks() + items) * sizeof(SetupBlock), "the set-up list's blocks");
         triangles_.reserve(triangles_.blocks() + items);
+    }
+    // Each draw's vertex outputs, which its unclipped triangles' corners are fetched from.
+    std::vector<std::uint32_t> source(calls.size());
+    if (const std::size_t need = triangles_.sources() + calls.size(); need > triangles_.source_capacity()) {
+        const std::size_t cap = std::max(need, 2 * triangles_.source_capacity());
+        held_.add((cap - triangles_.source_capacity()) * sizeof(CornerSource), "the draws' corner sources");
+        triangles_.reserve_sources(cap);
+    }
+    for (std::size_t d = 0; d < calls.size(); ++d) {
+        const DrawInput& in = calls[d].input;
+        held_.add(in.periodic.size() * sizeof(PeriodicVarying), "the draws' corner sources");
+        source[d] = triangles_.add_source({in.varyings.data(), in.indices.data(), in.periodic});
     }
     // Every draw's vertices first: outcodes and window vertices, in parallel over runs of vertices.
     std::vector<std::size_t> first_vertex(calls.size() + 1, 0);
@@ -237,7 +249,7 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // too small for it is refused at the same reservation whichever worker starts first.
     for (std::size_t k = 0; k < workers; ++k) {
         worker.emplace_back(ledger_);
-        worker.back().scratch_memory.add(block_bytes(kChunk, kChunk * 3 * nv), "the set-up scratch blocks");
+        worker.back().scratch_memory.add(block_bytes(kChunk, 0), "the set-up scratch blocks");
     }
     std::vector<SetupBlock> out(items);
     std::atomic<std::size_t> next{0};
@@ -245,14 +257,13 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     pool_.parallel_for(workers, [&](std::size_t k) {
         Worker& w = worker[k];
         w.scratch.triangles.reserve(kChunk);
-        w.scratch.varyings.reserve(kChunk * 3 * nv);
         try {
             for (std::size_t item; !failed && (item = next.fetch_add(1)) < items;) {
                 w.scratch.triangles.clear();
                 w.scratch.varyings.clear();
                 for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
                     const Segment& seg = plan.segments[s];
-                    set_up_segment(calls[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
+                    set_up_segment(calls[seg.call], source[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
                                    window.get() + first_vertex[seg.call], w);
                 }
                 if (w.scratch.triangles.empty()) continue;

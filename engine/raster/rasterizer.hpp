@@ -32,15 +32,10 @@ struct RasterStats {
     std::uint64_t bin_references = 0;
 };
 
-// A varying that may be shifted per triangle by a whole multiple of `period` without changing
-// what it means: texture coordinates under REPEAT (period 1) or MIRRORED_REPEAT (period 2).
-// Shifting each triangle's values near zero before interpolation keeps their fraction exact
-// when they are huge (uv ~ 10^7, where a float has no fractional bits left).
-struct PeriodicVarying {
-    int index = 0;
-    float period = 1.0f;
-};
-
+// A draw's shaded vertices and its triangles. The rasterizer reads `clip` while it sets up
+// (draw, draw_all), and `varyings` and `indices` again while it shades (execute): the triangles
+// that were not clipped fetch their corners from them (setup_list.hpp), so those two must
+// outlive execute.
 struct DrawInput {
     const std::vector<glm::vec4>& clip;      // one per vertex
     const std::vector<float>& varyings;      // varying_count floats per vertex
@@ -94,8 +89,8 @@ private:
     void compute_corners(const std::vector<DrawCall>& calls, const std::vector<std::size_t>& first_vertex, Outcode* codes,
                          WindowVertex* window) const;
     // Triangles [first, end) of one draw, whose vertices' codes and window vertices these are.
-    void set_up_segment(const DrawCall& call, std::size_t first, std::size_t end, const Outcode* codes, const WindowVertex* window,
-                        Worker& worker) const;
+    void set_up_segment(const DrawCall& call, std::uint32_t source, std::size_t first, std::size_t end, const Outcode* codes,
+                        const WindowVertex* window, Worker& worker) const;
 
     // The clip volume: near, far, and the guard band, whose half extent is kGuardBandHalfExtent pixels.
     ClipPlanes clip_planes() const {

@@ -16,16 +16,17 @@ struct Viewport {
     bool reversed_depth = false;
 };
 
-// 80 bytes, of which the per-tile loops read all but the varyings' offset; compact because the
-// frame keeps one per visible triangle until its tiles are done (1 M triangles: 34 MiB).
+// 80 bytes, of which the visibility phase reads all but `corners`, `draw` and `primitive`;
+// compact because the frame keeps one per visible triangle until its tiles are done (1 M
+// triangles: 80 MB). The corners' varyings are not in it (setup_list.hpp).
 struct SetupTriangle {
     std::int64_t area;        // twice the signed area, made > 0 by reordering vertices
     std::int32_t x[3], y[3];  // snapped window coordinates, 16.8 fixed point (|X|, |Y| < 2^23: fixed_point.hpp)
     float z[3];               // window depth in [0, 1]
     float inv_w[3];
-    std::uint32_t varyings;   // offset of the 3 corners' varyings (3 x count floats, set-up order)
+    std::uint32_t corners;    // where the corners' varyings are (SetupList::corners)
     std::uint32_t draw;
-    std::uint32_t primitive;
+    std::uint32_t primitive;  // the triangle's index in its draw
     std::int16_t min_x, min_y, max_x, max_y;  // pixels whose centres may be covered, clipped to the viewport (< kMaxViewport)
     std::int8_t bias[3];      // 0 for a top or left edge, -1 otherwise (edge i is opposite vertex i)
     bool front_facing;

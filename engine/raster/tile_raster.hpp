@@ -109,7 +109,7 @@ inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth,
 
 template <class Sink>
 void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
-    float interpolated[kMaxVaryings];
+    float interpolated[kMaxVaryings], gathered[3 * kMaxVaryings];
     const auto nv = static_cast<std::size_t>(varying_count);
     for (const std::uint32_t index : list) {
         const SetupTriangle& t = triangles.triangle(index);
@@ -117,7 +117,7 @@ void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list, c
         const int y0 = std::max<int>(t.min_y, rect.y0), y1 = std::min<int>(t.max_y + 1, rect.y1);
         if (x0 >= x1 || y0 >= y1) continue;
         const double inv_area = 1.0 / static_cast<double>(t.area);
-        const float* v = triangles.corners(index, t);
+        const float* v = triangles.corners(index, t, gathered);
         const bool tested = tests_coverage(sink, t.draw);
         std::int64_t step[3];
         for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;

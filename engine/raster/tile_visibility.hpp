@@ -132,15 +132,19 @@ void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t>
     owner.assign(static_cast<std::size_t>(stride) * static_cast<std::size_t>(rect.y1 - rect.y0), kNone);
     const auto nv = static_cast<std::size_t>(varying_count);
     const auto test = [&sink](const Fragment& f) { return covers(sink, f); };
+    float gathered[3 * kMaxVaryings];  // the corners of the triangle at hand (SetupList::corners)
     for (const std::uint32_t index : list) {
         const SetupTriangle& t = triangles.triangle(index);
-        resolve_triangle(rect, t, index, depth_func, depth, owner.data(), isa, tests_coverage(sink, t.draw) ? &test : nullptr,
-                         triangles.corners(index, t), nv);
+        // Only a fragment shader's own coverage test reads the corners before shading.
+        const bool tested = tests_coverage(sink, t.draw);
+        resolve_triangle(rect, t, index, depth_func, depth, owner.data(), isa, tested ? &test : nullptr,
+                         tested ? triangles.corners(index, t, gathered) : nullptr, nv);
     }
 
     float interpolated[kMaxVaryings];
     std::uint32_t last = kNone;
     double inv_area = 0.0;
+    const float* v = nullptr;
     thread_local std::vector<float> weights;
     weights.resize(3 * static_cast<std::size_t>(stride));
     for (int y = rect.y0; y < rect.y1; ++y) {
@@ -155,8 +159,7 @@ void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t>
                 continue;
             }
             const SetupTriangle& t = triangles.triangle(index);
-            if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area);
-            const float* v = triangles.corners(index, t);
+            if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area), v = triangles.corners(index, t, gathered);
             if (!isa) {
                 sink(shade_point(t, inv_area, x, y, depth.at(x, y), v, nv, interpolated));
                 ++x;

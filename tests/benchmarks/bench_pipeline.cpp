@@ -68,7 +68,7 @@ std::vector<raster::SetupTriangle> random_triangles(int count, float size) {
         raster::SetupTriangle t;
         int order[3];
         if (raster::setup_triangle(v(), v(), v(), {1280, 720}, raster::CullMode::None, raster::FrontFace::CounterClockwise, t, order) == raster::SetupResult::Ok) {
-            t.varyings = 0;
+            t.corners = 0;
             t.draw = 0;
             t.primitive = static_cast<std::uint32_t>(tris.size());
             tris.push_back(t);

@@ -121,7 +121,8 @@ TEST(InterpolationAccuracy, VaryingsAndDepthAgainstADoubleReference) {
             vary.push_back(u());
             vary.push_back(u() * 100.0f);
         }
-        r.draw(0, {clip, vary, {0, 1, 2}, raster::CullMode::None});
+        const std::vector<std::uint32_t> indices{0, 1, 2};  // (read again by execute: DrawInput)
+        r.draw(0, {clip, vary, indices, raster::CullMode::None});
         const test::Snapped s = test::snap_triangle(clip.data(), kW, kH);
         const double area = static_cast<double>((s.x[1] - s.x[0]) * (s.y[2] - s.y[0]) - (s.y[1] - s.y[0]) * (s.x[2] - s.x[0]));
         if (area == 0) continue;

@@ -51,7 +51,7 @@ std::vector<raster::SetupTriangle> random_triangles(const raster::Viewport& vp, 
         int order[3];
         if (raster::setup_triangle(v[0], v[1], v[2], vp, raster::CullMode::None, raster::FrontFace::CounterClockwise, t, order) != raster::SetupResult::Ok) continue;
         t.primitive = static_cast<std::uint32_t>(out.size());
-        t.varyings = 0;
+        t.corners = 0;
         out.push_back(t);
     }
     return out;

@@ -29,9 +29,11 @@ Capture draw(const std::vector<glm::vec4>& clip, const std::vector<std::uint32_t
     const int nv = varyings.empty() ? 0 : 1;
     raster::Rasterizer r({w, h}, tile, nv, pool);
     std::vector<glm::vec4> c = clip;
+    // (Each draw's indices and varyings are read again by execute: DrawInput.)
+    std::vector<std::vector<std::uint32_t>> ones(idx.size() / 3);
     for (std::size_t t = 0; t < idx.size() / 3; ++t) {
-        std::vector<std::uint32_t> one(idx.begin() + static_cast<std::ptrdiff_t>(3 * t),
-                                       idx.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
+        std::vector<std::uint32_t>& one = ones[t];
+        one.assign(idx.begin() + static_cast<std::ptrdiff_t>(3 * t), idx.begin() + static_cast<std::ptrdiff_t>(3 * t + 3));
         std::vector<glm::vec4> pos = c;
         for (auto i : one) pos[i].z = (0.9f - 1e-4f * static_cast<float>(t)) * pos[i].w;
         r.draw(static_cast<std::uint32_t>(t), {pos, varyings, one, cull});

@@ -173,11 +173,13 @@ public:
                               periodic_uv(layout, uniforms[d]), raster::front_face_of(inst.mirrored())}});
         }
         rasterizer.draw_all(calls);
-        // The set-up triangles hold their corners' varyings: the shaded vertices are not read again.
+        // The tiles read the unclipped triangles' corners from `varyings` (raster/setup_list.hpp),
+        // which is kept until they are done; the clip positions are not read again.
         calls.clear();
+        std::uint64_t clip_bytes = 0;
+        for (const std::vector<glm::vec4>& c : clip) clip_bytes += c.size() * sizeof(glm::vec4);
         clip = {};
-        varyings = {};
-        vertex_memory.release(UINT64_MAX);
+        vertex_memory.release(clip_bytes);
 
         const auto& stats = rasterizer.stats();
         if (stats.nonfinite > 0)
