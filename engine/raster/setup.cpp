@@ -48,46 +48,40 @@ SetupResult setup_triangle(const glm::vec4& a, const glm::vec4& b, const glm::ve
 
 SetupResult setup_triangle(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, const Viewport& vp,
                            CullMode cull, FrontFace front, SetupTriangle& t, int order[3]) {
-    const WindowVertex* v[3] = {&a, &b, &c};
+    // The coverage rules are lab 6's file (coverage_rules.cpp), called once per triangle and
+    // edge here, so the rules a student writes are the ones every frame rasterizes with.
+    std::int64_t area = edge_function({a.x, a.y}, {b.x, b.y}, {c.x, c.y});
+    // Cull only on an exactly zero fixed-point area: a triangle smaller than a pixel can still
+    // cover a pixel centre, and dropping it would open holes in finely tessellated meshes.
+    if (area == 0) return SetupResult::ZeroArea;
+    // With y pointing down, counter-clockwise in NDC has a negative area here.
+    const bool front_facing = front == FrontFace::CounterClockwise ? area < 0 : area > 0;
+    if (cull == CullMode::Back && !front_facing) return SetupResult::BackFacing;
+    // The pixels whose centres the bounds hold, clipped to the viewport (the same in either order).
+    const std::int64_t min_x = first_pixel(std::min({a.x, b.x, c.x})), max_x = last_pixel(std::max({a.x, b.x, c.x}));
+    const std::int64_t min_y = first_pixel(std::min({a.y, b.y, c.y})), max_y = last_pixel(std::max({a.y, b.y, c.y}));
+    const std::int64_t x0 = std::max<std::int64_t>(min_x, 0), x1 = std::min<std::int64_t>(max_x, vp.width - 1);
+    const std::int64_t y0 = std::max<std::int64_t>(min_y, 0), y1 = std::min<std::int64_t>(max_y, vp.height - 1);
+    if (x0 > x1 || y0 > y1) return SetupResult::OutsideViewport;
+    // One winding for every set-up triangle, area > 0: a negative one swaps corners 1 and 2.
+    const bool swap = area < 0;
+    const WindowVertex* v[3] = {&a, swap ? &c : &b, swap ? &b : &c};
+    order[0] = 0, order[1] = swap ? 2 : 1, order[2] = swap ? 1 : 2;
+    t.area = swap ? -area : area;
     for (int i = 0; i < 3; ++i) {
         t.x[i] = v[i]->x;
         t.y[i] = v[i]->y;
         t.z[i] = v[i]->z;
         t.inv_w[i] = v[i]->inv_w;
-        order[i] = i;
     }
-    // The coverage rules are lab 6's file (coverage_rules.cpp), called once per triangle and
-    // edge here, so the rules a student writes are the ones every frame rasterizes with.
-    const Fixed2 p[3] = {{t.x[0], t.y[0]}, {t.x[1], t.y[1]}, {t.x[2], t.y[2]}};
-    std::int64_t area = edge_function(p[0], p[1], p[2]);
-    // Cull only on an exactly zero fixed-point area: a triangle smaller than a pixel can still
-    // cover a pixel centre, and dropping it would open holes in finely tessellated meshes.
-    if (area == 0) return SetupResult::ZeroArea;
-    // With y pointing down, counter-clockwise in NDC has a negative area here.
-    t.front_facing = front == FrontFace::CounterClockwise ? area < 0 : area > 0;
-    if (cull == CullMode::Back && !t.front_facing) return SetupResult::BackFacing;
-    if (area < 0) {
-        std::swap(t.x[1], t.x[2]);
-        std::swap(t.y[1], t.y[2]);
-        std::swap(t.z[1], t.z[2]);
-        std::swap(t.inv_w[1], t.inv_w[2]);
-        std::swap(order[1], order[2]);
-        area = -area;
-    }
-    t.area = area;
     for (int i = 0; i < 3; ++i) {
-        const int from = (i + 1) % 3, to = (i + 2) % 3;
+        const WindowVertex& from = *v[(i + 1) % 3];
+        const WindowVertex& to = *v[(i + 2) % 3];
         // The fill rule (D3D11 3.4.2.1) for this winding: samples exactly on an edge that is not
         // top or left are outside, which the tile loop applies as a bias of -1 on that edge.
-        t.bias[i] = is_top_left({t.x[from], t.y[from]}, {t.x[to], t.y[to]}) ? 0 : -1;
+        t.bias[i] = is_top_left({from.x, from.y}, {to.x, to.y}) ? 0 : -1;
     }
-    const std::int64_t min_x = first_pixel(std::min({t.x[0], t.x[1], t.x[2]}));
-    const std::int64_t max_x = last_pixel(std::max({t.x[0], t.x[1], t.x[2]}));
-    const std::int64_t min_y = first_pixel(std::min({t.y[0], t.y[1], t.y[2]}));
-    const std::int64_t max_y = last_pixel(std::max({t.y[0], t.y[1], t.y[2]}));
-    const std::int64_t x0 = std::max<std::int64_t>(min_x, 0), x1 = std::min<std::int64_t>(max_x, vp.width - 1);
-    const std::int64_t y0 = std::max<std::int64_t>(min_y, 0), y1 = std::min<std::int64_t>(max_y, vp.height - 1);
-    if (x0 > x1 || y0 > y1) return SetupResult::OutsideViewport;
+    t.front_facing = front_facing;
     // (Inside a viewport of at most kMaxViewport = 2^14 pixels a side: 16 bits hold them.)
     t.min_x = static_cast<std::int16_t>(x0), t.max_x = static_cast<std::int16_t>(x1);
     t.min_y = static_cast<std::int16_t>(y0), t.max_y = static_cast<std::int16_t>(y1);
