@@ -74,13 +74,14 @@ SetupResult setup_triangle(const WindowVertex& a, const WindowVertex& b, const W
         t.z[i] = v[i]->z;
         t.inv_w[i] = v[i]->inv_w;
     }
-    for (int i = 0; i < 3; ++i) {
-        const WindowVertex& from = *v[(i + 1) % 3];
-        const WindowVertex& to = *v[(i + 2) % 3];
-        // The fill rule (D3D11 3.4.2.1) for this winding: samples exactly on an edge that is not
-        // top or left are outside, which the tile loop applies as a bias of -1 on that edge.
-        t.bias[i] = is_top_left({from.x, from.y}, {to.x, to.y}) ? 0 : -1;
-    }
+    // The fill rule (D3D11 3.4.2.1) for this winding: samples exactly on an edge that is not
+    // top or left are outside, which the tile loop applies as a bias of -1 on that edge. Edge
+    // i runs from corner i + 1 to corner i + 2 (written out: GCC kept the loop, with its
+    // (i + 1) % 3 by multiplications).
+    const Fixed2 p[3] = {{v[0]->x, v[0]->y}, {v[1]->x, v[1]->y}, {v[2]->x, v[2]->y}};
+    t.bias[0] = is_top_left(p[1], p[2]) ? 0 : -1;
+    t.bias[1] = is_top_left(p[2], p[0]) ? 0 : -1;
+    t.bias[2] = is_top_left(p[0], p[1]) ? 0 : -1;
     t.front_facing = front_facing;
     // (Inside a viewport of at most kMaxViewport = 2^14 pixels a side: 16 bits hold them.)
     t.min_x = static_cast<std::int16_t>(x0), t.max_x = static_cast<std::int16_t>(x1);
