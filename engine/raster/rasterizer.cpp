@@ -104,24 +104,30 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
     const ClipPlanes planes = clip_planes();
     SetupBlock& o = w.scratch;
     ClipScratch& polygon = w.clip;
-    SetupTriangle t;
     int order[3];
-    // Keeps the triangle `setup` made (t, order): an unclipped one (vary null) names its
-    // vertices, a clipped one's corners `vary` are copied into the block.
-    auto keep = [&](SetupResult setup, const float* const* vary, std::uint32_t prim) {
+    // Setup writes each triangle in place, into the slot just past the scratch's end, which
+    // keep() then adds to it. (Set up on the stack and then copied, the copy's 16-byte loads
+    // waited on setup's narrower stores of the same bytes, a store-forwarding stall: 39 % of
+    // this function's samples, docs/performance.md, step 30.) Only clipping fans outgrow the
+    // scratch's 2048 triangles: it doubles, old and new held for a moment.
+    auto slot = [&]() -> SetupTriangle& {
+        if (o.triangles.size() == o.triangles.capacity()) w.grow(o.triangles.capacity() * 2, o.varyings.capacity());
+        return o.triangles.data()[o.triangles.size()];
+    };
+    // Keeps the triangle `setup` made in the slot (t, order): an unclipped one (vary null)
+    // names its vertices, a clipped one's corners `vary` are copied into the block.
+    auto keep = [&](SetupResult setup, SetupTriangle& t, const float* const* vary, std::uint32_t prim) {
         if (setup == SetupResult::ZeroArea || setup == SetupResult::BackFacing) {
             ++w.stats.culled;
             return;
         }
         if (setup == SetupResult::OutsideViewport) return;
-        // Only clipping fans outgrow the scratch's 2048 triangles, and only they have corners
-        // to keep: either array doubles, old and new held for a moment.
-        if (o.triangles.size() == o.triangles.capacity()) w.grow(o.triangles.capacity() * 2, o.varyings.capacity());
         t.draw = call.id;
         t.primitive = prim;
         if (vary == nullptr) {
             t.corners = source | (order[1] == 2 ? kSwappedCorners : 0);
         } else {
+            // (Grows the corners only: the triangles keep their capacity, so `t` stays where it is.)
             if (o.varyings.size() + 3 * nv > o.varyings.capacity())
                 w.grow(o.triangles.capacity(), std::max<std::size_t>(2 * o.varyings.capacity(), 64 * 3 * nv));
             t.corners = kClippedCorners | static_cast<std::uint32_t>(o.varyings.size());
@@ -130,7 +136,7 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
                 for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(k) * nv + j] = vary[order[k]][j];
             rebase_periodic(corners, nv, in.periodic);
         }
-        o.triangles.push_back(t);
+        o.triangles.extend(1);
     };
     for (std::size_t tri = first; tri < end; ++tri) {
         ++w.stats.submitted;
@@ -150,7 +156,8 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
                 ++w.stats.culled;  // as setup_triangle from clip space calls it: zero area
                 continue;
             }
-            keep(setup_triangle(window[i[0]], window[i[1]], window[i[2]], viewport_, in.cull, in.front, t, order), nullptr,
+            SetupTriangle& t = slot();
+            keep(setup_triangle(window[i[0]], window[i[1]], window[i[2]], viewport_, in.cull, in.front, t, order), t, nullptr,
                  static_cast<std::uint32_t>(tri));
             continue;
         }
@@ -168,8 +175,9 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
             const float* fv[3] = {polygon.varyings.data() + polygon.in[0].varyings,
                                   polygon.varyings.data() + polygon.in[k].varyings,
                                   polygon.varyings.data() + polygon.in[k + 1].varyings};
+            SetupTriangle& t = slot();
             keep(setup_triangle(polygon.in[0].clip, polygon.in[k].clip, polygon.in[k + 1].clip, viewport_, in.cull, in.front, t, order),
-                 fv, static_cast<std::uint32_t>(tri));
+                 t, fv, static_cast<std::uint32_t>(tri));
         }
     }
 }
