@@ -80,7 +80,7 @@ struct Rasterizer::Worker {
 };
 
 Rasterizer::Rasterizer(Viewport viewport, TileSize tile, int varying_count, ThreadPool& pool, MemoryLedger* ledger)
-    : viewport_(viewport), grid_{viewport.width, viewport.height, tile}, varying_count_(varying_count), pool_(pool),
+    : viewport_(viewport), grid_{viewport.width, viewport.height, tile}, pool_(pool),
       ledger_(ledger), held_(ledger) {
     triangles_.set_varying_count(varying_count);
 }
@@ -100,7 +100,7 @@ void Rasterizer::draw(std::uint32_t draw_id, const DrawInput& input) { draw_all(
 void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std::size_t first, std::size_t end, const Outcode* codes,
                                 const WindowVertex* window, Worker& w) const {
     const DrawInput& in = call.input;
-    const auto nv = static_cast<std::size_t>(varying_count_);
+    const auto nv = static_cast<std::size_t>(triangles_.varying_count());
     const ClipPlanes planes = clip_planes();
     SetupBlock& o = w.scratch;
     ClipScratch& polygon = w.clip;
@@ -169,7 +169,7 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
             const float* vary = in.varyings.data() + i[k] * nv;
             polygon.varyings.insert(polygon.varyings.end(), vary, vary + nv);
         }
-        clip_polygon(polygon, varying_count_, planes);
+        clip_polygon(polygon, triangles_.varying_count(), planes);
         // Fan triangulation of the clipped convex polygon; its new corners are set up from clip space.
         for (std::size_t k = 1; k + 1 < polygon.in.size(); ++k) {
             const float* fv[3] = {polygon.varyings.data() + polygon.in[0].varyings,

@@ -81,7 +81,7 @@ public:
     void set_depth_write(bool on) { depth_write_ = on; }
     const RasterStats& stats() const { return stats_; }
     const SetupList& triangles() const { return triangles_; }  // what draw() set up, for binning benchmarks
-    int varying_count() const { return varying_count_; }
+    int varying_count() const { return triangles_.varying_count(); }
 
 private:
     struct Worker;
@@ -107,7 +107,6 @@ private:
 
     Viewport viewport_;
     TileGrid grid_;
-    int varying_count_;
     ThreadPool& pool_;
     // The set-up triangles and bins, counted in the frame's memory before they are allocated.
     Bins bin(Reservation& memory) const;
@@ -127,7 +126,7 @@ void Rasterizer::execute(ImageR32F& depth, const Sink& sink) {
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
-        rasterize_tile(rect, bins.tile(i), triangles_, varying_count_, depth_func_, depth, sink, depth_write_);
+        rasterize_tile(rect, bins.tile(i), triangles_, depth_func_, depth, sink, depth_write_);
     });
 }
 
@@ -141,7 +140,7 @@ void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Back
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
         const TileRect rect = tile_rect(i);
         for (int y = rect.y0; y < rect.y1; ++y) std::fill(&depth.at(rect.x0, y), &depth.at(rect.x0, y) + (rect.x1 - rect.x0), depth_clear);
-        rasterize_tile_visible(rect, bins.tile(i), triangles_, varying_count_, depth_func_, depth, isa ? &*isa : nullptr,
+        rasterize_tile_visible(rect, bins.tile(i), triangles_, depth_func_, depth, isa ? &*isa : nullptr,
                                background, sink);
         simd::stream_fence();  // the background may have been written by non-temporal stores
     });

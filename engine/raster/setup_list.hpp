@@ -77,9 +77,11 @@ public:
     const SetupTriangle& triangle(std::uint32_t ref) const {
         return blocks_[ref >> kIndexBits].triangles[ref & (kMaxBlockTriangles - 1)];
     }
-    // The varyings per corner, and the draws' vertex outputs (add_source returns the index
-    // SetupTriangle::corners names; throws InputError past kMaxCornerSources).
+    // The varyings per corner (what corners() gives 3 of), and the draws' vertex outputs
+    // (add_source returns the index SetupTriangle::corners names; throws InputError past
+    // kMaxCornerSources).
     void set_varying_count(int count) { varying_count_ = static_cast<std::size_t>(count); }
+    int varying_count() const { return static_cast<int>(varying_count_); }
     std::uint32_t add_source(CornerSource source);
     std::size_t sources() const { return sources_.size(); }
     std::size_t source_capacity() const { return sources_.capacity(); }

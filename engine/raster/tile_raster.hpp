@@ -108,9 +108,9 @@ inline Fragment make_fragment(const SetupTriangle& t, int x, int y, float depth,
 }
 
 template <class Sink>
-void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, int varying_count, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
+void rasterize_tile(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, DepthFunc depth_func, ImageR32F& depth, Sink&& sink, bool depth_write = true) {
     float interpolated[kMaxVaryings], gathered[3 * kMaxVaryings];
-    const auto nv = static_cast<std::size_t>(varying_count);
+    const auto nv = static_cast<std::size_t>(triangles.varying_count());
     for (const std::uint32_t index : list) {
         const SetupTriangle& t = triangles.triangle(index);
         const int x0 = std::max<int>(t.min_x, rect.x0), x1 = std::min<int>(t.max_x + 1, rect.x1);

@@ -124,13 +124,13 @@ constexpr std::uint64_t tile_scratch_bytes(TileSize s) {
 }
 
 template <class Background, class Sink>
-void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, int varying_count, DepthFunc depth_func, ImageR32F& depth, const simd::Isa* isa,
+void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t> list, const SetupList& triangles, DepthFunc depth_func, ImageR32F& depth, const simd::Isa* isa,
                             Background&& background, Sink&& sink) {
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     const int stride = rect.x1 - rect.x0;
     thread_local std::vector<std::uint32_t> owner;
     owner.assign(static_cast<std::size_t>(stride) * static_cast<std::size_t>(rect.y1 - rect.y0), kNone);
-    const auto nv = static_cast<std::size_t>(varying_count);
+    const auto nv = static_cast<std::size_t>(triangles.varying_count());
     const auto test = [&sink](const Fragment& f) { return covers(sink, f); };
     float gathered[3 * kMaxVaryings];  // the corners of the triangle at hand (SetupList::corners)
     for (const std::uint32_t index : list) {

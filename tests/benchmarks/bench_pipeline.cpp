@@ -141,7 +141,7 @@ void BM_TileRaster(benchmark::State& state) {
     for (auto _ : state) {
         for (int y = rect.y0; y < rect.y1; ++y)
             for (int x = rect.x0; x < rect.x1; ++x) depth.at(x, y) = 1.0f;
-        raster::rasterize_tile(rect, list, tris, 0, raster::DepthFunc::Less, depth, [&](const raster::Fragment&) { ++fragments; });
+        raster::rasterize_tile(rect, list, tris, raster::DepthFunc::Less, depth, [&](const raster::Fragment&) { ++fragments; });
     }
     benchmark::DoNotOptimize(fragments);
     state.counters["fragments/iter"] = static_cast<double>(fragments) / static_cast<double>(state.iterations());

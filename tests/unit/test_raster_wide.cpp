@@ -64,7 +64,7 @@ std::tuple<ImageR32F, std::vector<Shaded>> run(const std::vector<raster::SetupTr
     std::vector<std::uint32_t> list(tris.size());
     for (std::size_t i = 0; i < list.size(); ++i) list[i] = raster::SetupList::reference(i / 100, i % 100);
     std::vector<Shaded> shaded;
-    raster::rasterize_tile_visible(rect, list, setup, 0, func, depth, isa, [](int, int, int) {},
+    raster::rasterize_tile_visible(rect, list, setup, func, depth, isa, [](int, int, int) {},
                                    [&](const raster::Fragment& f) {
                                        shaded.push_back({f.x, f.y, f.primitive, f.depth, f.barycentric[0], f.barycentric[1],
                                                          f.barycentric[2]});
