@@ -30,6 +30,7 @@ add_library(tessera_engine_objects OBJECT
   scene/scene_source.cpp
   raster/clipper.cpp
   raster/setup.cpp
+  raster/setup_batch.cpp
   raster/setup_list.cpp
   raster/binner.cpp
   raster/rasterizer.cpp

@@ -13,6 +13,10 @@ set(tessera_shader_sources gbuffer.cpp texture.cpp brdf.cpp ssao_kernel.cpp ssao
 # The shaders the engine also runs on lanes.
 set(tessera_lane_shader_sources gbuffer.cpp ssao.cpp gtao.cpp ssao_raymarch.cpp ssao_upsample.cpp blur.cpp brdf.cpp lighting.cpp composite.cpp)
 list(TRANSFORM tessera_lane_shader_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# Lab 6's coverage rules, which triangle setup runs on lanes (raster/setup_batch.hpp): the
+# engine's objects hold its base compile, these lists its compiles per instruction set, and a
+# lab grader swaps both for the student's file, as it does a shader's.
+list(APPEND tessera_lane_shader_sources ${PROJECT_SOURCE_DIR}/engine/raster/coverage_rules.cpp)
 set(tessera_lane_shader_sources ${tessera_lane_shader_sources} PARENT_SCOPE)
 
 # The instruction sets with objects of their own, and their compile flags.

@@ -14,6 +14,7 @@ add_executable(tessera_unit_tests
   unit/test_composite_wide.cpp
   unit/test_shader_math.cpp
   unit/test_raster_wide.cpp
+  unit/test_setup_batch.cpp
   unit/test_gbuffer_wide.cpp
   unit/test_pipeline.cpp
   unit/test_reference.cpp

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "raster/clipper.hpp"
 #include "raster/fixed_point.hpp"
+#include "raster/setup_batch.hpp"
 
 namespace tessera::raster {
 namespace {
@@ -104,40 +105,29 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
     const ClipPlanes planes = clip_planes();
     SetupBlock& o = w.scratch;
     ClipScratch& polygon = w.clip;
+    // Room for n more triangles past the scratch's end, where setup writes them in place (set
+    // up on the stack and then copied, the copy's 16-byte loads waited on setup's narrower
+    // stores of the same bytes, a store-forwarding stall: docs/performance.md, step 30). Only
+    // clipping fans outgrow the scratch's 2048 triangles: it doubles, old and new held for a moment.
+    auto room = [&](std::size_t n) -> SetupTriangle* {
+        if (o.triangles.size() + n > o.triangles.capacity()) w.grow(std::max(o.triangles.capacity() * 2, o.triangles.size() + n), o.varyings.capacity());
+        return o.triangles.data() + o.triangles.size();
+    };
+    // The triangles inside every clip plane are set up kSetupBatch at a time, on lanes where the
+    // frame has an instruction set (setup_batch.hpp). A clipped triangle waits for the batch
+    // before it, so that the kept triangles stay in the draw's order.
+    SetupBatch batch;
+    batch.window = window, batch.indices = in.indices.data();
+    batch.viewport = viewport_, batch.cull = in.cull, batch.front = in.front;
+    batch.draw = call.id, batch.source = source;
+    auto flush = [&] {
+        if (batch.count == 0) return;
+        const SetupBatchCount n = set_up_batch(setup_isa_, batch, room(static_cast<std::size_t>(batch.count)));
+        o.triangles.extend(static_cast<std::size_t>(n.kept));
+        w.stats.culled += static_cast<std::uint64_t>(n.culled);
+        batch.count = 0;
+    };
     int order[3];
-    // Setup writes each triangle in place, into the slot just past the scratch's end, which
-    // keep() then adds to it. (Set up on the stack and then copied, the copy's 16-byte loads
-    // waited on setup's narrower stores of the same bytes, a store-forwarding stall: 39 % of
-    // this function's samples, docs/performance.md, step 30.) Only clipping fans outgrow the
-    // scratch's 2048 triangles: it doubles, old and new held for a moment.
-    auto slot = [&]() -> SetupTriangle& {
-        if (o.triangles.size() == o.triangles.capacity()) w.grow(o.triangles.capacity() * 2, o.varyings.capacity());
-        return o.triangles.data()[o.triangles.size()];
-    };
-    // Keeps the triangle `setup` made in the slot (t, order): an unclipped one (vary null)
-    // names its vertices, a clipped one's corners `vary` are copied into the block.
-    auto keep = [&](SetupResult setup, SetupTriangle& t, const float* const* vary, std::uint32_t prim) {
-        if (setup == SetupResult::ZeroArea || setup == SetupResult::BackFacing) {
-            ++w.stats.culled;
-            return;
-        }
-        if (setup == SetupResult::OutsideViewport) return;
-        t.draw = call.id;
-        t.primitive = prim;
-        if (vary == nullptr) {
-            t.corners = source | (order[1] == 2 ? kSwappedCorners : 0);
-        } else {
-            // (Grows the corners only: the triangles keep their capacity, so `t` stays where it is.)
-            if (o.varyings.size() + 3 * nv > o.varyings.capacity())
-                w.grow(o.triangles.capacity(), std::max<std::size_t>(2 * o.varyings.capacity(), 64 * 3 * nv));
-            t.corners = kClippedCorners | static_cast<std::uint32_t>(o.varyings.size());
-            float* corners = o.varyings.extend(3 * nv);
-            for (int k = 0; k < 3; ++k)
-                for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(k) * nv + j] = vary[order[k]][j];
-            rebase_periodic(corners, nv, in.periodic);
-        }
-        o.triangles.extend(1);
-    };
     for (std::size_t tri = first; tri < end; ++tri) {
         ++w.stats.submitted;
         const std::uint32_t i[3] = {in.indices[3 * tri], in.indices[3 * tri + 1], in.indices[3 * tri + 2]};
@@ -156,11 +146,11 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
                 ++w.stats.culled;  // as setup_triangle from clip space calls it: zero area
                 continue;
             }
-            SetupTriangle& t = slot();
-            keep(setup_triangle(window[i[0]], window[i[1]], window[i[2]], viewport_, in.cull, in.front, t, order), t, nullptr,
-                 static_cast<std::uint32_t>(tri));
+            batch.primitives[batch.count++] = static_cast<std::uint32_t>(tri);
+            if (batch.count == kSetupBatch) flush();
             continue;
         }
+        flush();
         ++w.stats.clipped;
         polygon.in.clear();
         polygon.varyings.clear();
@@ -170,16 +160,29 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
             polygon.varyings.insert(polygon.varyings.end(), vary, vary + nv);
         }
         clip_polygon(polygon, triangles_.varying_count(), planes);
-        // Fan triangulation of the clipped convex polygon; its new corners are set up from clip space.
+        // Fan triangulation of the clipped convex polygon; its new corners are set up from clip
+        // space, one at a time, and copied into the block (setup_list.hpp).
         for (std::size_t k = 1; k + 1 < polygon.in.size(); ++k) {
-            const float* fv[3] = {polygon.varyings.data() + polygon.in[0].varyings,
-                                  polygon.varyings.data() + polygon.in[k].varyings,
-                                  polygon.varyings.data() + polygon.in[k + 1].varyings};
-            SetupTriangle& t = slot();
-            keep(setup_triangle(polygon.in[0].clip, polygon.in[k].clip, polygon.in[k + 1].clip, viewport_, in.cull, in.front, t, order),
-                 t, fv, static_cast<std::uint32_t>(tri));
+            const std::size_t fan[3] = {0, k, k + 1};
+            SetupTriangle& t = *room(1);
+            const SetupResult setup = setup_triangle(polygon.in[0].clip, polygon.in[k].clip, polygon.in[k + 1].clip, viewport_, in.cull,
+                                                     in.front, t, order);
+            if (setup == SetupResult::ZeroArea || setup == SetupResult::BackFacing) ++w.stats.culled;
+            if (setup != SetupResult::Ok) continue;
+            t.draw = call.id;
+            t.primitive = static_cast<std::uint32_t>(tri);
+            // (Grows the corners only: the triangles keep their capacity, so `t` stays where it is.)
+            if (o.varyings.size() + 3 * nv > o.varyings.capacity())
+                w.grow(o.triangles.capacity(), std::max<std::size_t>(2 * o.varyings.capacity(), 64 * 3 * nv));
+            t.corners = kClippedCorners | static_cast<std::uint32_t>(o.varyings.size());
+            float* corners = o.varyings.extend(3 * nv);
+            for (int c = 0; c < 3; ++c)
+                for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(c) * nv + j] = polygon.varyings[polygon.in[fan[order[c]]].varyings + j];
+            rebase_periodic(corners, nv, in.periodic);
+            o.triangles.extend(1);
         }
     }
+    flush();
 }
 
 // What the front end computes once per vertex of a draw, before any triangle: the vertex's

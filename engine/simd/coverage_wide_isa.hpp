@@ -11,8 +11,8 @@ namespace {
 
 template <int W>
 struct Wide64 {
-    typedef std::int64_t I __attribute__((vector_size(8 * W)));
-    typedef double D __attribute__((vector_size(8 * W)));
+    using I = I64<W>;
+    using D = D64<W>;
     typedef float F __attribute__((vector_size(4 * W)));
     typedef std::int32_t I32 __attribute__((vector_size(4 * W)));
 };

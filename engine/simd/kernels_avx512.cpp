@@ -1,6 +1,7 @@
-// The rasterizer's vectorised visibility kernels and the frame check's row test compiled for
-// avx512, 16 lanes (compile flags: engine/CMakeLists.txt).
+// The rasterizer's vectorised visibility kernels and triangle setup, and the frame check's row
+// test, compiled for avx512, 16 lanes (compile flags: engine/CMakeLists.txt).
 #include "pipeline/frame_check_rules.hpp"
+#include "raster/setup_batch_lanes.hpp"
 #include "simd/coverage_wide_isa.hpp"
 
 namespace tessera::simd {
@@ -9,6 +10,10 @@ void resolve_rect_avx512(const CoverageRect& rect) { resolve_rect_lanes<8>(rect)
 void barycentrics_row_avx512(const BarycentricRow& row) { barycentrics_row_lanes<8>(row); }
 bool any_bad_row_avx512(check::RuleId rule, int channels, const float* p, int n) {
     return check::any_bad_row_lanes<16>(rule, channels, p, n);
+}
+
+raster::SetupBatchCount set_up_batch_avx512(const raster::SetupBatch& b, raster::SetupTriangle* out) {
+    return raster::set_up_batch_lanes<I64<kLanes64>>(b, out);
 }
 
 }  // namespace tessera::simd

@@ -37,6 +37,23 @@ struct Lanes {
 template <int W> using F = typename Lanes<W>::F;
 template <int W> using I = typename Lanes<W>::I;
 
+// W 64-bit lanes: the rasterizer's exact integer edge functions (16.8 fixed point, products
+// below 2^49) and the doubles it interpolates depth in. kLanes64 fills one register.
+template <int W>
+struct Lanes64 {
+    typedef std::int64_t I __attribute__((vector_size(8 * W)));
+    typedef double D __attribute__((vector_size(8 * W)));
+};
+template <int W> using I64 = typename Lanes64<W>::I;
+template <int W> using D64 = typename Lanes64<W>::D;
+#if defined(__AVX512F__)
+inline constexpr int kLanes64 = 8;
+#elif defined(__AVX2__)
+inline constexpr int kLanes64 = 4;
+#else
+inline constexpr int kLanes64 = 2;
+#endif
+
 // A comparison of lanes gives -1 (all bits set) where true and 0 where false: the masks that
 // the type-generic select, any and all below take.
 

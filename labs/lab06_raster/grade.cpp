@@ -87,7 +87,7 @@ std::string edge_through(const Mesh& m, int t, int x, int y) {
 int main(int argc, char** argv) {
     lab::Grader g("lab06_raster", "rasterization: edge functions and the top-left rule", argc, argv);
     // What the diagnoses below rely on: whether each rule on its own is right.
-    const bool edge_sign_ok = raster::edge_function({0, 0}, {512, 0}, {0, 256}) > 0;
+    const bool edge_sign_ok = raster::edge_function(Fixed2{0, 0}, Fixed2{512, 0}, Fixed2{0, 256}) > 0;
     struct Case { Fixed2 from, to; bool want; const char* what; };
     const Case cases[] = {{{0, 256}, {0, 0}, true, "an edge going up (a left edge)"},
                           {{0, 0}, {0, 256}, false, "an edge going down (a right edge)"},
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
         return "";
     });
     g.check(1, "a zero-area triangle covers nothing", []() -> std::string {
-        return raster::classify_coverage({0, 0}, {512, 512}, {1024, 1024}, {256, 256}) == Coverage::Degenerate
+        return raster::classify_coverage(Fixed2{0, 0}, Fixed2{512, 512}, Fixed2{1024, 1024}, Fixed2{256, 256}) == Coverage::Degenerate
                    ? ""
                    : lab::mistake("degenerate-covers", "a zero-area triangle is not rejected",
                                   "three collinear vertices, (0,0) (2,2) (4,4), must give Coverage::Degenerate: a line has no inside");

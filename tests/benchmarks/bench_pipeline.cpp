@@ -102,6 +102,7 @@ void BM_SetupAndBinning(benchmark::State& state) {
     std::uint64_t kept = 0;
     for (auto _ : state) {
         raster::Rasterizer r({1280, 720}, 64, nv, pool);
+        r.set_setup_isa(simd::available_isas().front());  // as a frame sets up: on this CPU's widest lanes
         r.draw(0, {clip, varyings, indices});
         const raster::Bins bins = raster::bin_triangles(r.triangles(), grid);
         kept = r.stats().binned;

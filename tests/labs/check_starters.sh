@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/labs/lab06_raster" "$tmp/engine/raster"
 grep lab06_raster "$root/labs/labs.txt" >"$tmp/labs/labs.txt"
 cp "$root/engine/raster/coverage_rules.cpp" "$tmp/engine/raster/"
-sed 's|^\(std::int64_t edge_function.*\)$|\1\n    // TODO 1: (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x), in integers.|' \
+sed 's|^\(Int edge_function.*\)$|\1\n    // TODO 1: (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x), in integers.|' \
   "$root/labs/lab06_raster/coverage_rules.cpp" >"$tmp/labs/lab06_raster/coverage_rules.cpp"
 out=$("$tool" --starters "$tmp/labs/labs.txt" "$tmp")
 rc=$?

@@ -145,8 +145,13 @@ public:
         frame.report.varyings = layout.names;
         const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive || targets.occlusion || targets.material;
 
+        // Setup and the visibility phase run on lanes, or one triangle and pixel at a time
+        // under --break-pixel, --threads 0 and --scalar-shaders, as a debugger steps through them.
+        const std::optional<simd::Isa> isa = vector_isa(frame.settings, "gbuffer");
         raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool, &frame.memory);
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
+        rasterizer.set_setup_isa(isa);
+        frame.report.shader_paths.emplace_back("triangle_setup", simd::path_name(isa));
         std::vector<shaders::GBufferUniforms> uniforms;
         const shaders::BrdfModel brdf = frame_brdf(frame.scene, frame.settings);
         for (const MeshInstance& inst : frame.scene.instances)
@@ -187,8 +192,7 @@ public:
                  " triangle(s) with a NaN or infinite vertex position were dropped");
         frame.report.triangles = {stats.submitted, stats.culled, stats.clipped, stats.binned, stats.nonfinite};
         const BreakAt stop = break_at(frame.settings, "gbuffer");
-        const std::optional<simd::Isa> isa = vector_isa(frame.settings, "gbuffer");  // none under --break-pixel
-        frame.report.shader_paths.emplace_back("gbuffer_visibility", isa ? simd::isa_name(*isa) : "scalar");
+        frame.report.shader_paths.emplace_back("gbuffer_visibility", simd::path_name(isa));
         auto fragment = [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
             const shaders::GBufferFragmentIn<float> in = layout.interpolate(f, u.textured());
