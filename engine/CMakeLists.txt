@@ -29,6 +29,7 @@ add_library(tessera_engine_objects OBJECT
   scene/sphere_grid.cpp
   scene/scene_source.cpp
   raster/clipper.cpp
+  raster/corner_batch.cpp
   raster/setup.cpp
   raster/setup_batch.cpp
   raster/setup_list.cpp

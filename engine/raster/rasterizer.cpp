@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "raster/clipper.hpp"
+#include "raster/corner_batch.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/setup_batch.hpp"
 
@@ -48,11 +49,6 @@ WorkItems plan_items(const std::vector<DrawCall>& calls) {
     if (!w.segments.empty()) w.first.push_back(w.segments.size());
     return w;
 }
-
-// A vertex inside every clip plane that to_window still refuses. The guard band admits none;
-// the bit keeps setup's rule as it was per triangle: such a triangle has zero area.
-constexpr Outcode kUnsnappableBit = kNonFiniteBit << 1;
-static_assert((kUnsnappableBit & (kClipPlaneBits | kFrustumSideBits | kNonFiniteBit)) == 0);
 
 // The heap bytes of a block's two arrays at these sizes (heap_bytes: the allocator's rounding).
 std::uint64_t block_bytes(std::size_t triangles, std::size_t floats) {
@@ -193,15 +189,16 @@ void Rasterizer::compute_corners(const std::vector<DrawCall>& calls, const std::
                                  WindowVertex* window) const {
     constexpr std::size_t kVertexRun = 8192;
     const std::size_t vertices = first_vertex.back();
-    const ClipPlanes planes = clip_planes();
     pool_.parallel_for((vertices + kVertexRun - 1) / kVertexRun, [&](std::size_t r) {
-        std::size_t d = static_cast<std::size_t>(std::upper_bound(first_vertex.begin(), first_vertex.end(), r * kVertexRun) - first_vertex.begin()) - 1;
-        for (std::size_t v = r * kVertexRun; v < std::min(vertices, (r + 1) * kVertexRun); ++v) {
-            while (v >= first_vertex[d + 1]) ++d;
-            const glm::vec4& clip = calls[d].input.clip[v - first_vertex[d]];
-            Outcode code = outcode(clip, planes);
-            if (!(code & (kClipPlaneBits | kNonFiniteBit)) && !to_window(clip, viewport_, window[v])) code |= kUnsnappableBit;
-            codes[v] = code;
+        const std::size_t end = std::min(vertices, (r + 1) * kVertexRun);
+        std::size_t v = r * kVertexRun;
+        std::size_t d = static_cast<std::size_t>(std::upper_bound(first_vertex.begin(), first_vertex.end(), v) - first_vertex.begin()) - 1;
+        // The run's vertices of each draw it meets, on lanes where the frame has an instruction set.
+        while (v < end) {
+            while (v >= first_vertex[d + 1]) ++d;  // (past draws without vertices)
+            const std::size_t stop = std::min(end, first_vertex[d + 1]);
+            set_up_corners(setup_isa_, {calls[d].input.clip.data() + (v - first_vertex[d]), stop - v, clip_planes(), viewport_, codes + v, window + v});
+            v = stop;
         }
     });
 }

@@ -75,8 +75,9 @@ public:
     void execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
                          std::optional<simd::Isa> isa = {});
 
-    // With an instruction set, draw() sets triangles up on its lanes (setup_batch.hpp); without,
-    // one at a time, as a debugger steps through it. The same set-up triangles either way.
+    // With an instruction set, draw() computes the vertices' outcodes and window vertices and
+    // sets the triangles up on its lanes (corner_batch.hpp, setup_batch.hpp); without, one at a
+    // time, as a debugger steps through them. The same set-up triangles either way.
     void set_setup_isa(std::optional<simd::Isa> isa) { setup_isa_ = isa; }
     void set_depth_func(DepthFunc f) { depth_func_ = f; }
     // Off: fragments are depth-tested but do not write depth (glDepthMask(GL_FALSE)), as a

@@ -1,29 +1,15 @@
 #include "raster/setup.hpp"
 
-#include <cmath>
-
-#include "raster/fixed_point.hpp"
+#include "raster/corner_terms.hpp"
 #include "raster/setup_terms.hpp"
 
 namespace tessera::raster {
-namespace {
 
-std::int64_t snap(double window) { return static_cast<std::int64_t>(std::nearbyint(window * static_cast<double>(kSubpixelScale))); }
-
-}  // namespace
-
+// One vertex: corner_terms.hpp's arithmetic on double.
 bool to_window(const glm::vec4& clip, const Viewport& vp, WindowVertex& out) {
-    const double inv_w = 1.0 / static_cast<double>(clip.w);
-    const double nx = clip.x * inv_w, ny = clip.y * inv_w, nz = clip.z * inv_w;
-    const double wx = (nx * 0.5 + 0.5) * vp.width, wy = (0.5 - ny * 0.5) * vp.height;  // window y points down
-    // The clipper guarantees w > 0 and window coordinates inside the guard band, within
-    // +-2^15 pixels (fixed_point.hpp); this keeps a caller that skipped it from converting
-    // NaN or a value past the 16.8 format's range to an integer (undefined behaviour).
-    if (!(std::fabs(wx) < kMaxWindowCoordinate) || !(std::fabs(wy) < kMaxWindowCoordinate) || !std::isfinite(nz)) return false;
-    out.x = static_cast<std::int32_t>(snap(wx));
-    out.y = static_cast<std::int32_t>(snap(wy));
-    out.z = static_cast<float>(vp.reversed_depth ? nz : nz * 0.5 + 0.5);
-    out.inv_w = static_cast<float>(inv_w);
+    const WindowTerms<double> t = window_of(widen(clip), vp);
+    if (!t.ok) return false;
+    out = {static_cast<std::int32_t>(t.x), static_cast<std::int32_t>(t.y), static_cast<float>(t.z), static_cast<float>(t.inv_w)};
     return true;
 }
 

@@ -3,35 +3,19 @@
 // simd::I64<W>, W at a time (each simd/kernels_<isa>.cpp, with its kLanes64).
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
 #include "raster/setup_batch.hpp"
 #include "raster/setup_list.hpp"
 #include "raster/setup_terms.hpp"
+#include "simd/lanes.hpp"
 
 namespace tessera::raster {
 inline namespace TESSERA_ISA_NAMESPACE {
 
-template <class Int> inline constexpr int kLanesOf = static_cast<int>(sizeof(Int) / sizeof(std::int64_t));
-
-// Lane l of a value or of a mask; for one triangle, the value itself.
-template <class Int>
-inline std::int64_t lane(const Int& v, int l) {
-    if constexpr (kLanesOf<Int> == 1) return (void)l, v;
-    else return v[l];
-}
-// The value whose lane l is v[l].
-template <class Int>
-inline Int from_lanes(const std::int64_t (&v)[kLanesOf<Int>]) {
-    Int x;
-    std::memcpy(&x, v, sizeof x);
-    return x;
-}
-
 // One lane's terms, as set_up_terms<std::int64_t> gives them for that lane's triangle.
 template <class Int>
 inline SetupTerms<std::int64_t> lane_terms(const SetupTerms<Int>& s, int l) {
-    if constexpr (kLanesOf<Int> == 1) {
+    if constexpr (simd::kLanesOf64<Int> == 1) {
         return (void)l, s;
     } else {
         SetupTerms<std::int64_t> o;
@@ -45,7 +29,7 @@ inline SetupTerms<std::int64_t> lane_terms(const SetupTerms<Int>& s, int l) {
 
 template <class Int>
 SetupBatchCount set_up_batch_lanes(const SetupBatch& b, SetupTriangle* out) {
-    constexpr int W = kLanesOf<Int>;
+    constexpr int W = simd::kLanesOf64<Int>;
     SetupBatchCount n;
     for (int first = 0; first < b.count; first += W) {
         // Lane l holds primitive first + l; lanes past the batch's end repeat its last one.
@@ -60,10 +44,10 @@ SetupBatchCount set_up_batch_lanes(const SetupBatch& b, SetupTriangle* out) {
             }
         }
         Point<Int> p[3];
-        for (int k = 0; k < 3; ++k) p[k] = {from_lanes<Int>(x[k]), from_lanes<Int>(y[k])};
+        for (int k = 0; k < 3; ++k) p[k] = {simd::from_lanes<Int>(x[k]), simd::from_lanes<Int>(y[k])};
         const SetupTerms<Int> s = set_up_terms(p[0], p[1], p[2], b.viewport, b.cull, b.front);
         for (int l = 0; l < W && first + l < b.count; ++l) {
-            const auto result = static_cast<SetupResult>(lane(s.result, l));
+            const auto result = static_cast<SetupResult>(simd::lane(s.result, l));
             if (result == SetupResult::ZeroArea || result == SetupResult::BackFacing) ++n.culled;
             if (result != SetupResult::Ok) continue;
             const SetupTerms<std::int64_t> one = lane_terms(s, l);

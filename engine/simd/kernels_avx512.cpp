@@ -1,6 +1,7 @@
 // The rasterizer's vectorised visibility kernels and triangle setup, and the frame check's row
 // test, compiled for avx512, 16 lanes (compile flags: engine/CMakeLists.txt).
 #include "pipeline/frame_check_rules.hpp"
+#include "raster/corner_batch_lanes.hpp"
 #include "raster/setup_batch_lanes.hpp"
 #include "simd/coverage_wide_isa.hpp"
 
@@ -15,5 +16,7 @@ bool any_bad_row_avx512(check::RuleId rule, int channels, const float* p, int n)
 raster::SetupBatchCount set_up_batch_avx512(const raster::SetupBatch& b, raster::SetupTriangle* out) {
     return raster::set_up_batch_lanes<I64<kLanes64>>(b, out);
 }
+
+void set_up_corners_avx512(const raster::CornerRun& run) { raster::set_up_corners_lanes<D64<kLanes64>>(run); }
 
 }  // namespace tessera::simd

@@ -54,6 +54,21 @@ inline constexpr int kLanes64 = 4;
 inline constexpr int kLanes64 = 2;
 #endif
 
+// The lanes of V, 64-bit lanes or one std::int64_t or double; lane l of a V (of a scalar, the
+// value itself); and the V whose lanes are e[0], e[1], ...: what code written once over the
+// lane type (the rasterizer's front end) needs to move between its lanes and memory.
+template <class V> inline constexpr int kLanesOf64 = static_cast<int>(sizeof(V) / 8);
+template <class V>
+inline auto lane(const V& v, int l) {
+    if constexpr (std::is_arithmetic_v<V>) return (void)l, v;
+    else return v[l];
+}
+template <class V, class E, std::size_t N>
+inline V from_lanes(const E (&e)[N]) {
+    static_assert(sizeof(V) == sizeof e);
+    return [&]<std::size_t... L>(std::index_sequence<L...>) { return V{e[L]...}; }(std::make_index_sequence<N>());
+}
+
 // A comparison of lanes gives -1 (all bits set) where true and 0 where false: the masks that
 // the type-generic select, any and all below take.
 

@@ -1,14 +1,20 @@
-// Triangle setup on lanes (raster/setup_batch.hpp, lab 6's rules instantiated for 64-bit
-// lanes) against setup_triangle, one triangle at a time: for every instruction set this CPU
-// runs, the same triangles kept, in the same order, byte for byte, and the same count culled,
-// on random batches of every length (zero-area, collinear, back-facing, off-screen, huge and
-// pixel-centred corners, both windings, every cull mode and front face).
+// The front end on lanes against the same code one at a time, for every instruction set this
+// CPU runs. Triangle setup (raster/setup_batch.hpp, lab 6's rules instantiated for 64-bit
+// lanes) against setup_triangle: the same triangles kept, in the same order, byte for byte,
+// and the same count culled, on random batches of every length (zero-area, collinear,
+// back-facing, off-screen, huge and pixel-centred corners, both windings, every cull mode and
+// front face). The per-vertex outcodes and window vertices (raster/corner_batch.hpp) against
+// outcode and to_window: NaN, infinite, w <= 0, huge and guard-band vertices, and window
+// coordinates exactly halfway between two sub-pixel steps (rounded to even).
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/rng.hpp"
+#include "raster/corner_batch.hpp"
 #include "raster/setup_batch.hpp"
 #include "raster/setup_list.hpp"
 #include "simd/dispatch.hpp"
@@ -94,6 +100,61 @@ TEST(SetupBatch, LanesSetUpWhatSetupTriangleDoesByteForByte) {
     EXPECT_GT(batches, 400);
     EXPECT_GT(kept_total, 1000);
     EXPECT_GT(culled_total, 1000);
+}
+
+TEST(SetupBatch, CornersOnLanesEqualOutcodeAndToWindow) {
+    const raster::Viewport vp{64, 48, false};
+    const raster::ClipPlanes planes{4.0f, 4.0f, false};
+    Pcg32 rng(11);
+    std::vector<glm::vec4> clip;
+    const float specials[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                              0.0f, -0.0f, 1e-30f, 1e30f, -1e30f};
+    for (int i = 0; i < 5000; ++i) {
+        const int kind = static_cast<int>(rng.next_u32() % 5);
+        glm::vec4 v;
+        if (kind == 0) {  // halfway between two sub-pixel steps: x (or y) = m / 16384 - 1 at w = 1, 64 x 48 pixels
+            v = glm::vec4(static_cast<float>(rng.next_u32() % 32768) / 16384.0f - 1.0f, static_cast<float>(rng.next_u32() % 24576) / 12288.0f - 1.0f,
+                          rng.next_float() * 2.0f - 1.0f, 1.0f);
+        } else if (kind == 1) {  // one special coordinate
+            v = glm::vec4(rng.next_float(), rng.next_float(), rng.next_float(), 1.0f + rng.next_float());
+            v[static_cast<int>(rng.next_u32() % 4)] = specials[rng.next_u32() % 8];
+        } else {  // anywhere from inside the viewport to past the guard band, either side of w = 0
+            const float r = kind == 2 ? 1.0f : (kind == 3 ? 6.0f : 1e6f);
+            v = glm::vec4((rng.next_float() * 2.0f - 1.0f) * r, (rng.next_float() * 2.0f - 1.0f) * r, (rng.next_float() * 2.2f - 1.1f) * r,
+                          rng.next_float() * 2.0f - (kind == 4 ? 1.0f : 0.2f));
+        }
+        clip.push_back(v);
+    }
+    // The scalar functions' answers.
+    std::vector<raster::Outcode> want_codes;
+    std::vector<raster::WindowVertex> want_window(clip.size());
+    int snapped = 0;
+    for (std::size_t i = 0; i < clip.size(); ++i) {
+        raster::Outcode code = raster::outcode(clip[i], planes);
+        if (!(code & (raster::kClipPlaneBits | raster::kNonFiniteBit))) {
+            if (raster::to_window(clip[i], vp, want_window[i])) ++snapped;
+            else code |= raster::kUnsnappableBit;
+        }
+        want_codes.push_back(code);
+    }
+    EXPECT_GT(snapped, 1000);
+    std::vector<simd::Isa> isas = simd::available_isas();
+    for (std::size_t path = 0; path <= isas.size(); ++path) {
+        const std::optional<simd::Isa> isa = path == 0 ? std::nullopt : std::optional<simd::Isa>(isas[path - 1]);
+        std::vector<raster::Outcode> codes(clip.size());
+        std::vector<raster::WindowVertex> window(clip.size());
+        // Runs of every length, so that every lane count of the last group occurs.
+        for (std::size_t first = 0, n = 1; first < clip.size(); first += n, n = n % 19 + 1) {
+            n = std::min(n, clip.size() - first);
+            raster::set_up_corners(isa, {clip.data() + first, n, planes, vp, codes.data() + first, window.data() + first});
+        }
+        for (std::size_t i = 0; i < clip.size(); ++i) {
+            ASSERT_EQ(codes[i], want_codes[i]) << simd::path_name(isa) << ", vertex " << i;
+            if (!(codes[i] & (raster::kClipPlaneBits | raster::kNonFiniteBit | raster::kUnsnappableBit))) {
+                ASSERT_EQ(std::memcmp(&window[i], &want_window[i], sizeof(raster::WindowVertex)), 0) << simd::path_name(isa) << ", vertex " << i;
+            }
+        }
+    }
 }
 
 }  // namespace

@@ -145,13 +145,14 @@ public:
         frame.report.varyings = layout.names;
         const bool shade = targets.position || targets.normal || targets.albedo || targets.emissive || targets.occlusion || targets.material;
 
-        // Setup and the visibility phase run on lanes, or one triangle and pixel at a time
-        // under --break-pixel, --threads 0 and --scalar-shaders, as a debugger steps through them.
+        // The front end (outcodes, window vertices, setup) and the visibility phase run on
+        // lanes, or one vertex, triangle and pixel at a time under --break-pixel, --threads 0
+        // and --scalar-shaders, as a debugger steps through them.
         const std::optional<simd::Isa> isa = vector_isa(frame.settings, "gbuffer");
         raster::Rasterizer rasterizer({w, h, reversed}, frame.settings.tile, layout.count, frame.pool, &frame.memory);
         rasterizer.set_depth_func(reversed ? raster::DepthFunc::Greater : raster::DepthFunc::Less);
         rasterizer.set_setup_isa(isa);
-        frame.report.shader_paths.emplace_back("triangle_setup", simd::path_name(isa));
+        frame.report.shader_paths.emplace_back("front_end", simd::path_name(isa));
         std::vector<shaders::GBufferUniforms> uniforms;
         const shaders::BrdfModel brdf = frame_brdf(frame.scene, frame.settings);
         for (const MeshInstance& inst : frame.scene.instances)
