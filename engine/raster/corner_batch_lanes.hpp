@@ -34,8 +34,9 @@ void set_up_corners_lanes(const CornerRun& r) {
                 if (!simd::lane(t.ok, l))
                     k |= kUnsnappableBit;
                 else
-                    r.window[first + static_cast<std::size_t>(l)] = {static_cast<std::int32_t>(simd::lane(t.x, l)), static_cast<std::int32_t>(simd::lane(t.y, l)),
-                                                                     static_cast<float>(simd::lane(t.z, l)), static_cast<float>(simd::lane(t.inv_w, l))};
+                    r.window[first + static_cast<std::size_t>(l)] = {
+                        static_cast<std::int32_t>(simd::lane(t.x, l)), static_cast<std::int32_t>(simd::lane(t.y, l)),
+                        static_cast<float>(simd::lane(t.z, l)), static_cast<float>(simd::lane(t.inv_w, l))};
             }
             r.codes[first + static_cast<std::size_t>(l)] = k;
         }

@@ -106,7 +106,8 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
     // stores of the same bytes, a store-forwarding stall: docs/performance.md, step 30). Only
     // clipping fans outgrow the scratch's 2048 triangles: it doubles, old and new held for a moment.
     auto room = [&](std::size_t n) -> SetupTriangle* {
-        if (o.triangles.size() + n > o.triangles.capacity()) w.grow(std::max(o.triangles.capacity() * 2, o.triangles.size() + n), o.varyings.capacity());
+        if (o.triangles.size() + n > o.triangles.capacity())
+            w.grow(std::max(o.triangles.capacity() * 2, o.triangles.size() + n), o.varyings.capacity());
         return o.triangles.data() + o.triangles.size();
     };
     // The triangles inside every clip plane are set up kSetupBatch at a time, on lanes where the
@@ -172,8 +173,10 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
                 w.grow(o.triangles.capacity(), std::max<std::size_t>(2 * o.varyings.capacity(), 64 * 3 * nv));
             t.corners = kClippedCorners | static_cast<std::uint32_t>(o.varyings.size());
             float* corners = o.varyings.extend(3 * nv);
-            for (int c = 0; c < 3; ++c)
-                for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(c) * nv + j] = polygon.varyings[polygon.in[fan[order[c]]].varyings + j];
+            for (int c = 0; c < 3; ++c) {
+                const float* from = polygon.varyings.data() + polygon.in[fan[order[c]]].varyings;
+                for (std::size_t j = 0; j < nv; ++j) corners[static_cast<std::size_t>(c) * nv + j] = from[j];
+            }
             rebase_periodic(corners, nv, in.periodic);
             o.triangles.extend(1);
         }
@@ -197,7 +200,8 @@ void Rasterizer::compute_corners(const std::vector<DrawCall>& calls, const std::
         while (v < end) {
             while (v >= first_vertex[d + 1]) ++d;  // (past draws without vertices)
             const std::size_t stop = std::min(end, first_vertex[d + 1]);
-            set_up_corners(setup_isa_, {calls[d].input.clip.data() + (v - first_vertex[d]), stop - v, clip_planes(), viewport_, codes + v, window + v});
+            const glm::vec4* clip = calls[d].input.clip.data() + (v - first_vertex[d]);
+            set_up_corners(setup_isa_, {clip, stop - v, clip_planes(), viewport_, codes + v, window + v});
             v = stop;
         }
     });
