@@ -38,7 +38,7 @@ Coverage classify_coverage(Point<Int> v0, Point<Int> v1, Point<Int> v2, Point<In
     // TODO 5: Coverage::Inside when the sample is strictly inside all three edges, or on an
     // edge that the top-left rule gives to this triangle; Coverage::FillRuleTie when it is on
     // an edge the rule gives to the neighbour; Coverage::Outside otherwise. Edge i runs from
-    // vertex i+1 to vertex i+2 (mod 3), the order setup.cpp and the grader use.
+    // vertex i+1 to vertex i+2 (mod 3), the order setup_terms.hpp and the grader use.
     (void)v0, (void)v1, (void)v2, (void)sample;
     return Coverage::Inside;  // placeholder: every sample in the bounding box is covered
 }
