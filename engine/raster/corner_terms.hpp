@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "raster/clipper.hpp"
+#include "raster/coverage_rules.hpp"
 #include "raster/fixed_point.hpp"
 #include "raster/setup.hpp"
 #include "simd/isa_namespace.hpp"
@@ -18,10 +19,9 @@
 namespace tessera::raster {
 inline namespace TESSERA_ISA_NAMESPACE {
 
-// A comparison's result, and the integer of the same width: bool and std::int64_t for one
-// vertex, 64-bit integer lanes for W.
-template <class Double> using DoubleMask = decltype(Double{} < Double{});
-template <class Double> using DoubleInt = std::conditional_t<std::is_same_v<Double, double>, std::int64_t, DoubleMask<Double>>;
+// The integer as wide as Double: std::int64_t for one vertex, 64-bit integer lanes for W (a
+// comparison of either gives MaskOf<Double>, coverage_rules.hpp).
+template <class Double> using DoubleInt = std::conditional_t<std::is_same_v<Double, double>, std::int64_t, MaskOf<Double>>;
 
 // A clip-space vertex, its float coordinates widened to double (exactly).
 template <class Double>
@@ -67,13 +67,13 @@ inline Double frustum_side(int side, const ClipCoordinates<Double>& v) {
 }
 
 // Whether a value is finite: x - x is 0 for every finite x and NaN for NaN and the infinities.
-template <class Double> inline DoubleMask<Double> finite(Double x) { return x - x == 0.0; }
+template <class Double> inline MaskOf<Double> finite(Double x) { return x - x == 0.0; }
 
 // The vertex's outcode (clipper.hpp), as an integer per lane.
 template <class Double>
 inline DoubleInt<Double> outcode_of(const ClipCoordinates<Double>& v, const ClipPlanes& planes) {
     const DoubleInt<Double> none{};
-    const DoubleMask<Double> all_finite = finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w);
+    const MaskOf<Double> all_finite = finite(v.x) && finite(v.y) && finite(v.z) && finite(v.w);
     DoubleInt<Double> code = all_finite ? none : none + kNonFiniteBit;
     // !(d >= 0) also counts NaN as outside.
     for (int i = 0; i < kClipPlaneCount; ++i) code |= !(clip_distance(i, v, planes) >= 0.0) ? none + (1 << i) : none;
@@ -93,7 +93,7 @@ inline Double round_even(Double x) {
 // (window y points down), for a vertex with w > 0.
 template <class Double>
 struct WindowTerms {
-    DoubleMask<Double> ok;  // false where it cannot be snapped (NaN, or past kMaxWindowCoordinate)
+    MaskOf<Double> ok;  // false where it cannot be snapped (NaN, or past kMaxWindowCoordinate)
     Double x, y;            // snapped, 16.8 fixed point (integers; 0 where not ok)
     Double z;               // window depth
     Double inv_w;

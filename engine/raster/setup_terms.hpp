@@ -11,6 +11,7 @@
 #include "raster/fixed_point.hpp"
 #include "raster/setup.hpp"
 #include "simd/isa_namespace.hpp"
+#include "simd/lanes.hpp"
 
 namespace tessera::raster {
 // (Named per instruction set, as every inline template compiled for one: isa_namespace.hpp.)
@@ -20,9 +21,6 @@ inline namespace TESSERA_ISA_NAMESPACE {
 // is <= v: ceil((v - 128) / 256) and floor((v - 128) / 256), by arithmetic shifts.
 template <class Int> inline Int first_pixel(Int v) { return (v - kHalfPixel + (kSubpixelScale - 1)) >> kSubpixelBits; }
 template <class Int> inline Int last_pixel(Int v) { return (v - kHalfPixel) >> kSubpixelBits; }
-
-template <class Int> inline Int lower(Int a, Int b) { return b < a ? b : a; }
-template <class Int> inline Int upper(Int a, Int b) { return a < b ? b : a; }
 
 // What setup decides of a triangle from its three snapped corners (a, b, c), one per lane.
 template <class Int>
@@ -48,8 +46,9 @@ SetupTerms<Int> set_up_terms(Point<Int> a, Point<Int> b, Point<Int> c, const Vie
     const MaskOf<Int> back = cull == CullMode::Back ? !s.front_facing : MaskOf<Int>{};
     // The bounds are the same in either order of the corners.
     const Int none{}, right = none + (vp.width - 1), bottom = none + (vp.height - 1);
-    s.x0 = upper(first_pixel(lower(lower(a.x, b.x), c.x)), none), s.x1 = lower(last_pixel(upper(upper(a.x, b.x), c.x)), right);
-    s.y0 = upper(first_pixel(lower(lower(a.y, b.y), c.y)), none), s.y1 = lower(last_pixel(upper(upper(a.y, b.y), c.y)), bottom);
+    using simd::max, simd::min;  // (type-generic: one value or lanes)
+    s.x0 = max(first_pixel(min(min(a.x, b.x), c.x)), none), s.x1 = min(last_pixel(max(max(a.x, b.x), c.x)), right);
+    s.y0 = max(first_pixel(min(min(a.y, b.y), c.y)), none), s.y1 = min(last_pixel(max(max(a.y, b.y), c.y)), bottom);
     const MaskOf<Int> outside = s.x0 > s.x1 || s.y0 > s.y1;
     s.result = zero ? none + static_cast<int>(SetupResult::ZeroArea)
                : back  ? none + static_cast<int>(SetupResult::BackFacing)
