@@ -74,8 +74,8 @@ struct GBufferVertexOutput {
 
 GBufferVertexOutput gbuffer_vertex(const GBufferVertexInput& in, const GBufferUniforms& u);
 
-// The fragment shader's input, for one pixel (Float = float) or W pixels of one triangle's run
-// of a row (the triangle, hence front_facing, is the same for every lane). uv_dx and uv_dy are
+// The fragment shader's input, for one pixel (Float = float) or W adjacent pixels of a row
+// (their triangles face the same way, so front_facing is the same for every lane). uv_dx and uv_dy are
 // the UV's change one pixel right and one row down (GLSL's dFdx(uv), dFdy(uv)), which the
 // texture unit turns into a mip level.
 template <class Float>
@@ -113,22 +113,59 @@ struct GBufferTargets {
     ImageRG32F* material = nullptr;
 };
 
+// Where each varying is in a triangle's corners (the pass's layout; -1 = not interpolated).
+struct GBufferSlots {
+    int position = -1, normal = -1, uv = -1, color0 = -1, tangent = -1;
+};
+
+// The fragment shader's inputs for a span of one row's pixels x .. x + n - 1, one array per
+// component, pixel x + i at index i. Only the inputs the draw reads are written and read.
+struct GBufferSpanInputs {
+    int x = 0;
+    float* view_position[3] = {};
+    float* view_normal[3] = {};
+    float* uv[2] = {};
+    float* uv_dx[2] = {};
+    float* uv_dy[2] = {};
+    float* color0[4] = {};
+    float* view_tangent[4] = {};
+};
+
 // A run of pixels x .. x + count - 1 of row y that one triangle covers: its perspective-correct
-// barycentric weights per pixel and the triangle's corner varyings (3 x stride floats), with
-// the layout's slots (-1 = not interpolated).
+// barycentric weights per pixel and the triangle's corner varyings (3 x stride floats).
 struct GBufferRun {
     int x = 0, y = 0, count = 0;
     bool front_facing = true;
     const float* w[3] = {};           // `count` weights each
     const float* corners = nullptr;
     int stride = 0;
-    int position = -1, normal = -1, uv = -1, color0 = -1, tangent = -1;
-    TriangleGradients gradients;  // for the UV's derivatives, where uv >= 0
+    GBufferSlots slots;
+    TriangleGradients gradients;  // for the UV's derivatives, where the draw is textured
 };
 
-// The fragment shader over a run, one pixel (Float = float) or W at a time, and the stores.
+// Adjacent pixels of one row, owned by triangles of one draw that face the same way, shaded as
+// one: a GPU packs the quads of several small triangles into one warp the same way.
+struct GBufferSpan {
+    int x = 0, y = 0, count = 0;
+    bool front_facing = true;
+    GBufferSlots slots;
+    GBufferSpanInputs inputs;  // interpolated, each run at its place (gbuffer_interpolate)
+};
+
+// A run that is a span of its own: interpolated and shaded at once, W pixels (or one) at a
+// time, and stored.
 template <class Float>
 void gbuffer_run(const GBufferRun& run, const GBufferUniforms& u, const GBufferTargets& out);
+
+// The rasterizer's interpolation of a run's pixels into the inputs of the span it is part of,
+// one pixel (Float = float) or W at a time.
+template <class Float>
+void gbuffer_interpolate(const GBufferRun& run, const GBufferUniforms& u, const GBufferSpanInputs& to);
+
+// The fragment shader over a span whose inputs are interpolated, one pixel (Float = float) or
+// W at a time, whichever triangle each pixel belongs to, and the stores.
+template <class Float>
+void gbuffer_shade(const GBufferSpan& span, const GBufferUniforms& u, const GBufferTargets& out);
 
 // Alpha MASK's test (glTF 3.9.4): whether the fragment covers its pixel, its alpha (the
 // fragment shader's albedo.a) at least the cutoff. The visibility phase asks it of each

@@ -8,8 +8,9 @@
 //  2. Shading: each pixel the tile covers runs the sink once, for its final owner, with the
 //     barycentrics and varyings rasterize_tile would have computed for that fragment; each
 //     run of pixels it does not cover runs `background(x, y, count)`, which writes the
-//     targets' clear values there. The
-//     targets are thus written once per pixel, never cleared first and then overwritten.
+//     targets' clear values there. The targets are thus written once per pixel, never
+//     cleared first and then overwritten. On lanes, a row's runs of small triangles may be
+//     shaded together (SpanSink), as a GPU packs several triangles' quads into one warp.
 //
 // The sink therefore sees exactly the last fragment rasterize_tile would have passed at each
 // pixel, with the same bits, and never the fragments overdraw would have overwritten. This is
@@ -19,6 +20,7 @@
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "raster/tile_raster.hpp"
@@ -28,7 +30,7 @@
 namespace tessera::raster {
 
 // A run of pixels on one row that one triangle owns, with their perspective-correct weights
-// (the bits shade_point would give), for a sink that shades a whole run at once.
+// (the bits shade_point would give).
 struct FragmentRun {
     const SetupTriangle* triangle = nullptr;
     int x = 0, y = 0, count = 0;   // pixels x .. x + count - 1 of row y
@@ -37,11 +39,30 @@ struct FragmentRun {
     const float* corners = nullptr;  // the triangle's corner varyings, 3 x varying count floats
 };
 
-// A sink that may take whole runs: shade_run returns false to have the run shaded pixel by
-// pixel instead (e.g. a draw the run shader does not handle).
+// The most floats per pixel a span sink keeps of its inputs (its kSpanInputs), and where it
+// keeps them: `inputs` arrays of `stride` floats each, pixel x + i at index i of every one.
+constexpr int kMaxSpanInputs = 24;
+struct SpanScratch {
+    float* data = nullptr;
+    int stride = 0;
+    int x = 0;
+
+    float* input(int k) const { return data + static_cast<std::ptrdiff_t>(k) * stride; }
+};
+
+// A sink that shades spans, on lanes: adjacent runs of a row whose triangles it lets share
+// one (joins: the second may follow the first) are handed to add_run one by one, in order,
+// each to put its interpolated inputs at its place in the scratch; then shade_span shades the
+// span's pixels together, as a GPU packs the quads of several small triangles into one warp.
+// A span of one run goes to shade_run instead, which interpolates in registers as it shades.
+// On the 1 M-triangle grid a run is 2.6 pixels on average, and a span 25.
 template <class Sink>
-concept RunSink = requires(const Sink& s, const FragmentRun& r) {
-    { s.shade_run(r) } -> std::same_as<bool>;
+concept SpanSink = requires(const Sink& s, const FragmentRun& r, const SetupTriangle& t, const SpanScratch& scratch) {
+    requires std::remove_cvref_t<Sink>::kSpanInputs <= kMaxSpanInputs;
+    { s.joins(t, t) } -> std::same_as<bool>;
+    s.shade_run(r);
+    s.add_run(r, scratch);
+    s.shade_span(scratch, t, 0, 0);  // the span's first triangle, row y, pixel count
 };
 
 // The perspective-correct fragment of triangle t at pixel (x, y), as rasterize_tile makes it
@@ -117,10 +138,147 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
     }
 }
 
+// A run of one row's pixels that one triangle owns, and where its corner varyings are.
+struct RowRun {
+    std::uint32_t index = 0;
+    int x = 0, count = 0;
+    const float* corners = nullptr;
+};
+
+// What the shading phase keeps per thread for a row of `width` pixels: its runs, their corners,
+// a run's three barycentric weights per column and a span's inputs.
+struct RowScratch {
+    std::vector<RowRun> runs;
+    std::vector<float> corners, weights, inputs;
+
+    void reserve(int width, std::size_t varyings, int span_inputs) {
+        const auto w = static_cast<std::size_t>(width);
+        runs.reserve(w);
+        corners.resize(w * 3 * varyings);
+        weights.resize(3 * w);
+        inputs.resize(static_cast<std::size_t>(span_inputs) * w);
+    }
+};
+
 // What rasterize_tile_visible keeps per thread for tiles of size s: an owner index per pixel
-// and the row's three barycentric weights per column (the thread_local vectors below).
+// and a row's scratch (the thread_local vectors below).
 constexpr std::uint64_t tile_scratch_bytes(TileSize s) {
-    return sizeof(std::uint32_t) * std::uint64_t(s.width) * std::uint64_t(s.height) + 3 * sizeof(float) * std::uint64_t(s.width);
+    const std::uint64_t w = std::uint64_t(s.width);
+    return sizeof(std::uint32_t) * w * std::uint64_t(s.height) + sizeof(RowRun) * w +
+           (3 * kMaxVaryings + 3 + kMaxSpanInputs) * sizeof(float) * w;
+}
+
+// Phase 2 for one row, one pixel at a time (the scalar instantiation a debugger steps through).
+template <class Background, class Sink>
+void shade_row_pixels(const TileRect& rect, int y, const std::uint32_t* owner_row, const SetupList& triangles,
+                      const ImageR32F& depth, Background& background, const Sink& sink) {
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    const auto nv = static_cast<std::size_t>(triangles.varying_count());
+    float interpolated[kMaxVaryings], gathered[3 * kMaxVaryings];
+    std::uint32_t last = kNone;
+    double inv_area = 0.0;
+    const float* v = nullptr;
+    for (int x = rect.x0; x < rect.x1;) {
+        const std::uint32_t index = owner_row[x - rect.x0];
+        if (index == kNone) {
+            int end = x + 1;
+            while (end < rect.x1 && owner_row[end - rect.x0] == kNone) ++end;
+            background(x, y, end - x);
+            x = end;
+            continue;
+        }
+        const SetupTriangle& t = triangles.triangle(index);
+        if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area), v = triangles.corners(index, t, gathered);
+        sink(shade_point(t, inv_area, x, y, depth.at(x, y), v, nv, interpolated));
+        ++x;
+    }
+}
+
+// The perspective-correct weights of a run's pixels, on lanes (simd::barycentrics_row), into w.
+inline void run_weights(const SetupTriangle& t, int x, int y, int count, simd::Isa isa, float* w, std::size_t stride) {
+    simd::BarycentricRow row;
+    const std::int64_t px = x * kSubpixelScale + kHalfPixel, py = y * kSubpixelScale + kHalfPixel;
+    for (int k = 0; k < 3; ++k) {
+        row.edge[k] = edge_value(t, k, px, py);
+        row.step[k] = -(t.y[(k + 2) % 3] - t.y[(k + 1) % 3]) * kSubpixelScale;
+        row.inv_w[k] = t.inv_w[k];
+        row.w[k] = w + static_cast<std::size_t>(k) * stride;
+    }
+    row.inv_area = 1.0 / static_cast<double>(t.area);
+    row.count = count;
+    simd::barycentrics_row(isa, row);
+}
+
+// The row's runs, each with its corners (the pixels nothing covers are written as background
+// on the way). The corners are read from the draws' vertex outputs by index, a chain of
+// dependent loads: fetched in a loop of their own, the runs' chains may overlap.
+template <class Background>
+void find_runs(const TileRect& rect, int y, const std::uint32_t* owner_row, const SetupList& triangles, Background& background,
+               RowScratch& s) {
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    s.runs.clear();
+    for (int x = rect.x0; x < rect.x1;) {
+        const std::uint32_t index = owner_row[x - rect.x0];
+        int end = x + 1;
+        while (end < rect.x1 && owner_row[end - rect.x0] == index) ++end;
+        if (index == kNone) background(x, y, end - x);
+        else s.runs.push_back({index, x, end - x, nullptr});
+        x = end;
+    }
+    const auto nv = static_cast<std::size_t>(triangles.varying_count());
+    for (std::size_t r = 0; r < s.runs.size(); ++r) {
+        RowRun& run = s.runs[r];
+        run.corners = triangles.corners(run.index, triangles.triangle(run.index), s.corners.data() + r * 3 * nv);
+    }
+}
+
+// The end of the span from run r: the runs after it that adjoin it and that the sink joins to
+// it, where each is shorter than the shader's lanes (a longer one fills them on its own; on
+// the Cornell box's large triangles, packing such runs made the G-buffer 1.06x slower).
+template <class Sink>
+std::size_t span_end(const std::vector<RowRun>& runs, std::size_t r, const SetupList& triangles, const Sink& sink, int lanes) {
+    std::size_t end = r + 1;
+    if (runs[r].count >= lanes) return end;
+    const SetupTriangle& first = triangles.triangle(runs[r].index);
+    while (end < runs.size() && runs[end].x == runs[end - 1].x + runs[end - 1].count && runs[end].count < lanes &&
+           sink.joins(first, triangles.triangle(runs[end].index)))
+        ++end;
+    return end;
+}
+
+// Phase 2 for one row, on lanes: its runs, then each run's weights, handed to the sink run by
+// run, or, where it shades spans, span by span.
+template <class Background, class Sink>
+void shade_row_runs(const TileRect& rect, int y, const std::uint32_t* owner_row, const SetupList& triangles,
+                    const ImageR32F& depth, simd::Isa isa, Background& background, const Sink& sink, RowScratch& s) {
+    find_runs(rect, y, owner_row, triangles, background, s);
+    const auto stride = static_cast<std::size_t>(rect.x1 - rect.x0);
+    const float* w[3] = {s.weights.data(), s.weights.data() + stride, s.weights.data() + 2 * stride};
+    SpanScratch scratch{s.inputs.data(), rect.x1 - rect.x0, 0};
+    for (std::size_t r = 0; r < s.runs.size();) {
+        std::size_t end = r + 1;
+        if constexpr (SpanSink<Sink>) end = span_end(s.runs, r, triangles, sink, simd::float_lanes(isa));
+        scratch.x = s.runs[r].x;
+        for (std::size_t k = r; k < end; ++k) {
+            const RowRun& run = s.runs[k];
+            const SetupTriangle& t = triangles.triangle(run.index);
+            run_weights(t, run.x, y, run.count, isa, s.weights.data(), stride);
+            const FragmentRun fragments{&t, run.x, y, run.count, {w[0], w[1], w[2]}, &depth.at(run.x, y), run.corners};
+            if constexpr (SpanSink<Sink>) {
+                if (end == r + 1) sink.shade_run(fragments);
+                else sink.add_run(fragments, scratch);
+            } else {
+                float interpolated[kMaxVaryings];
+                for (int i = 0; i < run.count; ++i)
+                    sink(make_fragment(t, run.x + i, y, depth.at(run.x + i, y), w[0][i], w[1][i], w[2][i], run.corners,
+                                       static_cast<std::size_t>(triangles.varying_count()), interpolated));
+            }
+        }
+        if constexpr (SpanSink<Sink>)
+            if (end > r + 1)
+                sink.shade_span(scratch, triangles.triangle(s.runs[r].index), y, s.runs[end - 1].x + s.runs[end - 1].count - scratch.x);
+        r = end;
+    }
 }
 
 template <class Background, class Sink>
@@ -141,55 +299,16 @@ void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t>
                          tested ? triangles.corners(index, t, gathered) : nullptr, nv);
     }
 
-    float interpolated[kMaxVaryings];
-    std::uint32_t last = kNone;
-    double inv_area = 0.0;
-    const float* v = nullptr;
-    thread_local std::vector<float> weights;
-    weights.resize(3 * static_cast<std::size_t>(stride));
+    thread_local RowScratch scratch;
+    if (isa) {
+        int span_inputs = 0;
+        if constexpr (SpanSink<Sink>) span_inputs = std::remove_cvref_t<Sink>::kSpanInputs;
+        scratch.reserve(stride, nv, span_inputs);
+    }
     for (int y = rect.y0; y < rect.y1; ++y) {
         const std::uint32_t* owner_row = owner.data() + static_cast<std::ptrdiff_t>(y - rect.y0) * stride;
-        for (int x = rect.x0; x < rect.x1;) {
-            const std::uint32_t index = owner_row[x - rect.x0];
-            if (index == kNone) {
-                int end = x + 1;
-                while (end < rect.x1 && owner_row[end - rect.x0] == kNone) ++end;
-                background(x, y, end - x);
-                x = end;
-                continue;
-            }
-            const SetupTriangle& t = triangles.triangle(index);
-            if (index != last) last = index, inv_area = 1.0 / static_cast<double>(t.area), v = triangles.corners(index, t, gathered);
-            if (!isa) {
-                sink(shade_point(t, inv_area, x, y, depth.at(x, y), v, nv, interpolated));
-                ++x;
-                continue;
-            }
-            // The run of pixels this triangle owns: its weights on vectors, then one sink call each.
-            int end = x + 1;
-            while (end < rect.x1 && owner_row[end - rect.x0] == index) ++end;
-            simd::BarycentricRow row;
-            const std::int64_t px = x * kSubpixelScale + kHalfPixel, py = y * kSubpixelScale + kHalfPixel;
-            for (int k = 0; k < 3; ++k) {
-                row.edge[k] = edge_value(t, k, px, py);
-                row.step[k] = -(t.y[(k + 2) % 3] - t.y[(k + 1) % 3]) * kSubpixelScale;
-                row.inv_w[k] = t.inv_w[k];
-                row.w[k] = weights.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(stride);
-            }
-            row.inv_area = inv_area;
-            row.count = end - x;
-            simd::barycentrics_row(*isa, row);
-            if constexpr (RunSink<Sink>) {
-                const FragmentRun run{&t, x, y, row.count, {row.w[0], row.w[1], row.w[2]}, &depth.at(x, y), v};
-                if (sink.shade_run(run)) {
-                    x = end;
-                    continue;
-                }
-            }
-            for (int i = 0; i < row.count; ++i)
-                sink(make_fragment(t, x + i, y, depth.at(x + i, y), row.w[0][i], row.w[1][i], row.w[2][i], v, nv, interpolated));
-            x = end;
-        }
+        if (isa) shade_row_runs(rect, y, owner_row, triangles, depth, *isa, background, sink, scratch);
+        else shade_row_pixels(rect, y, owner_row, triangles, depth, background, sink);
     }
 }
 

@@ -77,9 +77,7 @@ void resolve_rect_lanes(const CoverageRect& r) {
         std::uint32_t* owner = r.owner + y * r.owner_stride;
         for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
             const I covered = ((e[0] + r.bias[0]) >= 0) & ((e[1] + r.bias[1]) >= 0) & ((e[2] + r.bias[2]) >= 0) & (lane < (r.count - x));
-            bool any = false;
-            for (int l = 0; l < W; ++l) any |= covered[l] != 0;
-            if (!any) continue;
+            if (!any(covered)) continue;
             const D b0 = __builtin_convertvector(e[0], D) * r.inv_area, b1 = __builtin_convertvector(e[1], D) * r.inv_area,
                     b2 = __builtin_convertvector(e[2], D) * r.inv_area;
             const F z = __builtin_convertvector(b0 * z0 + b1 * z1 + b2 * z2, F);

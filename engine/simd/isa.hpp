@@ -10,6 +10,7 @@ namespace tessera::simd {
 // Named by their 32-bit lane counts; the 64-bit paths (coverage_wide) use half as many lanes.
 // Avx512x16 needs AVX-512F and DQ.
 enum class Isa { Sse2x4, Avx2x8, Avx512x16 };
+constexpr int float_lanes(Isa isa) { return isa == Isa::Avx512x16 ? 16 : isa == Isa::Avx2x8 ? 8 : 4; }
 
 // Instruction sets this build has a path for and this CPU runs, widest first.
 std::vector<Isa> available_isas();

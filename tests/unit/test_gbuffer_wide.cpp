@@ -1,5 +1,5 @@
-// The G-buffer fragment shader's lane instantiations (shaders_cpp/gbuffer.cpp, on a triangle's
-// run of a row) against its scalar instantiation: bit for bit for every run length and
+// The G-buffer fragment shader's lane instantiations (shaders_cpp/gbuffer.cpp, on a span of a
+// row that runs of several triangles share) against its scalar instantiation: bit for bit for every run length and
 // instruction set this CPU has, with zero, tiny, huge and NaN normals and the double-sided
 // flip; and whole frames, lanes against --scalar-shaders, with overlapping, back-facing,
 // emissive, textured, metal-rough and normal-mapped draws.
@@ -36,7 +36,10 @@ std::vector<float> corners_with_normals(Pcg32& rng, const glm::vec3 normal[3]) {
     return c;
 }
 
-void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners, bool flip, int count, Pcg32& rng,
+// A span of `count` pixels that runs of several triangles (1 to 5 pixels each, their own
+// corners) share, interpolated run by run and shaded as one span, against the scalar shader
+// on each pixel's own triangle.
+void expect_row_matches_shader(simd::Isa isa, const glm::vec3 normals[3], bool flip, int count, int x0, Pcg32& rng,
                                const std::string& what) {
     std::vector<float> w[3];
     for (int i = 0; i < count; ++i) {
@@ -44,34 +47,59 @@ void expect_row_matches_shader(simd::Isa isa, const std::vector<float>& corners,
         if (i % 7 == 3) a = 1.0f, b = 0.0f;  // on a corner
         w[0].push_back(a), w[1].push_back(b), w[2].push_back(1.0f - a - b);
     }
-    ImageRGBA32F position(count, 1);
-    ImageRGB32F normal(count, 1);
-    ImageRGBA8 albedo(count, 1);
+    std::vector<std::vector<float>> corners;  // each run's
+    std::vector<int> run_of;                  // each pixel's run
+    while (static_cast<int>(run_of.size()) < count) {
+        corners.push_back(corners_with_normals(rng, normals));
+        const int length = 1 + static_cast<int>(rng.next_u32() % 5);
+        for (int i = 0; i < length && static_cast<int>(run_of.size()) < count; ++i) run_of.push_back(static_cast<int>(corners.size()) - 1);
+    }
+    ImageRGBA32F position(x0 + count, 1);
+    ImageRGB32F normal(x0 + count, 1);
+    ImageRGBA8 albedo(x0 + count, 1);
     shaders::GBufferUniforms u;
     u.double_sided = flip;
     u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
-    const shaders::GBufferRun run{0, 0, count, !flip, {w[0].data(), w[1].data(), w[2].data()}, corners.data(), kStride, 0, 3, -1, -1, -1, {}};
+    const shaders::GBufferSlots slots{0, 3, -1, -1, -1};
+    const int stride = count;
+    std::vector<float> inputs(6 * static_cast<std::size_t>(stride), std::numeric_limits<float>::quiet_NaN());
+    shaders::GBufferSpanInputs in;
+    in.x = x0;
+    for (int c = 0; c < 3; ++c) in.view_position[c] = &inputs[static_cast<std::size_t>(c * stride)];
+    for (int c = 0; c < 3; ++c) in.view_normal[c] = &inputs[static_cast<std::size_t>((3 + c) * stride)];
     const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
-    simd::with_lane_type(isa, [&]<class Float>() { shaders::gbuffer_run<Float>(run, u, targets); });
+    simd::with_lane_type(isa, [&]<class Float>() {
+        for (int i = 0; i < count;) {
+            int end = i + 1;
+            while (end < count && run_of[static_cast<std::size_t>(end)] == run_of[static_cast<std::size_t>(i)]) ++end;
+            const std::vector<float>& c = corners[static_cast<std::size_t>(run_of[static_cast<std::size_t>(i)])];
+            const shaders::GBufferRun run{x0 + i, 0, end - i, !flip, {&w[0][static_cast<std::size_t>(i)], &w[1][static_cast<std::size_t>(i)],
+                                          &w[2][static_cast<std::size_t>(i)]}, c.data(), kStride, slots, {}};
+            shaders::gbuffer_interpolate<Float>(run, u, in);
+            i = end;
+        }
+        shaders::gbuffer_shade<Float>({x0, 0, count, !flip, slots, in}, u, targets);
+    });
 
     raster::SetupTriangle t;
     t.front_facing = !flip;
     float interpolated[raster::kMaxVaryings];
     for (int i = 0; i < count; ++i) {
-        const raster::Fragment f = raster::make_fragment(t, i, 0, 0.5f, w[0][static_cast<std::size_t>(i)],
+        const std::vector<float>& c = corners[static_cast<std::size_t>(run_of[static_cast<std::size_t>(i)])];
+        const raster::Fragment f = raster::make_fragment(t, x0 + i, 0, 0.5f, w[0][static_cast<std::size_t>(i)],
                                                          w[1][static_cast<std::size_t>(i)], w[2][static_cast<std::size_t>(i)],
-                                                         corners.data(), kStride, interpolated);
+                                                         c.data(), kStride, interpolated);
         const shaders::GBufferVaryings v{{f.varyings[0], f.varyings[1], f.varyings[2]}, {f.varyings[3], f.varyings[4], f.varyings[5]}, {}};
         const shaders::GBufferFragmentOutput o = shaders::gbuffer_fragment({v, f.front_facing}, u);
         const glm::vec4 p(o.view_position, 1.0f);
-        ASSERT_EQ(std::memcmp(&position.at(i, 0), &p, sizeof p), 0)
+        ASSERT_EQ(std::memcmp(&position.at(x0 + i, 0), &p, sizeof p), 0)
             << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count;
-        ASSERT_EQ(std::memcmp(&normal.at(i, 0), &o.view_normal, sizeof o.view_normal), 0)
-            << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count << ": (" << normal.at(i, 0).x
-            << ", " << normal.at(i, 0).y << ", " << normal.at(i, 0).z << ") against ("
+        ASSERT_EQ(std::memcmp(&normal.at(x0 + i, 0), &o.view_normal, sizeof o.view_normal), 0)
+            << what << " " << simd::isa_name(isa) << " pixel " << i << " of " << count << ": (" << normal.at(x0 + i, 0).x
+            << ", " << normal.at(x0 + i, 0).y << ", " << normal.at(x0 + i, 0).z << ") against ("
             << o.view_normal.x << ", " << o.view_normal.y << ", " << o.view_normal.z << ")";
         const glm::u8vec4 a(unorm8(linear_to_srgb(o.albedo.r)), unorm8(linear_to_srgb(o.albedo.g)), unorm8(linear_to_srgb(o.albedo.b)), unorm8(o.albedo.a));
-        ASSERT_EQ(albedo.at(i, 0), a) << what << " " << simd::isa_name(isa) << " pixel " << i;
+        ASSERT_EQ(albedo.at(x0 + i, 0), a) << what << " " << simd::isa_name(isa) << " pixel " << i;
     }
 }
 
@@ -97,7 +125,7 @@ TEST(GBufferWide, EqualsTheScalarShaderBitForBit) {
         for (const Normals& c : cases)
             for (const bool flip : {false, true})
                 for (int count = 1; count <= 37; ++count)
-                    expect_row_matches_shader(isa, corners_with_normals(rng, c.n), flip, count, rng, c.name);
+                    expect_row_matches_shader(isa, c.n, flip, count, count % 5, rng, c.name);
 }
 
 // A frame with a back-facing double-sided quad, an emissive quad in front of part of it, a

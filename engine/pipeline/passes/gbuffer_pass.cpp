@@ -41,23 +41,50 @@ void clear_targets(const shaders::GBufferTargets& t, int x, int y, int count) {
     clear_run(t.material, x, y, count, glm::vec2(0.0f, 1.0f));
 }
 
-// The tile loop's sink on the fast path: each run of pixels one triangle owns goes to the
-// fragment shader's lane instantiation (shaders_cpp/gbuffer.cpp), which interpolates the
-// varyings it needs from the corners, shades and stores.
+// The tile loop's sink on the fast path: spans of a row's pixels that triangles of one draw
+// own, facing the same way, go to the fragment shader's lane instantiation
+// (shaders_cpp/gbuffer_entry.inl): each triangle's run is interpolated into the span's inputs,
+// then the span is shaded and stored, W pixels at a time whichever triangle owns each.
 template <class Float, class Fragment>
-struct GBufferRunSink {
-    const Fragment& fragment;  // one fragment at a time: never called while shade_run takes every run
+struct GBufferSpanSink {
+    static constexpr int kSpanInputs = 20;  // position 3, normal 3, uv and its derivatives 6, color0 4, tangent 4
+    const Fragment& fragment;  // one fragment at a time: never called while spans take every run
     const std::vector<shaders::GBufferUniforms>& uniforms;
     const VaryingLayout& layout;
     const shaders::GBufferTargets& targets;
 
     void operator()(const raster::Fragment& f) const { fragment(f); }
-    bool shade_run(const raster::FragmentRun& r) const {
-        shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count,
-                                layout.position, layout.normal, layout.uv, layout.color0, layout.tangent, {}};
+    bool joins(const raster::SetupTriangle& a, const raster::SetupTriangle& b) const {
+        return a.draw == b.draw && a.front_facing == b.front_facing;
+    }
+    void shade_run(const raster::FragmentRun& r) const { shaders::gbuffer_run<Float>(run_of(r), uniforms[r.triangle->draw], targets); }
+    void add_run(const raster::FragmentRun& r, const raster::SpanScratch& s) const {
+        shaders::gbuffer_interpolate<Float>(run_of(r), uniforms[r.triangle->draw], inputs(s));
+    }
+    void shade_span(const raster::SpanScratch& s, const raster::SetupTriangle& first, int y, int count) const {
+        const shaders::GBufferSpan span{s.x, y, count, first.front_facing, slots(), inputs(s)};
+        shaders::gbuffer_shade<Float>(span, uniforms[first.draw], targets);
+    }
+
+private:
+    shaders::GBufferRun run_of(const raster::FragmentRun& r) const {
+        shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count, slots(), {}};
         if (layout.uv >= 0 && uniforms[r.triangle->draw].textured()) run.gradients = raster::triangle_gradients(*r.triangle);
-        shaders::gbuffer_run<Float>(run, uniforms[r.triangle->draw], targets);
-        return true;
+        return run;
+    }
+    shaders::GBufferSlots slots() const { return {layout.position, layout.normal, layout.uv, layout.color0, layout.tangent}; }
+    static shaders::GBufferSpanInputs inputs(const raster::SpanScratch& s) {
+        shaders::GBufferSpanInputs in;
+        in.x = s.x;
+        int k = 0;
+        for (float*& c : in.view_position) c = s.input(k++);
+        for (float*& c : in.view_normal) c = s.input(k++);
+        for (float*& c : in.uv) c = s.input(k++);
+        for (float*& c : in.uv_dx) c = s.input(k++);
+        for (float*& c : in.uv_dy) c = s.input(k++);
+        for (float*& c : in.color0) c = s.input(k++);
+        for (float*& c : in.view_tangent) c = s.input(k++);
+        return in;
     }
 };
 
@@ -65,16 +92,38 @@ struct GBufferRunSink {
 // only where the fragment shader's alpha reaches the cutoff (shaders::gbuffer_covers), asked
 // before the depth write. Every sink of the pass goes through this, the depth-only one too.
 template <class Inner>
+constexpr int span_inputs_of() {
+    if constexpr (raster::SpanSink<Inner>) return Inner::kSpanInputs;
+    else return 0;
+}
+
+template <class Inner>
 struct MaskedSink {
     const Inner& inner;
     const std::vector<shaders::GBufferUniforms>& uniforms;
     const VaryingLayout& layout;
 
+    static constexpr int kSpanInputs = span_inputs_of<Inner>();
     void operator()(const raster::Fragment& f) const { inner(f); }
-    bool shade_run(const raster::FragmentRun& r) const
-        requires raster::RunSink<Inner>
+    bool joins(const raster::SetupTriangle& a, const raster::SetupTriangle& b) const
+        requires raster::SpanSink<Inner>
     {
-        return inner.shade_run(r);
+        return inner.joins(a, b);
+    }
+    void shade_run(const raster::FragmentRun& r) const
+        requires raster::SpanSink<Inner>
+    {
+        inner.shade_run(r);
+    }
+    void add_run(const raster::FragmentRun& r, const raster::SpanScratch& s) const
+        requires raster::SpanSink<Inner>
+    {
+        inner.add_run(r, s);
+    }
+    void shade_span(const raster::SpanScratch& s, const raster::SetupTriangle& first, int y, int count) const
+        requires raster::SpanSink<Inner>
+    {
+        inner.shade_span(s, first, y, count);
     }
     bool tests_coverage(std::uint32_t draw) const { return uniforms[draw].alpha_mask; }
     bool covers(const raster::Fragment& f) const {
@@ -213,7 +262,7 @@ public:
             rasterizer.execute_visible(*b.depth, depth_clear, background, masked(fragment, uniforms, layout), isa);
         } else {
             simd::with_lane_type(isa, [&]<class Float>() {
-                const GBufferRunSink<Float, decltype(fragment)> sink{fragment, uniforms, layout, targets};
+                const GBufferSpanSink<Float, decltype(fragment)> sink{fragment, uniforms, layout, targets};
                 rasterizer.execute_visible(*b.depth, depth_clear, background, masked(sink, uniforms, layout), isa);
             });
         }
