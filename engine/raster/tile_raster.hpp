@@ -51,6 +51,14 @@ bool tests_coverage(const Sink& sink, std::uint32_t draw) {
     else return false;
 }
 
+// Whether the sink may test coverage for any draw at all: one that says it does not lets the
+// tile loop hand its whole list to the vectorised visibility kernel at once.
+template <class Sink>
+bool may_test_coverage(const Sink& sink) {
+    if constexpr (requires { { sink.tests_any_coverage() } -> std::same_as<bool>; }) return sink.tests_any_coverage();
+    else return CoverageTestingSink<Sink>;
+}
+
 template <class Sink>
 bool covers(const Sink& sink, const Fragment& f) {
     if constexpr (CoverageTestingSink<Sink>) return sink.covers(f);

@@ -79,15 +79,14 @@ inline Fragment shade_point(const SetupTriangle& t, double inv_area, int x, int 
     return make_fragment(t, x, y, depth, w0, w1, w2, v, nv, interpolated);
 }
 
-// Phase 1 for one triangle: coverage and depth test over its part of the tile; the pixels it
-// wins get `owner` = index. With an instruction set, its rows run vectorised, in one call
-// (simd/coverage_wide.hpp), with the same result. `covers`, where given, is the fragment
+// Phase 1 for one triangle, one pixel at a time: coverage and depth test over its part of the
+// tile; the pixels it wins get `owner` = index. `covers`, where given, is the fragment
 // shader's own test (alpha MASK), asked of each fragment that passes the depth test, with the
-// fragment shade_point makes; such a triangle runs one pixel at a time.
+// fragment shade_point makes. (The vectorised kernel, simd/coverage_wide.hpp, gives the same
+// result for a triangle without one.)
 template <class Covers>
 void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_t index, DepthFunc depth_func,
-                      ImageR32F& depth, std::uint32_t* owner, const simd::Isa* isa, const Covers* covers, const float* v,
-                      std::size_t nv) {
+                      ImageR32F& depth, std::uint32_t* owner, const Covers* covers, const float* v, std::size_t nv) {
     const int x0 = std::max<int>(t.min_x, rect.x0), x1 = std::min<int>(t.max_x + 1, rect.x1);
     const int y0 = std::max<int>(t.min_y, rect.y0), y1 = std::min<int>(t.max_y + 1, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
@@ -96,25 +95,6 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
     for (int i = 0; i < 3; ++i) step[i] = -(t.y[(i + 2) % 3] - t.y[(i + 1) % 3]) * kSubpixelScale;
     const int stride = rect.x1 - rect.x0;
     const std::int64_t px0 = x0 * kSubpixelScale + kHalfPixel;
-    if (isa && covers == nullptr) {
-        simd::CoverageRect r;
-        const std::int64_t py0 = y0 * kSubpixelScale + kHalfPixel;
-        for (int i = 0; i < 3; ++i) {
-            r.edge[i] = edge_value(t, i, px0, py0), r.step[i] = step[i], r.bias[i] = t.bias[i], r.z[i] = t.z[i];
-            r.step_y[i] = (t.x[(i + 2) % 3] - t.x[(i + 1) % 3]) * kSubpixelScale;  // edge_value's slope in y
-        }
-        r.inv_area = inv_area;
-        r.count = x1 - x0;
-        r.rows = y1 - y0;
-        r.depth_func = depth_func == DepthFunc::Less ? 0 : (depth_func == DepthFunc::Greater ? 1 : 2);
-        r.depth = &depth.at(x0, y0);
-        r.depth_stride = depth.width();
-        r.owner = owner + static_cast<std::ptrdiff_t>(y0 - rect.y0) * stride + (x0 - rect.x0);
-        r.owner_stride = stride;
-        r.index = index;
-        simd::resolve_rect(*isa, r);
-        return;
-    }
     for (int y = y0; y < y1; ++y) {
         const std::int64_t py = y * kSubpixelScale + kHalfPixel;
         std::int64_t e[3] = {edge_value(t, 0, px0, py), edge_value(t, 1, px0, py), edge_value(t, 2, px0, py)};
@@ -291,12 +271,20 @@ void rasterize_tile_visible(const TileRect& rect, std::span<const std::uint32_t>
     const auto nv = static_cast<std::size_t>(triangles.varying_count());
     const auto test = [&sink](const Fragment& f) { return covers(sink, f); };
     float gathered[3 * kMaxVaryings];  // the corners of the triangle at hand (SetupList::corners)
-    for (const std::uint32_t index : list) {
-        const SetupTriangle& t = triangles.triangle(index);
-        // Only a fragment shader's own coverage test reads the corners before shading.
-        const bool tested = tests_coverage(sink, t.draw);
-        resolve_triangle(rect, t, index, depth_func, depth, owner.data(), isa, tested ? &test : nullptr,
-                         tested ? triangles.corners(index, t, gathered) : nullptr, nv);
+    simd::CoverageList lanes{rect.x0, rect.y0, rect.x1, rect.y1, list, &triangles,
+                             depth_func == DepthFunc::Less ? 0 : (depth_func == DepthFunc::Greater ? 1 : 2),
+                             depth.data(), depth.width(), owner.data()};
+    if (isa && !may_test_coverage(sink)) {
+        simd::resolve_list(*isa, lanes);  // the whole list in one call
+    } else {
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const SetupTriangle& t = triangles.triangle(list[i]);
+            // Only a fragment shader's own coverage test reads the corners before shading.
+            const bool tested = tests_coverage(sink, t.draw);
+            if (isa && !tested) lanes.refs = list.subspan(i, 1), simd::resolve_list(*isa, lanes);
+            else resolve_triangle(rect, t, list[i], depth_func, depth, owner.data(), tested ? &test : nullptr,
+                                  tested ? triangles.corners(list[i], t, gathered) : nullptr, nv);
+        }
     }
 
     thread_local RowScratch scratch;

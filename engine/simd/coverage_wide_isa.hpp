@@ -93,6 +93,14 @@ void resolve_rect_lanes(const CoverageRect& r) {
 }
 
 template <int W>
+void resolve_list_lanes(const CoverageList& l) {
+    for (const std::uint32_t ref : l.refs) {
+        CoverageRect r;
+        if (coverage_rect(l, l.triangles->triangle(ref), ref, r)) resolve_rect_lanes<W>(r);
+    }
+}
+
+template <int W>
 void barycentrics_row_lanes(const BarycentricRow& r) {
     using I = typename Wide64<W>::I;
     using D = typename Wide64<W>::D;

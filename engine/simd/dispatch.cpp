@@ -7,9 +7,9 @@
 
 namespace tessera::simd {
 
-void resolve_rect_sse2(const CoverageRect& rect);
-void resolve_rect_avx2(const CoverageRect& rect);
-void resolve_rect_avx512(const CoverageRect& rect);
+void resolve_list_sse2(const CoverageList& list);
+void resolve_list_avx2(const CoverageList& list);
+void resolve_list_avx512(const CoverageList& list);
 void barycentrics_row_sse2(const BarycentricRow& row);
 void barycentrics_row_avx2(const BarycentricRow& row);
 void barycentrics_row_avx512(const BarycentricRow& row);
@@ -36,13 +36,13 @@ std::string isa_name(Isa isa) {
     return "sse2x4";
 }
 
-void resolve_rect(Isa isa, const CoverageRect& rect) {
+void resolve_list(Isa isa, const CoverageList& list) {
     switch (isa) {
-        case Isa::Avx512x16: return resolve_rect_avx512(rect);
-        case Isa::Avx2x8: return resolve_rect_avx2(rect);
+        case Isa::Avx512x16: return resolve_list_avx512(list);
+        case Isa::Avx2x8: return resolve_list_avx2(list);
         case Isa::Sse2x4: break;
     }
-    resolve_rect_sse2(rect);
+    resolve_list_sse2(list);
 }
 
 void barycentrics_row(Isa isa, const BarycentricRow& row) {

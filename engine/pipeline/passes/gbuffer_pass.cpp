@@ -102,6 +102,7 @@ struct MaskedSink {
     const Inner& inner;
     const std::vector<shaders::GBufferUniforms>& uniforms;
     const VaryingLayout& layout;
+    bool any_masked = true;
 
     static constexpr int kSpanInputs = span_inputs_of<Inner>();
     void operator()(const raster::Fragment& f) const { inner(f); }
@@ -126,6 +127,7 @@ struct MaskedSink {
         inner.shade_span(s, first, y, count);
     }
     bool tests_coverage(std::uint32_t draw) const { return uniforms[draw].alpha_mask; }
+    bool tests_any_coverage() const { return any_masked; }
     bool covers(const raster::Fragment& f) const {
         const shaders::GBufferUniforms& u = uniforms[f.draw];
         return shaders::gbuffer_covers(layout.interpolate(f, u.textured()), u);
@@ -134,7 +136,7 @@ struct MaskedSink {
 
 template <class Inner>
 MaskedSink<Inner> masked(const Inner& inner, const std::vector<shaders::GBufferUniforms>& u, const VaryingLayout& layout) {
-    return {inner, u, layout};
+    return {inner, u, layout, std::any_of(u.begin(), u.end(), [](const shaders::GBufferUniforms& d) { return d.alpha_mask; })};
 }
 
 class GBufferPass final : public Pass {
