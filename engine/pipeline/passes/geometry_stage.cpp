@@ -27,13 +27,19 @@ void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUnifo
     frame.pool.parallel_for(items.size(), [&](std::size_t k) {
         const auto [d, first] = items[k];
         const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
+        // The chunk's arrays, once: the compiler cannot keep them across the stores, which
+        // may alias any of them.
+        const bool uv = !mesh.uv0.empty(), colors = !mesh.colors0.empty(), tangents = !mesh.tangents.empty();
+        const shaders::GBufferUniforms& u = uniforms[d];
+        glm::vec4* const clip_out = clip[d].data();
+        float* const varyings_out = varyings[d].data();
         for (std::size_t i = first; i < std::min(mesh.positions.size(), first + kChunk); ++i) {
-            const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i], mesh.uv0.empty() ? glm::vec2(0.0f) : mesh.uv0[i],
-                                                 mesh.colors0.empty() ? glm::vec4(1.0f) : mesh.colors0[i],
-                                                 mesh.tangents.empty() ? glm::vec4(1.0f, 0.0f, 0.0f, 1.0f) : mesh.tangents[i]};
-            const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, uniforms[d]);
-            clip[d][i] = o.clip_position;
-            layout.pack(o.varyings, varyings[d].data() + i * nv);
+            const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i], uv ? mesh.uv0[i] : glm::vec2(0.0f),
+                                                 colors ? mesh.colors0[i] : glm::vec4(1.0f),
+                                                 tangents ? mesh.tangents[i] : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
+            const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, u);
+            clip_out[i] = o.clip_position;
+            layout.pack(o.varyings, varyings_out + i * nv);
         }
     });
 }
