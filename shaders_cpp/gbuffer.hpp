@@ -152,6 +152,10 @@ struct GBufferSpan {
     GBufferSpanInputs inputs;  // interpolated, each run at its place (gbuffer_interpolate)
 };
 
+// The fragment shader's input at the run's first pixel (one fragment at a time, scalar): the
+// rasterizer's interpolation of the inputs the draw reads, as the lane paths make them.
+GBufferFragmentIn<float> gbuffer_inputs(const GBufferRun& run, const GBufferUniforms& u);
+
 // A run that is a span of its own: interpolated and shaded at once, W pixels (or one) at a
 // time, and stored.
 template <class Float>

@@ -174,6 +174,14 @@ void shade_span(const GBufferSpan& sp, const GBufferUniforms& u, const GBufferTa
 
 }  // namespace
 
+// One pixel's inputs, as the lanes interpolate them, for the paths that shade one fragment at
+// a time (--threads 0, --break-pixel, alpha MASK's test, the blended surfaces).
+TESSERA_SCALAR_ONLY(GBufferFragmentIn<float> gbuffer_inputs(const GBufferRun& r, const GBufferUniforms& u) {
+    GBufferFragmentIn<float> in = run_inputs<float>(r, span_reads(r.slots, u), 0, 1);
+    in.front_facing = r.front_facing;
+    return in;
+})
+
 template <class Float>
 void gbuffer_interpolate(const GBufferRun& r, const GBufferUniforms& u, const GBufferSpanInputs& to) {
     constexpr int W = kWidth<Float>;

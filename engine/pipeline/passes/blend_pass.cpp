@@ -91,7 +91,7 @@ struct BlendSink {
     bool covers(const raster::Fragment& f) const { return f.front_facing || uniforms[draw_of[f.primitive]].double_sided; }
     void operator()(const raster::Fragment& f) const {
         const shaders::GBufferUniforms& u = uniforms[draw_of[f.primitive]];
-        const shaders::GBufferFragmentOut<float> o = shaders::gbuffer_fragment<float>(layout.interpolate(f, u.textured()), u);
+        const shaders::GBufferFragmentOut<float> o = shaders::gbuffer_fragment<float>(layout.interpolate(f, u), u);
         const shaders::SurfaceInputs<float> in{o.view_position, o.view_normal, o.albedo.xyz(), o.emissive, o.occlusion,
                                                o.material.x, o.material.y};
         const glm::vec3 colour = shaders::lighting_fragment<float>(in, lighting, nullptr);

@@ -62,17 +62,16 @@ struct GBufferSpanSink {
         shaders::gbuffer_interpolate<Float>(run_of(r), uniforms[r.triangle->draw], inputs(s));
     }
     void shade_span(const raster::SpanScratch& s, const raster::SetupTriangle& first, int y, int count) const {
-        const shaders::GBufferSpan span{s.x, y, count, first.front_facing, slots(), inputs(s)};
+        const shaders::GBufferSpan span{s.x, y, count, first.front_facing, layout.slots(), inputs(s)};
         shaders::gbuffer_shade<Float>(span, uniforms[first.draw], targets);
     }
 
 private:
     shaders::GBufferRun run_of(const raster::FragmentRun& r) const {
-        shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count, slots(), {}};
+        shaders::GBufferRun run{r.x, r.y, r.count, r.triangle->front_facing, {r.w[0], r.w[1], r.w[2]}, r.corners, layout.count, layout.slots(), {}};
         if (layout.uv >= 0 && uniforms[r.triangle->draw].textured()) run.gradients = raster::triangle_gradients(*r.triangle);
         return run;
     }
-    shaders::GBufferSlots slots() const { return {layout.position, layout.normal, layout.uv, layout.color0, layout.tangent}; }
     static shaders::GBufferSpanInputs inputs(const raster::SpanScratch& s) {
         shaders::GBufferSpanInputs in;
         in.x = s.x;
@@ -130,7 +129,7 @@ struct MaskedSink {
     bool tests_any_coverage() const { return any_masked; }
     bool covers(const raster::Fragment& f) const {
         const shaders::GBufferUniforms& u = uniforms[f.draw];
-        return shaders::gbuffer_covers(layout.interpolate(f, u.textured()), u);
+        return shaders::gbuffer_covers(layout.interpolate(f, u), u);
     }
 };
 
@@ -247,7 +246,7 @@ public:
         frame.report.shader_paths.emplace_back("gbuffer_visibility", simd::path_name(isa));
         auto fragment = [&](const raster::Fragment& f) {
             const shaders::GBufferUniforms& u = uniforms[f.draw];
-            const shaders::GBufferFragmentIn<float> in = layout.interpolate(f, u.textured());
+            const shaders::GBufferFragmentIn<float> in = layout.interpolate(f, u);
             // One line: at --break-pixel, `finish` returns here and `step` enters the shader.
             const shaders::GBufferFragmentOut<float> o = (TESSERA_BREAK(stop, f.x, f.y), shaders::gbuffer_fragment<float>(in, u));
             shaders::gbuffer_store(targets, f.x, f.y, o);

@@ -32,31 +32,16 @@ struct VaryingLayout {
         if (color0 >= 0) for (int i = 0; i < 4; ++i) out[color0 + i] = v.color0[i];
         if (tangent >= 0) for (int i = 0; i < 4; ++i) out[tangent + i] = v.view_tangent[i];
     }
-    // The fragment shader's input, interpolated here from the corners with the rasterizer's
-    // formula (the same bits as Fragment::varyings): reading back the rasterizer's freshly
-    // stored array stalls on store-to-load forwarding, and most frames need only some of them.
-    shaders::GBufferFragmentIn<float> interpolate(const raster::Fragment& f, bool textured) const {
-        const auto n = static_cast<std::size_t>(count);
-        auto at = [&](int k) {
-            return raster::interpolate_varying(f.barycentric[0], f.barycentric[1], f.barycentric[2], f.corners, n, static_cast<std::size_t>(k));
-        };
-        shaders::GBufferFragmentIn<float> in{{0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f}, f.front_facing};
-        if (position >= 0) in.view_position = {at(position), at(position + 1), at(position + 2)};
-        if (normal >= 0) in.view_normal = {at(normal), at(normal + 1), at(normal + 2)};
-        if (uv >= 0 && textured) {
-            in.uv = {at(uv), at(uv + 1)};
-            const shaders::TriangleGradients g = raster::triangle_gradients(*f.triangle);
-            const float* c = f.corners;
-            auto d = [&](int k, const float (&dq)[3], float v) {
-                return shaders::interpolate_derivative(f.barycentric[0], f.barycentric[1], f.barycentric[2], dq, g.clip_w, c[k],
-                                                       c[count + k], c[2 * count + k], v);
-            };
-            in.uv_dx = {d(uv, g.dq_dx, in.uv.x), d(uv + 1, g.dq_dx, in.uv.y)};
-            in.uv_dy = {d(uv, g.dq_dy, in.uv.x), d(uv + 1, g.dq_dy, in.uv.y)};
-        }
-        if (color0 >= 0) in.color0 = {at(color0), at(color0 + 1), at(color0 + 2), at(color0 + 3)};
-        if (tangent >= 0) in.view_tangent = {at(tangent), at(tangent + 1), at(tangent + 2), at(tangent + 3)};
-        return in;
+    shaders::GBufferSlots slots() const { return {position, normal, uv, color0, tangent}; }
+    // The fragment shader's input at fragment f of a draw with uniforms u, interpolated from
+    // its corners by the shader's own input stage (shaders::gbuffer_inputs, the lanes' bits):
+    // reading back the rasterizer's freshly stored array stalls on store-to-load forwarding,
+    // and most frames need only some of them.
+    shaders::GBufferFragmentIn<float> interpolate(const raster::Fragment& f, const shaders::GBufferUniforms& u) const {
+        shaders::GBufferRun run{f.x, f.y, 1, f.front_facing, {&f.barycentric[0], &f.barycentric[1], &f.barycentric[2]}, f.corners,
+                                count, slots(), {}};
+        if (uv >= 0 && u.textured()) run.gradients = raster::triangle_gradients(*f.triangle);
+        return shaders::gbuffer_inputs(run, u);
     }
 };
 
