@@ -2,6 +2,9 @@
 // Stage 1, the geometry pass: a vertex shader that takes a mesh vertex to clip space and to
 // view space, and a fragment shader that writes the G-buffer (view-space position and
 // normal, albedo, emission, baked AO, metallic and roughness). View space is glTF's: right-handed, the camera looks down -Z.
+#include <cstddef>
+#include <type_traits>
+
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -129,6 +132,22 @@ struct GBufferSpanInputs {
     float* uv_dy[2] = {};
     float* color0[4] = {};
     float* view_tangent[4] = {};
+
+    // How many arrays that is, and the inputs whose arrays are kArrays consecutive stretches of
+    // `stride` floats from `data`, in the order above, for the span from pixel x.
+    static constexpr int kArrays = static_cast<int>(
+        std::extent_v<decltype(view_position)> + std::extent_v<decltype(view_normal)> + std::extent_v<decltype(uv)> +
+        std::extent_v<decltype(uv_dx)> + std::extent_v<decltype(uv_dy)> + std::extent_v<decltype(color0)> +
+        std::extent_v<decltype(view_tangent)>);
+    static GBufferSpanInputs over(float* data, std::ptrdiff_t stride, int x) {
+        GBufferSpanInputs in;
+        in.x = x;
+        const auto bind = [&](auto& arrays) {
+            for (float*& a : arrays) a = data, data += stride;
+        };
+        bind(in.view_position), bind(in.view_normal), bind(in.uv), bind(in.uv_dx), bind(in.uv_dy), bind(in.color0), bind(in.view_tangent);
+        return in;
+    }
 };
 
 // A run of pixels x .. x + count - 1 of row y that one triangle covers: its perspective-correct

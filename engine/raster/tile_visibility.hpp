@@ -40,14 +40,12 @@ struct FragmentRun {
 };
 
 // The most floats per pixel a span sink keeps of its inputs (its kSpanInputs), and where it
-// keeps them: `inputs` arrays of `stride` floats each, pixel x + i at index i of every one.
+// keeps them: kSpanInputs arrays of `stride` floats each from `data`, pixel x + i at index i.
 constexpr int kMaxSpanInputs = 24;
 struct SpanScratch {
     float* data = nullptr;
     int stride = 0;
-    int x = 0;
-
-    float* input(int k) const { return data + static_cast<std::ptrdiff_t>(k) * stride; }
+    int x = 0;  // the span's first pixel
 };
 
 // A sink that shades spans, on lanes: adjacent runs of a row whose triangles it lets share

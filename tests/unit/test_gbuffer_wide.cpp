@@ -61,12 +61,8 @@ void expect_row_matches_shader(simd::Isa isa, const glm::vec3 normals[3], bool f
     u.double_sided = flip;
     u.base_color = {0.2f, 0.4f, 0.6f, 0.8f};
     const shaders::GBufferSlots slots{0, 3, -1, -1, -1};
-    const int stride = count;
-    std::vector<float> inputs(6 * static_cast<std::size_t>(stride), std::numeric_limits<float>::quiet_NaN());
-    shaders::GBufferSpanInputs in;
-    in.x = x0;
-    for (int c = 0; c < 3; ++c) in.view_position[c] = &inputs[static_cast<std::size_t>(c * stride)];
-    for (int c = 0; c < 3; ++c) in.view_normal[c] = &inputs[static_cast<std::size_t>((3 + c) * stride)];
+    std::vector<float> inputs(shaders::GBufferSpanInputs::kArrays * static_cast<std::size_t>(count), std::numeric_limits<float>::quiet_NaN());
+    const shaders::GBufferSpanInputs in = shaders::GBufferSpanInputs::over(inputs.data(), count, x0);
     const shaders::GBufferTargets targets{&position, &normal, &albedo, nullptr};
     simd::with_lane_type(isa, [&]<class Float>() {
         for (int i = 0; i < count;) {

@@ -47,7 +47,7 @@ void clear_targets(const shaders::GBufferTargets& t, int x, int y, int count) {
 // then the span is shaded and stored, W pixels at a time whichever triangle owns each.
 template <class Float, class Fragment>
 struct GBufferSpanSink {
-    static constexpr int kSpanInputs = 20;  // position 3, normal 3, uv and its derivatives 6, color0 4, tangent 4
+    static constexpr int kSpanInputs = shaders::GBufferSpanInputs::kArrays;
     const Fragment& fragment;  // one fragment at a time: never called while spans take every run
     const std::vector<shaders::GBufferUniforms>& uniforms;
     const VaryingLayout& layout;
@@ -73,17 +73,7 @@ private:
         return run;
     }
     static shaders::GBufferSpanInputs inputs(const raster::SpanScratch& s) {
-        shaders::GBufferSpanInputs in;
-        in.x = s.x;
-        int k = 0;
-        for (float*& c : in.view_position) c = s.input(k++);
-        for (float*& c : in.view_normal) c = s.input(k++);
-        for (float*& c : in.uv) c = s.input(k++);
-        for (float*& c : in.uv_dx) c = s.input(k++);
-        for (float*& c : in.uv_dy) c = s.input(k++);
-        for (float*& c : in.color0) c = s.input(k++);
-        for (float*& c : in.view_tangent) c = s.input(k++);
-        return in;
+        return shaders::GBufferSpanInputs::over(s.data, s.stride, s.x);
     }
 };
 
