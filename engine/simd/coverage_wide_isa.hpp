@@ -58,46 +58,112 @@ inline void store_passed(float* depth, std::uint32_t* owner, F z, I32 index, I32
         }
 }
 
+// One triangle's constants on lanes, for the W pixels x0 + lane of a row: its three edge
+// functions' steps per row and per W pixels, the threshold each must reach (the fill rule's
+// bias as a bound: e + bias >= 0 is e >= -bias) and the depth plane's terms.
 template <int W>
-void resolve_rect_lanes(const CoverageRect& r) {
+struct TriangleLanes {
+    typename Wide64<W>::I step_y[3], step_w[3], inside[3];
+    typename Wide64<W>::D inv_area, z[3];
+};
+
+// Triangle t's constants, and its edge functions at pixels (x0 + lane, y0) in e (exact
+// integers: the row's first pixel by edge_value, the others by its slope).
+template <int W>
+inline void triangle_lanes(const raster::SetupTriangle& t, int x0, int y0, typename Wide64<W>::I (&e)[3], TriangleLanes<W>& v) {
+    using raster::kHalfPixel, raster::kSubpixelScale;
     using I = typename Wide64<W>::I;
+    using D = typename Wide64<W>::D;
+    const I lane = lanes64<W>();
+    const std::int64_t px = x0 * kSubpixelScale + kHalfPixel, py = y0 * kSubpixelScale + kHalfPixel;
+    for (int k = 0; k < 3; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        const std::int64_t step_x = std::int64_t{t.y[a] - t.y[b]} * kSubpixelScale;  // edge_value's slopes per pixel
+        e[k] = raster::edge_value(t, k, px, py) + lane * step_x;
+        v.step_w[k] = I{} + step_x * W;
+        v.step_y[k] = I{} + std::int64_t{t.x[b] - t.x[a]} * kSubpixelScale;
+        v.inside[k] = I{} - t.bias[k];
+        v.z[k] = D{} + static_cast<double>(t.z[k]);
+    }
+    v.inv_area = D{} + 1.0 / static_cast<double>(t.area);
+}
+
+// W pixels of a row: the edge tests, the depth interpolation (the scalar loop's order, so
+// the same bits) and the depth test, and the stores where a pixel passes. Lanes at or past
+// n (the row's end) are neither covered, read nor written.
+template <int W, int DepthFunc>
+inline void resolve_vector(const TriangleLanes<W>& t, const typename Wide64<W>::I (&e)[3], typename Wide64<W>::I live,
+                           float* depth, std::uint32_t* owner, typename Wide64<W>::I32 index, int n) {
     using D = typename Wide64<W>::D;
     using F = typename Wide64<W>::F;
     using I32 = typename Wide64<W>::I32;
+    const auto covered = (e[0] >= t.inside[0]) & (e[1] >= t.inside[1]) & (e[2] >= t.inside[2]) & live;
+    const D b0 = __builtin_convertvector(e[0], D) * t.inv_area, b1 = __builtin_convertvector(e[1], D) * t.inv_area,
+            b2 = __builtin_convertvector(e[2], D) * t.inv_area;
+    const F z = __builtin_convertvector(b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2], F);
+    const F stored = load_first<F>(depth, n);
+    I32 pass = __builtin_convertvector(covered, I32);
+    if constexpr (DepthFunc == 0) pass &= z < stored;
+    if constexpr (DepthFunc == 1) pass &= z > stored;
+    store_passed(depth, owner, z, index, pass, n);
+}
+
+// The list's triangles, each over its rows of the tile. Most of the 1 M-triangle grid's
+// triangles span at most W pixels of each row (one vector), so that case tests no vector for
+// being empty: the branch, mispredicted on rows a sliver misses, cost more than the vector's
+// work (the G-buffer on 1 thread: 0.93x).
+template <int W, int DepthFunc>
+void resolve_list_depth(const CoverageList& l) {
+    using I = typename Wide64<W>::I;
+    using I32 = typename Wide64<W>::I32;
     const I lane = lanes64<W>();
-    I lane_step[3], step[3];
-    const std::int64_t zero[3] = {0, 0, 0};
-    edges_at_lanes<W>(zero, r.step, lane, lane_step, step);
-    const double z0 = r.z[0], z1 = r.z[1], z2 = r.z[2];
-    std::int64_t row_edge[3] = {r.edge[0], r.edge[1], r.edge[2]};
-    for (int y = 0; y < r.rows; ++y) {
-        // Each row's values from its exact first pixel (integer sums are exact).
-        I e[3] = {row_edge[0] + lane_step[0], row_edge[1] + lane_step[1], row_edge[2] + lane_step[2]};
-        float* depth = r.depth + y * r.depth_stride;
-        std::uint32_t* owner = r.owner + y * r.owner_stride;
-        for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
-            const I covered = ((e[0] + r.bias[0]) >= 0) & ((e[1] + r.bias[1]) >= 0) & ((e[2] + r.bias[2]) >= 0) & (lane < (r.count - x));
-            if (!any(covered)) continue;
-            const D b0 = __builtin_convertvector(e[0], D) * r.inv_area, b1 = __builtin_convertvector(e[1], D) * r.inv_area,
-                    b2 = __builtin_convertvector(e[2], D) * r.inv_area;
-            const F z = __builtin_convertvector(b0 * z0 + b1 * z1 + b2 * z2, F);
-            const int n = r.count - x < W ? r.count - x : W;
-            const F stored = load_first<F>(depth + x, n);
-            I32 pass = __builtin_convertvector(covered, I32);
-            if (r.depth_func == 0) pass &= z < stored;
-            if (r.depth_func == 1) pass &= z > stored;
-            store_passed(depth + x, owner + x, z, I32{} + static_cast<std::int32_t>(r.index), pass, n);
+    const std::ptrdiff_t owner_stride = l.x1 - l.x0;
+    const std::size_t count = l.refs.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        // The triangles are read in list order, far apart in memory on a large scene: fetch
+        // ahead (both ends of the 80 bytes, which may span two cache lines).
+        if (i + 16 < count) {
+            const raster::SetupTriangle& ahead = l.triangles->triangle(l.refs[i + 16]);
+            __builtin_prefetch(&ahead.area), __builtin_prefetch(&ahead.min_x);
         }
-        for (int k = 0; k < 3; ++k) row_edge[k] += r.step_y[k];
+        const std::uint32_t ref = l.refs[i];
+        const raster::SetupTriangle& t = l.triangles->triangle(ref);
+        const int x0 = std::max<int>(t.min_x, l.x0), x1 = std::min<int>(t.max_x + 1, l.x1);
+        const int y0 = std::max<int>(t.min_y, l.y0), y1 = std::min<int>(t.max_y + 1, l.y1);
+        if (x0 >= x1 || y0 >= y1) continue;
+        TriangleLanes<W> v;
+        I e[3];
+        triangle_lanes<W>(t, x0, y0, e, v);
+        const int n = x1 - x0;
+        const I32 index = I32{} + static_cast<std::int32_t>(ref);
+        float* depth = l.depth + static_cast<std::ptrdiff_t>(y0) * l.depth_stride + x0;
+        std::uint32_t* owner = l.owner + static_cast<std::ptrdiff_t>(y0 - l.y0) * owner_stride + (x0 - l.x0);
+        if (n <= W) {
+            const I live = lane < n;
+            for (int y = y0; y < y1; ++y, depth += l.depth_stride, owner += owner_stride) {
+                resolve_vector<W, DepthFunc>(v, e, live, depth, owner, index, n);
+                for (int k = 0; k < 3; ++k) e[k] += v.step_y[k];
+            }
+            continue;
+        }
+        for (int y = y0; y < y1; ++y, depth += l.depth_stride, owner += owner_stride) {
+            I ex[3] = {e[0], e[1], e[2]};
+            for (int x = 0; x < n; x += W) {
+                const I live = lane < (n - x);
+                const auto covered = (ex[0] >= v.inside[0]) & (ex[1] >= v.inside[1]) & (ex[2] >= v.inside[2]) & live;
+                if (any(covered)) resolve_vector<W, DepthFunc>(v, ex, live, depth + x, owner + x, index, n - x < W ? n - x : W);
+                for (int k = 0; k < 3; ++k) ex[k] += v.step_w[k];
+            }
+            for (int k = 0; k < 3; ++k) e[k] += v.step_y[k];
+        }
     }
 }
 
 template <int W>
 void resolve_list_lanes(const CoverageList& l) {
-    for (const std::uint32_t ref : l.refs) {
-        CoverageRect r;
-        if (coverage_rect(l, l.triangles->triangle(ref), ref, r)) resolve_rect_lanes<W>(r);
-    }
+    if (l.depth_func == 0) resolve_list_depth<W, 0>(l);
+    else if (l.depth_func == 1) resolve_list_depth<W, 1>(l);
+    else resolve_list_depth<W, 2>(l);
 }
 
 template <int W>
