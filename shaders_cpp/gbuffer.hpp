@@ -121,6 +121,23 @@ struct GBufferSlots {
     int position = -1, normal = -1, uv = -1, color0 = -1, tangent = -1;
 };
 
+// The varyings the frame interpolates, at their slots of a vertex's `out` (the others are not
+// written).
+inline void pack_varyings(const GBufferVaryings& v, const GBufferSlots& s, float* out) {
+    if (s.position >= 0) for (int i = 0; i < 3; ++i) out[s.position + i] = v.view_position[i];
+    if (s.normal >= 0) for (int i = 0; i < 3; ++i) out[s.normal + i] = v.view_normal[i];
+    if (s.uv >= 0) for (int i = 0; i < 2; ++i) out[s.uv + i] = v.uv[i];
+    if (s.color0 >= 0) for (int i = 0; i < 4; ++i) out[s.color0 + i] = v.color0[i];
+    if (s.tangent >= 0) for (int i = 0; i < 4; ++i) out[s.tangent + i] = v.view_tangent[i];
+}
+
+// The vertex stage over vertices first .. last - 1 of a mesh drawn with uniforms u: each
+// vertex's attributes (glTF's defaults where the mesh has none) through gbuffer_vertex, its
+// clip position into clip[i] and its varyings packed at varyings + i * stride. Compiled
+// beside the vertex shader (gbuffer_entry.inl), which it inlines.
+void gbuffer_vertices(const Mesh& mesh, std::size_t first, std::size_t last, const GBufferUniforms& u, const GBufferSlots& slots,
+                      std::size_t stride, glm::vec4* clip, float* varyings);
+
 // The fragment shader's inputs for a span of one row's pixels x .. x + n - 1, one array per
 // component, pixel x + i at index i. Only the inputs the draw reads are written and read.
 struct GBufferSpanInputs {

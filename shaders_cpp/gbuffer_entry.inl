@@ -41,6 +41,26 @@ Float derivative(const GBufferRun& r, int slot, int c, const Float (&w)[3], cons
 
 }  // namespace
 
+// The vertex stage's loop, here beside gbuffer_vertex so that the shader is inlined into it:
+// called once per vertex from the engine, it returned its 20 floats through memory (the 1 M-
+// triangle grid's G-buffer on 1 thread: 1.5 %). The chunk's arrays are read once, as the
+// compiler cannot keep them across the stores, which may alias any of them.
+TESSERA_SCALAR_ONLY(void gbuffer_vertices(const Mesh& mesh, std::size_t first, std::size_t last, const GBufferUniforms& u,
+                                          const GBufferSlots& slots, std::size_t stride, glm::vec4* clip, float* varyings) {
+    const glm::vec3* const positions = mesh.positions.data();
+    const glm::vec3* const normals = mesh.normals.data();
+    const glm::vec2* const uv = mesh.uv0.empty() ? nullptr : mesh.uv0.data();
+    const glm::vec4* const colors = mesh.colors0.empty() ? nullptr : mesh.colors0.data();
+    const glm::vec4* const tangents = mesh.tangents.empty() ? nullptr : mesh.tangents.data();
+    for (std::size_t i = first; i < last; ++i) {
+        const GBufferVertexInput in{positions[i], normals[i], uv ? uv[i] : glm::vec2(0.0f), colors ? colors[i] : glm::vec4(1.0f),
+                                    tangents ? tangents[i] : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
+        const GBufferVertexOutput o = gbuffer_vertex(in, u);
+        clip[i] = o.clip_position;
+        pack_varyings(o.varyings, slots, varyings + i * stride);
+    }
+})
+
 // A GPU runs such a shader before the depth write (no early-Z); here it runs once more for
 // the pixel's final owner in the shading phase, as the visibility buffer shades every owner.
 TESSERA_SCALAR_ONLY(bool gbuffer_covers(const GBufferFragmentIn<float>& in, const GBufferUniforms& u) {

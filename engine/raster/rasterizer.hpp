@@ -6,6 +6,7 @@
 // set-up triangles into tiles and runs the tiles on the thread pool, one thread per tile.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -37,9 +38,9 @@ struct RasterStats {
 // that were not clipped fetch their corners from them (setup_list.hpp), so those two must
 // outlive execute.
 struct DrawInput {
-    const std::vector<glm::vec4>& clip;      // one per vertex
-    const std::vector<float>& varyings;      // varying_count floats per vertex
-    const std::vector<std::uint32_t>& indices;
+    std::span<const glm::vec4> clip;      // one per vertex
+    std::span<const float> varyings;      // varying_count floats per vertex
+    std::span<const std::uint32_t> indices;
     CullMode cull = CullMode::Back;
     std::vector<PeriodicVarying> periodic = {};
     FrontFace front = FrontFace::CounterClockwise;

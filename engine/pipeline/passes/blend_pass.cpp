@@ -34,7 +34,7 @@ struct BlendGeometry {
 };
 
 BlendGeometry gather(const FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms,
-                     const std::vector<char>& blended, std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings,
+                     const std::vector<char>& blended, std::vector<TrivialArray<glm::vec4>>& clip, std::vector<TrivialArray<float>>& varyings,
                      Reservation& memory) {
     struct Triangle {
         float depth;  // view-space z of the centroid: more negative is farther
@@ -126,8 +126,8 @@ public:
         if (scene.uses_vertex_colors()) layout.add(layout.color0, 4, "color0");
         if (scene.uses_normal_maps()) layout.add(layout.tangent, 4, "tangent");
         Reservation memory(&frame.memory);  // (released after the arrays it counts)
-        std::vector<std::vector<glm::vec4>> clip(draws);
-        std::vector<std::vector<float>> varyings(draws);
+        std::vector<TrivialArray<glm::vec4>> clip(draws);
+        std::vector<TrivialArray<float>> varyings(draws);
         shade_vertices(frame, uniforms, layout, clip, varyings, memory, blended);
         const BlendGeometry g = gather(frame, uniforms, blended, clip, varyings, memory);
 

@@ -200,8 +200,8 @@ public:
         // Every draw's vertices, then every draw's triangles, each in one parallel loop.
         const std::size_t draws = frame.scene.instances.size();
         Reservation vertex_memory(&frame.memory);  // (released after the vectors it counts)
-        std::vector<std::vector<glm::vec4>> clip(draws);
-        std::vector<std::vector<float>> varyings(draws);
+        std::vector<TrivialArray<glm::vec4>> clip(draws);
+        std::vector<TrivialArray<float>> varyings(draws);
         // Blended surfaces are drawn after lighting, sorted, by the blend pass (blend_pass.cpp).
         std::vector<char> opaque(draws);
         for (std::size_t d = 0; d < draws; ++d)
@@ -223,8 +223,8 @@ public:
         // which is kept until they are done; the clip positions are not read again.
         calls.clear();
         std::uint64_t clip_bytes = 0;
-        for (const std::vector<glm::vec4>& c : clip) clip_bytes += c.size() * sizeof(glm::vec4);
-        clip = {};
+        for (const TrivialArray<glm::vec4>& c : clip) clip_bytes += c.size() * sizeof(glm::vec4);
+        clip = std::vector<TrivialArray<glm::vec4>>();
         vertex_memory.release(clip_bytes);
 
         const auto& stats = rasterizer.stats();

@@ -6,7 +6,7 @@
 namespace tessera {
 
 void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
-                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings, Reservation& memory,
+                    std::vector<TrivialArray<glm::vec4>>& clip, std::vector<TrivialArray<float>>& varyings, Reservation& memory,
                     const std::vector<char>& shade) {
     constexpr std::size_t kChunk = 4096;
     const auto nv = static_cast<std::size_t>(layout.count);
@@ -20,27 +20,15 @@ void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUnifo
     for (std::size_t d = 0; d < clip.size(); ++d) {
         if (!shade.empty() && !shade[d]) continue;
         const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
-        clip[d].resize(mesh.positions.size());
-        varyings[d].resize(mesh.positions.size() * nv);
+        clip[d].reserve(mesh.positions.size()), clip[d].extend(mesh.positions.size());
+        varyings[d].reserve(mesh.positions.size() * nv), varyings[d].extend(mesh.positions.size() * nv);
         for (std::size_t i = 0; i < mesh.positions.size(); i += kChunk) items.emplace_back(d, i);
     }
     frame.pool.parallel_for(items.size(), [&](std::size_t k) {
         const auto [d, first] = items[k];
         const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)];
-        // The chunk's arrays, once: the compiler cannot keep them across the stores, which
-        // may alias any of them.
-        const bool uv = !mesh.uv0.empty(), colors = !mesh.colors0.empty(), tangents = !mesh.tangents.empty();
-        const shaders::GBufferUniforms& u = uniforms[d];
-        glm::vec4* const clip_out = clip[d].data();
-        float* const varyings_out = varyings[d].data();
-        for (std::size_t i = first; i < std::min(mesh.positions.size(), first + kChunk); ++i) {
-            const shaders::GBufferVertexInput in{mesh.positions[i], mesh.normals[i], uv ? mesh.uv0[i] : glm::vec2(0.0f),
-                                                 colors ? mesh.colors0[i] : glm::vec4(1.0f),
-                                                 tangents ? mesh.tangents[i] : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
-            const shaders::GBufferVertexOutput o = shaders::gbuffer_vertex(in, u);
-            clip_out[i] = o.clip_position;
-            layout.pack(o.varyings, varyings_out + i * nv);
-        }
+        shaders::gbuffer_vertices(mesh, first, std::min(mesh.positions.size(), first + kChunk), uniforms[d], layout.slots(), nv,
+                                  clip[d].data(), varyings[d].data());
     });
 }
 

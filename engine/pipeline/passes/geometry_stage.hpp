@@ -7,6 +7,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "core/trivial_array.hpp"
 #include "pipeline/frame.hpp"
 #include "raster/tile_raster.hpp"
 #include "shaders_cpp/gbuffer.hpp"
@@ -25,13 +26,6 @@ struct VaryingLayout {
         count += size;
         names.emplace_back(name);
     }
-    void pack(const shaders::GBufferVaryings& v, float* out) const {
-        if (position >= 0) for (int i = 0; i < 3; ++i) out[position + i] = v.view_position[i];
-        if (normal >= 0) for (int i = 0; i < 3; ++i) out[normal + i] = v.view_normal[i];
-        if (uv >= 0) for (int i = 0; i < 2; ++i) out[uv + i] = v.uv[i];
-        if (color0 >= 0) for (int i = 0; i < 4; ++i) out[color0 + i] = v.color0[i];
-        if (tangent >= 0) for (int i = 0; i < 4; ++i) out[tangent + i] = v.view_tangent[i];
-    }
     shaders::GBufferSlots slots() const { return {position, normal, uv, color0, tangent}; }
     // The fragment shader's input at fragment f of a draw with uniforms u, interpolated from
     // its corners by the shader's own input stage (shaders::gbuffer_inputs, the lanes' bits):
@@ -46,11 +40,13 @@ struct VaryingLayout {
 };
 
 // The vertex stage: the G-buffer vertex shader over every vertex of each draw d with
-// shade[d] (all draws when `shade` is empty), in parallel, in chunks that never span two draws.
-// clip[d] and varyings[d] (layout.count floats per vertex) are filled for those draws, their
-// bytes counted in `memory` before they are allocated (the caller keeps it as long as them).
+// shade[d] (all draws when `shade` is empty), in parallel, in chunks that never span two draws
+// (shaders::gbuffer_vertices). clip[d] and varyings[d] (layout.count floats per vertex) are
+// filled for those draws, their bytes counted in `memory` before they are allocated (the
+// caller keeps it as long as them). They are TrivialArrays: std::vector's resize zeroed their
+// 40 bytes per vertex first (the 1 M-triangle grid: 1 % of the G-buffer).
 void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
-                    std::vector<std::vector<glm::vec4>>& clip, std::vector<std::vector<float>>& varyings, Reservation& memory,
+                    std::vector<TrivialArray<glm::vec4>>& clip, std::vector<TrivialArray<float>>& varyings, Reservation& memory,
                     const std::vector<char>& shade = {});
 
 }  // namespace tessera
