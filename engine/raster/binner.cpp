@@ -1,20 +1,66 @@
 #include "raster/binner.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
+
+#include "raster/fixed_point.hpp"
 
 namespace tessera::raster {
 namespace {
 
-// fn(tile index) for every tile triangle t's bounding box touches, in row-major order.
+// A triangle's bounding box as one word: min_x, min_y, max_x and max_y, 16 bits each from the
+// low end (SetupTriangle's order), each below 2^15 (kMaxViewport).
+inline std::uint64_t box_of(const SetupTriangle& t) {
+    static_assert(offsetof(SetupTriangle, min_y) == offsetof(SetupTriangle, min_x) + 2 &&
+                  offsetof(SetupTriangle, max_x) == offsetof(SetupTriangle, min_x) + 4 &&
+                  offsetof(SetupTriangle, max_y) == offsetof(SetupTriangle, min_x) + 6);
+    static_assert(kMaxViewport + kMaxTileWidth <= (1 << 15) && kMaxViewport + kMaxTileHeight <= (1 << 15));  // and a tile's last pixel
+    std::uint64_t box;
+    std::memcpy(&box, &t.min_x, sizeof box);
+    return box;
+}
+
+// The pixels of the tile the last reference went to, which a box is tested against in one
+// word, with no division: a fine mesh's next triangle is most often in that tile again (the
+// grid's 4-pixel cells: 31 in 32 in 64-pixel tiles). The box lies in it iff every 16-bit field
+// of (box | top) - low and of (high | top) - box keeps its top bit: each field's difference
+// is then >= 0, and none borrows from the next, as every value is below 2^15.
+struct TileWindow {
+    static constexpr std::uint64_t kTop = 0x8000'8000'8000'8000;
+    std::uint64_t low = 0x0000'0000'7fff'7fff, high = 0;  // (as made) no box lies in it
+
+    static TileWindow of(TileSize size, int tx, int ty) {
+        const auto field = [](int v, int at) { return static_cast<std::uint64_t>(v) << at; };
+        const int x = tx * size.width, y = ty * size.height;
+        return {field(x, 0) | field(y, 16), field(0x7fff, 0) | field(0x7fff, 16) | field(x + size.width - 1, 32) | field(y + size.height - 1, 48)};
+    }
+    // (Tests for none first: random triangles, which seldom have a window, skip the word's test.)
+    bool holds(const SetupTriangle& t) const {
+        if (high == 0) return false;
+        const std::uint64_t box = box_of(t);
+        return (((box | kTop) - low) & ((high | kTop) - box) & kTop) == kTop;
+    }
+};
+
+// fn(tile index) for every tile triangle t's bounding box touches, in row-major order. Returns
+// the window of its tile where that is one and the tile `last` (the reference before's) again,
+// else one that holds no box: made only for a second triangle in a row in one tile, it costs
+// random triangles, which seldom share one, nearly nothing.
 template <class Divider, class Fn>
-void for_each_tile_of(const SetupTriangle& t, int cols, const Divider& across, const Divider& down, const Fn& fn) {
+TileWindow for_each_tile_of(const SetupTriangle& t, const TileGrid& grid, int cols, const Divider& across, const Divider& down,
+                            std::size_t last, const Fn& fn) {
     const int x0 = across(t.min_x), x1 = across(t.max_x), y0 = down(t.min_y), y1 = down(t.max_y);
     // Most triangles of a fine mesh are in one tile, which the loops below would branch on
     // twice, mispredicted wherever the next triangle crosses a tile's edge (docs/performance.md, step 35).
-    if (x0 == x1 && y0 == y1) [[likely]]
-        return fn(static_cast<std::size_t>(y0 * cols + x0));
+    if (x0 == x1 && y0 == y1) [[likely]] {
+        const auto tile = static_cast<std::size_t>(y0 * cols + x0);
+        fn(tile);
+        return tile == last ? TileWindow::of(grid.tile, x0, y0) : TileWindow{};
+    }
     for (int ty = y0; ty <= y1; ++ty)
         for (int tx = x0; tx <= x1; ++tx) fn(static_cast<std::size_t>(ty * cols + tx));
+    return {};
 }
 
 // fn(reference, triangle) for every triangle of range r's blocks, in order.
@@ -55,9 +101,14 @@ BinCount count_bins(const SetupList& list, const TileGrid& grid, std::size_t ran
         // As in fill_bins: the last tile's count in a register while the references go there.
         std::size_t last = 0;
         std::uint64_t run = 0;
+        TileWindow window;  // tile `last`'s, or none
         with_tile_dividers(grid, [&](const auto across, const auto down) {
             for_each_triangle_of_range(list, r, c.ranges, [&](std::uint32_t, const SetupTriangle& t) {
-                for_each_tile_of(t, cols, across, down, [&](std::size_t tile) {
+                if (window.holds(t)) [[likely]] {
+                    ++run;
+                    return;
+                }
+                window = for_each_tile_of(t, grid, cols, across, down, last, [&](std::size_t tile) {
                     if (tile != last) counts[last] += run, last = tile, run = 0;
                     ++run;
                 });
@@ -97,9 +148,14 @@ Bins fill_bins(const SetupList& list, const TileGrid& grid, BinCount&& count, Th
         // store of that tile's slot.
         std::size_t last = 0;
         std::uint32_t* at = refs + next[0];
+        TileWindow window;  // as in count_bins
         with_tile_dividers(grid, [&](const auto across, const auto down) {
             for_each_triangle_of_range(list, r, count.ranges, [&](std::uint32_t ref, const SetupTriangle& t) {
-                for_each_tile_of(t, cols, across, down, [&](std::size_t tile) {
+                if (window.holds(t)) [[likely]] {
+                    *at++ = ref;
+                    return;
+                }
+                window = for_each_tile_of(t, grid, cols, across, down, last, [&](std::size_t tile) {
                     if (tile != last) next[last] = static_cast<std::uint64_t>(at - refs), last = tile, at = refs + next[tile];
                     *at++ = ref;
                 });

@@ -1,5 +1,6 @@
 // The rasterizer: coverage against a brute-force reference with the same snapping and
 // top-left rule, watertight shared edges, culling, perspective-correct interpolation.
+#include <array>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -293,6 +294,38 @@ TEST(Binning, TileDividerIsTheQuotient) {
 class BinningGrids : public ::testing::TestWithParam<raster::TileSize> {};
 INSTANTIATE_TEST_SUITE_P(Tiles, BinningGrids, ::testing::Values(raster::TileSize{48, 20}, raster::TileSize{64, 16}));
 
+// The lists as the definition says: triangle by triangle, appended to each tile it touches.
+std::vector<std::vector<std::uint32_t>> definition_lists(const std::vector<raster::SetupTriangle>& tris, const raster::TileGrid& grid,
+                                                         std::size_t block) {
+    std::vector<std::vector<std::uint32_t>> expected(static_cast<std::size_t>(grid.count()));
+    for (std::uint32_t i = 0; i < tris.size(); ++i)
+        for (int ty = tris[i].min_y / grid.tile.height; ty <= tris[i].max_y / grid.tile.height; ++ty)
+            for (int tx = tris[i].min_x / grid.tile.width; tx <= tris[i].max_x / grid.tile.width; ++tx)
+                expected[static_cast<std::size_t>(ty * grid.cols() + tx)].push_back(raster::SetupList::reference(i / block, i % block));
+    return expected;
+}
+
+// count_bins and fill_bins give those lists for every thread count and number of ranges.
+void expect_definition_lists(const std::vector<raster::SetupTriangle>& tris, const raster::TileGrid& grid, std::size_t block) {
+    const raster::SetupList list = raster::SetupList::of(tris, block);
+    ASSERT_EQ(list.blocks(), (tris.size() + block - 1) / block);
+    const std::vector<std::vector<std::uint32_t>> expected = definition_lists(tris, grid, block);
+    for (const unsigned threads : {0u, 1u, 2u, 5u})
+        for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(list, threads)}) {
+            SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(ranges) + " ranges");
+            ThreadPool pool(threads);
+            raster::BinCount count = raster::count_bins(list, grid, ranges, &pool);
+            const std::uint64_t references = count.references;
+            const raster::Bins bins = raster::fill_bins(list, grid, std::move(count), &pool);
+            ASSERT_EQ(bins.references, references);
+            ASSERT_EQ(bins.refs.size(), references);
+            for (std::size_t t = 0; t < expected.size(); ++t) {
+                const auto got = bins.tile(t);
+                ASSERT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), expected[t]) << "tile " << t;
+            }
+        }
+}
+
 TEST_P(BinningGrids, RangesAndThreadsGiveTheSerialLists) {
     const raster::Viewport vp{333, 201};
     const raster::TileGrid grid{vp.width, vp.height, GetParam()};
@@ -307,29 +340,45 @@ TEST_P(BinningGrids, RangesAndThreadsGiveTheSerialLists) {
         if (raster::setup_triangle(v(), v(), v(), vp, CullMode::None, raster::FrontFace::CounterClockwise, t, order) == raster::SetupResult::Ok)
             tris.push_back(t);
     }
-    const std::size_t block = 700;  // blocks of uneven sizes, as the front end's are
-    const raster::SetupList list = raster::SetupList::of(tris, block);
-    ASSERT_EQ(list.blocks(), (tris.size() + block - 1) / block);
-    // The lists as the definition says: triangle by triangle, appended to each tile it touches.
-    std::vector<std::vector<std::uint32_t>> expected(static_cast<std::size_t>(grid.count()));
-    for (std::uint32_t i = 0; i < tris.size(); ++i)
-        for (int ty = tris[i].min_y / grid.tile.height; ty <= tris[i].max_y / grid.tile.height; ++ty)
-            for (int tx = tris[i].min_x / grid.tile.width; tx <= tris[i].max_x / grid.tile.width; ++tx)
-                expected[static_cast<std::size_t>(ty * grid.cols() + tx)].push_back(raster::SetupList::reference(i / block, i % block));
-    for (const unsigned threads : {0u, 1u, 2u, 5u})
-        for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(list, threads)}) {
-            SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(ranges) + " ranges");
-            ThreadPool pool(threads);
-            raster::BinCount count = raster::count_bins(list, grid, ranges, &pool);
-            const std::uint64_t references = count.references;
-            const raster::Bins bins = raster::fill_bins(list, grid, std::move(count), &pool);
-            ASSERT_EQ(bins.references, references);
-            ASSERT_EQ(bins.refs.size(), references);
-            for (std::size_t t = 0; t < expected.size(); ++t) {
-                const auto list = bins.tile(t);
-                ASSERT_EQ(std::vector<std::uint32_t>(list.begin(), list.end()), expected[t]) << "tile " << t;
+    expect_definition_lists(tris, grid, 700);  // blocks of uneven sizes, as the front end's are
+}
+
+// A mesh's triangles in its own order, as binning sees a fine mesh: runs of them in one tile
+// (which the binner appends by its last tile's window, without dividing), broken where the
+// mesh crosses a tile's edge, at every offset in the tile (cells of several sizes, jittered),
+// with now and then a triangle that spans tiles or lands elsewhere.
+TEST_P(BinningGrids, MeshOrderGivesTheDefinitionsLists) {
+    const raster::Viewport vp{333, 201};
+    const raster::TileGrid grid{vp.width, vp.height, GetParam()};
+    Pcg32 rng(11);
+    std::vector<raster::SetupTriangle> tris;
+    std::size_t same_tile = 0;
+    const auto one_tile = [&](const raster::SetupTriangle& t) {  // its tile, where it has one; else -1
+        const int x = t.min_x / grid.tile.width, y = t.min_y / grid.tile.height;
+        return x == t.max_x / grid.tile.width && y == t.max_y / grid.tile.height ? y * grid.cols() + x : -1;
+    };
+    for (const float cell : {1.3f, 3.0f, 7.5f}) {  // pixels
+        const auto ndc = [&](float px, float py) {
+            return glm::vec4(2.0f * px / static_cast<float>(vp.width) - 1.0f, 1.0f - 2.0f * py / static_cast<float>(vp.height), 0.5f, 1.0f);
+        };
+        for (float y = 0.0f; y + cell < static_cast<float>(vp.height); y += cell)
+            for (float x = 0.0f; x + cell < static_cast<float>(vp.width); x += cell) {
+                const float j = (rng.next_float() - 0.5f) * 0.4f * cell;
+                glm::vec4 quad[4] = {ndc(x + j, y), ndc(x, y + cell), ndc(x + cell, y + j), ndc(x + cell + j, y + cell)};
+                if (rng.next_u32() % 211 == 0) quad[3] = ndc(rng.next_float() * static_cast<float>(vp.width), rng.next_float() * static_cast<float>(vp.height));
+                for (const auto& [a, b, c] : {std::array{0, 1, 2}, std::array{2, 1, 3}}) {
+                    raster::SetupTriangle t;
+                    int order[3];
+                    if (raster::setup_triangle(quad[a], quad[b], quad[c], vp, CullMode::None, raster::FrontFace::CounterClockwise, t, order) !=
+                        raster::SetupResult::Ok)
+                        continue;
+                    if (!tris.empty() && one_tile(t) >= 0 && one_tile(t) == one_tile(tris.back())) ++same_tile;
+                    tris.push_back(t);
+                }
             }
-        }
+    }
+    ASSERT_GT(same_tile, tris.size() / 2) << "most triangles follow one in their own tile";
+    expect_definition_lists(tris, grid, 1000);
 }
 
 }  // namespace
