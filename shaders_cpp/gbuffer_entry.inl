@@ -41,11 +41,11 @@ Float derivative(const GBufferRun& r, int slot, int c, const Float (&w)[3], cons
 
 }  // namespace
 
-// The vertex stage's loop, here beside gbuffer_vertex so that the shader is inlined into it:
-// called once per vertex from the engine, it returned its 20 floats through memory (the 1 M-
-// triangle grid's G-buffer on 1 thread: 1.5 %). The chunk's arrays are read once, as the
-// compiler cannot keep them across the stores, which may alias any of them.
-TESSERA_SCALAR_ONLY(void gbuffer_vertices(const Mesh& mesh, std::size_t first, std::size_t last, const GBufferUniforms& u,
+// The vertex stage's loop, here beside gbuffer_vertex so that the shader is inlined into it
+// (flatten: GCC inlines a global function of its size only when told): called once per vertex
+// from the engine, it returned its 20 floats through memory. The chunk's arrays are read
+// once, as the compiler cannot keep them across the stores, which may alias any of them.
+TESSERA_SCALAR_ONLY([[gnu::flatten]] void gbuffer_vertices(const Mesh& mesh, std::size_t first, std::size_t last, const GBufferUniforms& u,
                                           const GBufferSlots& slots, std::size_t stride, glm::vec4* clip, float* varyings) {
     const glm::vec3* const positions = mesh.positions.data();
     const glm::vec3* const normals = mesh.normals.data();

@@ -23,6 +23,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "raster/row_run.hpp"
 #include "raster/tile_raster.hpp"
 #include "raster/tile_size.hpp"
 #include "simd/coverage_wide.hpp"
@@ -116,13 +117,6 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
     }
 }
 
-// A run of one row's pixels that one triangle owns, and where its corner varyings are.
-struct RowRun {
-    std::uint32_t index = 0;
-    int x = 0, count = 0;
-    const float* corners = nullptr;
-};
-
 // What the shading phase keeps per thread for a row of `width` pixels: its runs, their corners,
 // a run's three barycentric weights per column and a span's inputs.
 struct RowScratch {
@@ -172,21 +166,6 @@ void shade_row_pixels(const TileRect& rect, int y, const std::uint32_t* owner_ro
     }
 }
 
-// The perspective-correct weights of a run's pixels, on lanes (simd::barycentrics_row), into w.
-inline void run_weights(const SetupTriangle& t, int x, int y, int count, simd::Isa isa, float* w, std::size_t stride) {
-    simd::BarycentricRow row;
-    const std::int64_t px = x * kSubpixelScale + kHalfPixel, py = y * kSubpixelScale + kHalfPixel;
-    for (int k = 0; k < 3; ++k) {
-        row.edge[k] = edge_value(t, k, px, py);
-        row.step[k] = -(t.y[(k + 2) % 3] - t.y[(k + 1) % 3]) * kSubpixelScale;
-        row.inv_w[k] = t.inv_w[k];
-        row.w[k] = w + static_cast<std::size_t>(k) * stride;
-    }
-    row.inv_area = 1.0 / static_cast<double>(t.area);
-    row.count = count;
-    simd::barycentrics_row(isa, row);
-}
-
 // The row's runs, each with its corners (the pixels nothing covers are written as background
 // on the way). The corners are read from the draws' vertex outputs by index, a chain of
 // dependent loads: fetched in a loop of their own, the runs' chains may overlap.
@@ -231,7 +210,10 @@ void shade_row_runs(const TileRect& rect, int y, const std::uint32_t* owner_row,
                     const ImageR32F& depth, simd::Isa isa, Background& background, const Sink& sink, RowScratch& s) {
     find_runs(rect, y, owner_row, triangles, background, s);
     const auto stride = static_cast<std::size_t>(rect.x1 - rect.x0);
-    const float* w[3] = {s.weights.data(), s.weights.data() + stride, s.weights.data() + 2 * stride};
+    float* const w[3] = {s.weights.data(), s.weights.data() + stride, s.weights.data() + 2 * stride};
+    // Every run's weights at once, each at its pixels' places in the row: one call per row,
+    // where one per run (2.6 pixels on the 1 M grid) built and dispatched its terms.
+    simd::barycentrics_runs(isa, {&triangles, s.runs, y, rect.x0, {w[0], w[1], w[2]}});
     SpanScratch scratch{s.inputs.data(), rect.x1 - rect.x0, 0};
     for (std::size_t r = 0; r < s.runs.size();) {
         std::size_t end = r + 1;
@@ -240,8 +222,8 @@ void shade_row_runs(const TileRect& rect, int y, const std::uint32_t* owner_row,
         for (std::size_t k = r; k < end; ++k) {
             const RowRun& run = s.runs[k];
             const SetupTriangle& t = triangles.triangle(run.index);
-            run_weights(t, run.x, y, run.count, isa, s.weights.data(), stride);
-            const FragmentRun fragments{&t, run.x, y, run.count, {w[0], w[1], w[2]}, &depth.at(run.x, y), run.corners};
+            const std::size_t at = static_cast<std::size_t>(run.x - rect.x0);
+            const FragmentRun fragments{&t, run.x, y, run.count, {w[0] + at, w[1] + at, w[2] + at}, &depth.at(run.x, y), run.corners};
             if constexpr (SpanSink<Sink>) {
                 if (end == r + 1) sink.shade_run(fragments);
                 else sink.add_run(fragments, scratch);

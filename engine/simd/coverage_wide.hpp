@@ -12,6 +12,7 @@
 #include <span>
 
 #include "raster/fixed_point.hpp"
+#include "raster/row_run.hpp"
 #include "raster/setup_list.hpp"
 #include "simd/isa.hpp"
 
@@ -36,19 +37,18 @@ struct CoverageList {
 
 void resolve_list(Isa isa, const CoverageList& list);
 
-// The shading phase's perspective-correct barycentrics for a run of pixels of one triangle,
-// as tile_visibility.hpp's shade_point computes them: b_k = double(edge_k) / area,
-// p_k = b_k inv_w_k, w_k = float(p_k / (p_0 + p_1 + p_2)) (the division as 1.0 / sum, then a
-// product, exactly as there).
-struct BarycentricRow {
-    std::int64_t edge[3] = {};  // at the run's first pixel centre
-    std::int64_t step[3] = {};  // per pixel in x
-    double inv_area = 0.0;
-    float inv_w[3] = {};
-    int count = 0;
-    float* w[3] = {};           // out: count values each
+// The shading phase's perspective-correct barycentrics for a row's runs of pixels, each of
+// one triangle, as tile_visibility.hpp's shade_point computes them: b_k = double(edge_k) /
+// area, p_k = b_k inv_w_k, w_k = float(p_k / (p_0 + p_1 + p_2)) (the division as 1.0 / sum,
+// then a product, exactly as there). Run r's pixel x gets its weights at w[k][x - x0].
+struct BarycentricRuns {
+    const raster::SetupList* triangles = nullptr;
+    std::span<const raster::RowRun> runs;
+    int y = 0;         // the row
+    int x0 = 0;        // the pixel at w[k][0]
+    float* w[3] = {};  // out
 };
 
-void barycentrics_row(Isa isa, const BarycentricRow& row);
+void barycentrics_runs(Isa isa, const BarycentricRuns& runs);
 
 }  // namespace tessera::simd

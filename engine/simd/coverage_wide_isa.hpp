@@ -25,13 +25,17 @@ inline typename Wide64<W>::I lanes64() {
     return lane;
 }
 
-// The three edge functions at pixels x0 + lane (exact integer steps), and their step per W pixels.
+// Triangle t's three edge functions at the pixel centres (px + lane pixels, py), exact
+// integers (the first by edge_value, the others by its slope), and their step per W pixels.
 template <int W>
-inline void edges_at_lanes(const std::int64_t edge[3], const std::int64_t step[3], typename Wide64<W>::I lane,
-                           typename Wide64<W>::I e[3], typename Wide64<W>::I step_w[3]) {
+inline void edges_at_lanes(const raster::SetupTriangle& t, std::int64_t px, std::int64_t py, typename Wide64<W>::I (&e)[3],
+                           typename Wide64<W>::I (&step_w)[3]) {
+    using I = typename Wide64<W>::I;
+    const I lane = lanes64<W>();
     for (int k = 0; k < 3; ++k) {
-        e[k] = edge[k] + lane * step[k];
-        step_w[k] = typename Wide64<W>::I{} + step[k] * W;
+        const std::int64_t step_x = std::int64_t{t.y[(k + 1) % 3] - t.y[(k + 2) % 3]} * raster::kSubpixelScale;  // edge_value's slope
+        e[k] = raster::edge_value(t, k, px, py) + lane * step_x;
+        step_w[k] = I{} + step_x * W;
     }
 }
 
@@ -74,14 +78,9 @@ inline void triangle_lanes(const raster::SetupTriangle& t, int x0, int y0, typen
     using raster::kHalfPixel, raster::kSubpixelScale;
     using I = typename Wide64<W>::I;
     using D = typename Wide64<W>::D;
-    const I lane = lanes64<W>();
-    const std::int64_t px = x0 * kSubpixelScale + kHalfPixel, py = y0 * kSubpixelScale + kHalfPixel;
+    edges_at_lanes<W>(t, x0 * kSubpixelScale + kHalfPixel, y0 * kSubpixelScale + kHalfPixel, e, v.step_w);
     for (int k = 0; k < 3; ++k) {
-        const int a = (k + 1) % 3, b = (k + 2) % 3;
-        const std::int64_t step_x = std::int64_t{t.y[a] - t.y[b]} * kSubpixelScale;  // edge_value's slopes per pixel
-        e[k] = raster::edge_value(t, k, px, py) + lane * step_x;
-        v.step_w[k] = I{} + step_x * W;
-        v.step_y[k] = I{} + std::int64_t{t.x[b] - t.x[a]} * kSubpixelScale;
+        v.step_y[k] = I{} + std::int64_t{t.x[(k + 2) % 3] - t.x[(k + 1) % 3]} * kSubpixelScale;  // edge_value's slope in y
         v.inside[k] = I{} - t.bias[k];
         v.z[k] = D{} + static_cast<double>(t.z[k]);
     }
@@ -167,22 +166,29 @@ void resolve_list_lanes(const CoverageList& l) {
 }
 
 template <int W>
-void barycentrics_row_lanes(const BarycentricRow& r) {
+void barycentrics_runs_lanes(const BarycentricRuns& r) {
+    using raster::kHalfPixel, raster::kSubpixelScale;
     using I = typename Wide64<W>::I;
     using D = typename Wide64<W>::D;
     using F = typename Wide64<W>::F;
-    I e[3], step[3];
-    edges_at_lanes<W>(r.edge, r.step, lanes64<W>(), e, step);
-    const double iw0 = r.inv_w[0], iw1 = r.inv_w[1], iw2 = r.inv_w[2];
-    for (int x = 0; x < r.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
-        const D p0 = __builtin_convertvector(e[0], D) * r.inv_area * iw0;
-        const D p1 = __builtin_convertvector(e[1], D) * r.inv_area * iw1;
-        const D p2 = __builtin_convertvector(e[2], D) * r.inv_area * iw2;
-        const D inv = 1.0 / (p0 + p1 + p2);
-        const F w[3] = {__builtin_convertvector(p0 * inv, F), __builtin_convertvector(p1 * inv, F),
-                        __builtin_convertvector(p2 * inv, F)};
-        const int n = r.count - x < W ? r.count - x : W;
-        for (int k = 0; k < 3; ++k) store_first(r.w[k] + x, w[k], n);
+    const std::int64_t py = r.y * kSubpixelScale + kHalfPixel;
+    for (const raster::RowRun& run : r.runs) {
+        const raster::SetupTriangle& t = r.triangles->triangle(run.index);
+        I e[3], step[3];
+        edges_at_lanes<W>(t, run.x * kSubpixelScale + kHalfPixel, py, e, step);
+        const double inv_area = 1.0 / static_cast<double>(t.area);
+        const double iw0 = t.inv_w[0], iw1 = t.inv_w[1], iw2 = t.inv_w[2];
+        float* const w[3] = {r.w[0] + (run.x - r.x0), r.w[1] + (run.x - r.x0), r.w[2] + (run.x - r.x0)};
+        for (int x = 0; x < run.count; x += W, e[0] += step[0], e[1] += step[1], e[2] += step[2]) {
+            const D p0 = __builtin_convertvector(e[0], D) * inv_area * iw0;
+            const D p1 = __builtin_convertvector(e[1], D) * inv_area * iw1;
+            const D p2 = __builtin_convertvector(e[2], D) * inv_area * iw2;
+            const D inv = 1.0 / (p0 + p1 + p2);
+            const F q[3] = {__builtin_convertvector(p0 * inv, F), __builtin_convertvector(p1 * inv, F),
+                            __builtin_convertvector(p2 * inv, F)};
+            const int n = run.count - x < W ? run.count - x : W;
+            for (int k = 0; k < 3; ++k) store_first(w[k] + x, q[k], n);
+        }
     }
 }
 

@@ -10,9 +10,9 @@ namespace tessera::simd {
 void resolve_list_sse2(const CoverageList& list);
 void resolve_list_avx2(const CoverageList& list);
 void resolve_list_avx512(const CoverageList& list);
-void barycentrics_row_sse2(const BarycentricRow& row);
-void barycentrics_row_avx2(const BarycentricRow& row);
-void barycentrics_row_avx512(const BarycentricRow& row);
+void barycentrics_runs_sse2(const BarycentricRuns& runs);
+void barycentrics_runs_avx2(const BarycentricRuns& runs);
+void barycentrics_runs_avx512(const BarycentricRuns& runs);
 bool any_bad_row_sse2(check::RuleId rule, int channels, const float* p, int n);
 bool any_bad_row_avx2(check::RuleId rule, int channels, const float* p, int n);
 bool any_bad_row_avx512(check::RuleId rule, int channels, const float* p, int n);
@@ -45,13 +45,13 @@ void resolve_list(Isa isa, const CoverageList& list) {
     resolve_list_sse2(list);
 }
 
-void barycentrics_row(Isa isa, const BarycentricRow& row) {
+void barycentrics_runs(Isa isa, const BarycentricRuns& runs) {
     switch (isa) {
-        case Isa::Avx512x16: return barycentrics_row_avx512(row);
-        case Isa::Avx2x8: return barycentrics_row_avx2(row);
+        case Isa::Avx512x16: return barycentrics_runs_avx512(runs);
+        case Isa::Avx2x8: return barycentrics_runs_avx2(runs);
         case Isa::Sse2x4: break;
     }
-    barycentrics_row_sse2(row);
+    barycentrics_runs_sse2(runs);
 }
 
 }  // namespace tessera::simd

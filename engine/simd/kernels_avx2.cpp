@@ -7,7 +7,7 @@
 namespace tessera::simd {
 
 void resolve_list_avx2(const CoverageList& list) { resolve_list_lanes<4>(list); }
-void barycentrics_row_avx2(const BarycentricRow& row) { barycentrics_row_lanes<4>(row); }
+void barycentrics_runs_avx2(const BarycentricRuns& runs) { barycentrics_runs_lanes<4>(runs); }
 bool any_bad_row_avx2(check::RuleId rule, int channels, const float* p, int n) {
     return check::any_bad_row_lanes<8>(rule, channels, p, n);
 }

@@ -7,7 +7,7 @@
 namespace tessera::simd {
 
 void resolve_list_avx512(const CoverageList& list) { resolve_list_lanes<8>(list); }
-void barycentrics_row_avx512(const BarycentricRow& row) { barycentrics_row_lanes<8>(row); }
+void barycentrics_runs_avx512(const BarycentricRuns& runs) { barycentrics_runs_lanes<8>(runs); }
 bool any_bad_row_avx512(check::RuleId rule, int channels, const float* p, int n) {
     return check::any_bad_row_lanes<16>(rule, channels, p, n);
 }

@@ -7,7 +7,7 @@
 namespace tessera::simd {
 
 void resolve_list_sse2(const CoverageList& list) { resolve_list_lanes<2>(list); }
-void barycentrics_row_sse2(const BarycentricRow& row) { barycentrics_row_lanes<2>(row); }
+void barycentrics_runs_sse2(const BarycentricRuns& runs) { barycentrics_runs_lanes<2>(runs); }
 bool any_bad_row_sse2(check::RuleId rule, int channels, const float* p, int n) {
     return check::any_bad_row_lanes<4>(rule, channels, p, n);
 }
