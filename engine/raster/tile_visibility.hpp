@@ -22,6 +22,9 @@
 #include <limits>
 #include <type_traits>
 #include <vector>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "raster/row_run.hpp"
 #include "raster/tile_raster.hpp"
@@ -166,6 +169,23 @@ void shade_row_pixels(const TileRect& rect, int y, const std::uint32_t* owner_ro
     }
 }
 
+// The first entry of row[from .. n) that is not `index` (n where none): four at a time where
+// the instruction set compares four (SSE2, every x86-64). A pixel at a time, the loop's exit
+// mispredicted once per run, 2.6 pixels on the 1 M-triangle grid.
+inline int run_end(const std::uint32_t* row, int from, int n, std::uint32_t index) {
+    int end = from;
+#if defined(__SSE2__)
+    const __m128i key = _mm_set1_epi32(static_cast<int>(index));
+    for (; end + 4 <= n; end += 4) {
+        const __m128i four = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + end));
+        const int same = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(four, key)));
+        if (same != 0xf) return end + __builtin_ctz(static_cast<unsigned>(~same));
+    }
+#endif
+    while (end < n && row[end] == index) ++end;
+    return end;
+}
+
 // The row's runs, each with its corners (the pixels nothing covers are written as background
 // on the way). The corners are read from the draws' vertex outputs by index, a chain of
 // dependent loads: fetched in a loop of their own, the runs' chains may overlap.
@@ -176,8 +196,7 @@ void find_runs(const TileRect& rect, int y, const std::uint32_t* owner_row, cons
     s.runs.clear();
     for (int x = rect.x0; x < rect.x1;) {
         const std::uint32_t index = owner_row[x - rect.x0];
-        int end = x + 1;
-        while (end < rect.x1 && owner_row[end - rect.x0] == index) ++end;
+        const int end = rect.x0 + run_end(owner_row, x + 1 - rect.x0, rect.x1 - rect.x0, index);
         if (index == kNone) background(x, y, end - x);
         else s.runs.push_back({index, x, end - x, nullptr});
         x = end;
@@ -230,7 +249,7 @@ void shade_row_runs(const TileRect& rect, int y, const std::uint32_t* owner_row,
             } else {
                 float interpolated[kMaxVaryings];
                 for (int i = 0; i < run.count; ++i)
-                    sink(make_fragment(t, run.x + i, y, depth.at(run.x + i, y), w[0][i], w[1][i], w[2][i], run.corners,
+                    sink(make_fragment(t, run.x + i, y, depth.at(run.x + i, y), fragments.w[0][i], fragments.w[1][i], fragments.w[2][i], run.corners,
                                        static_cast<std::size_t>(triangles.varying_count()), interpolated));
             }
         }
