@@ -121,7 +121,7 @@ void resolve_triangle(const TileRect& rect, const SetupTriangle& t, std::uint32_
 }
 
 // What the shading phase keeps per thread for a row of `width` pixels: its runs, their corners,
-// a run's three barycentric weights per column and a span's inputs.
+// the runs' three barycentric weights per column and a span's inputs.
 struct RowScratch {
     std::vector<RowRun> runs;
     std::vector<float> corners, weights, inputs;

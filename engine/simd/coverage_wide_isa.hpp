@@ -87,6 +87,13 @@ inline void triangle_lanes(const raster::SetupTriangle& t, int x0, int y0, typen
     v.inv_area = D{} + 1.0 / static_cast<double>(t.area);
 }
 
+// Which of W pixels the triangle covers: every edge function at its bound (the fill rule),
+// and the lane before the row's end (live).
+template <int W>
+inline typename Wide64<W>::I covered_lanes(const TriangleLanes<W>& t, const typename Wide64<W>::I (&e)[3], typename Wide64<W>::I live) {
+    return (e[0] >= t.inside[0]) & (e[1] >= t.inside[1]) & (e[2] >= t.inside[2]) & live;
+}
+
 // W pixels of a row: the edge tests, the depth interpolation (the scalar loop's order, so
 // the same bits) and the depth test, and the stores where a pixel passes. Lanes at or past
 // n (the row's end) are neither covered, read nor written.
@@ -96,7 +103,7 @@ inline void resolve_vector(const TriangleLanes<W>& t, const typename Wide64<W>::
     using D = typename Wide64<W>::D;
     using F = typename Wide64<W>::F;
     using I32 = typename Wide64<W>::I32;
-    const auto covered = (e[0] >= t.inside[0]) & (e[1] >= t.inside[1]) & (e[2] >= t.inside[2]) & live;
+    const auto covered = covered_lanes<W>(t, e, live);
     const D b0 = __builtin_convertvector(e[0], D) * t.inv_area, b1 = __builtin_convertvector(e[1], D) * t.inv_area,
             b2 = __builtin_convertvector(e[2], D) * t.inv_area;
     const F z = __builtin_convertvector(b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2], F);
@@ -149,8 +156,7 @@ void resolve_list_depth(const CoverageList& l) {
             I ex[3] = {e[0], e[1], e[2]};
             for (int x = 0; x < n; x += W) {
                 const I live = lane < (n - x);
-                const auto covered = (ex[0] >= v.inside[0]) & (ex[1] >= v.inside[1]) & (ex[2] >= v.inside[2]) & live;
-                if (any(covered)) resolve_vector<W, DepthFunc>(v, ex, live, depth + x, owner + x, index, n - x < W ? n - x : W);
+                if (any(covered_lanes<W>(v, ex, live))) resolve_vector<W, DepthFunc>(v, ex, live, depth + x, owner + x, index, n - x < W ? n - x : W);
                 for (int k = 0; k < 3; ++k) ex[k] += v.step_w[k];
             }
             for (int k = 0; k < 3; ++k) e[k] += v.step_y[k];
