@@ -1,5 +1,6 @@
-// How the engine runs the G-buffer fragment shader: the part given to lab 1 and the solution
-// alike (each includes it at its end). Each triangle's run of pixels is interpolated with the
+// How the engine runs the G-buffer shaders: the part given to lab 1 and the solution alike
+// (each includes it at its end). The vertex shader runs over chunks of a mesh's vertices in a
+// loop compiled here, beside it. Each triangle's run of pixels is interpolated with the
 // rasterizer's formula into a span's inputs; the span, runs of several triangles side by side,
 // is shaded one or W pixels at a time and stored as the G-buffer stores it; and the
 // instantiations for this object's lane types.

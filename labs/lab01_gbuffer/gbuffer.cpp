@@ -62,5 +62,6 @@ TESSERA_SCALAR_ONLY(template GBufferFragmentOut<float> gbuffer_fragment<float>(c
 
 }  // namespace tessera::shaders
 
-// Given: how the engine runs your fragment shader and stores what it returns.
+// Given: how the engine runs your shaders (the vertex shader over a mesh's vertices, the
+// fragment shader over runs of pixels) and stores what they return.
 #include "shaders_cpp/gbuffer_entry.inl"
