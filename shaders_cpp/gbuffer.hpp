@@ -56,7 +56,7 @@ struct GBufferUniforms {
 struct GBufferVertexInput {
     glm::vec3 position;  // object space
     glm::vec3 normal;
-    glm::vec2 uv;        // (0, 0) when the mesh has no TEXCOORD_0
+    glm::vec2 uv{0.0f};  // (0, 0) when the mesh has no TEXCOORD_0
     glm::vec4 color0{1.0f};  // COLOR_0, white when the mesh has none
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // TANGENT (w: the bitangent's sign), where a normal map needs it
 };

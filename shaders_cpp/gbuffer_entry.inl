@@ -54,8 +54,10 @@ TESSERA_SCALAR_ONLY([[gnu::flatten]] void gbuffer_vertices(const Mesh& mesh, std
     const glm::vec4* const colors = mesh.colors0.empty() ? nullptr : mesh.colors0.data();
     const glm::vec4* const tangents = mesh.tangents.empty() ? nullptr : mesh.tangents.data();
     for (std::size_t i = first; i < last; ++i) {
-        const GBufferVertexInput in{positions[i], normals[i], uv ? uv[i] : glm::vec2(0.0f), colors ? colors[i] : glm::vec4(1.0f),
-                                    tangents ? tangents[i] : glm::vec4(1.0f, 0.0f, 0.0f, 1.0f)};
+        GBufferVertexInput in{positions[i], normals[i]};  // glTF's defaults where the mesh lacks an attribute
+        if (uv) in.uv = uv[i];
+        if (colors) in.color0 = colors[i];
+        if (tangents) in.tangent = tangents[i];
         const GBufferVertexOutput o = gbuffer_vertex(in, u);
         clip[i] = o.clip_position;
         pack_varyings(o.varyings, slots, varyings + i * stride);
