@@ -25,7 +25,8 @@ add_executable(tessera_unit_tests
   unit/test_ao_methods.cpp
   unit/test_trace.cpp
   unit/test_live_core.cpp
-  unit/test_lab_view.cpp)
+  unit/test_lab_view.cpp
+  unit/test_thread_pool.cpp)
 target_link_libraries(tessera_unit_tests PRIVATE tessera_engine tessera_live_core GTest::gtest_main nlohmann_json::nlohmann_json tessera_warnings)
 target_compile_definitions(tessera_unit_tests PRIVATE TESSERA_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 gtest_discover_tests(tessera_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -4,6 +4,7 @@
 // 2048 triangles, each of which keeps its result as one block of the set-up list
 // (setup_list.hpp), sized to what survived culling. The back end (execute) bins the
 // set-up triangles into tiles and runs the tiles on the thread pool, one thread per tile.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -140,7 +141,7 @@ template <class Background, class Sink>
 void Rasterizer::execute_visible(ImageR32F& depth, float depth_clear, const Background& background, const Sink& sink,
                                  std::optional<simd::Isa> isa) {
     Reservation memory(ledger_);
-    memory.add(tile_scratch_bytes(grid_.tile) * (pool_.thread_count() + 1u), "the tiles' scratch");  // each thread's, and the caller's
+    memory.add(tile_scratch_bytes(grid_.tile) * std::max(1u, pool_.thread_count()), "the tiles' scratch");  // each thread's (the caller is one)
     const Bins bins = bin(memory);
     stats_.bin_references = bins.references;
     pool_.parallel_for(static_cast<std::size_t>(grid_.count()), [&](std::size_t i) {
