@@ -1,7 +1,21 @@
 #include "core/thread_pool.hpp"
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 namespace tessera {
 namespace {
+
+// The cores this process may run on: its affinity mask's, where the system has one (taskset,
+// a container's CPU set), which std::thread::hardware_concurrency does not read.
+unsigned usable_cores() {
+#if defined(__linux__)
+    cpu_set_t set;
+    if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(std::max(1, CPU_COUNT(&set)));
+#endif
+    return std::max(1u, std::thread::hardware_concurrency());
+}
 
 inline void spin_pause() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -27,8 +41,9 @@ bool spin_until(std::chrono::microseconds budget, const Done& done) {
 }  // namespace
 
 ThreadPool::ThreadPool(unsigned threads) : threads_(threads), slices_(std::max(1u, threads)) {
-    // More threads than cores: a spinning thread would take a core from one with work.
-    if (threads > std::max(1u, std::thread::hardware_concurrency())) spin_ = std::chrono::microseconds(0);
+    // More threads than cores: a spinning thread would take a core from one with work (pinned
+    // to one CPU, a job of 2 threads that spun took 1.6x the time of one that slept).
+    if (threads > usable_cores()) spin_ = std::chrono::microseconds(0);
     const unsigned workers = threads > 1 ? threads - 1 : 0;
     workers_.reserve(workers);
     for (unsigned i = 0; i < workers; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
