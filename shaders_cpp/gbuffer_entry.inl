@@ -53,12 +53,16 @@ TESSERA_SCALAR_ONLY([[gnu::flatten]] void gbuffer_vertices(const Mesh& mesh, std
     const glm::vec2* const uv = mesh.uv0.empty() ? nullptr : mesh.uv0.data();
     const glm::vec4* const colors = mesh.colors0.empty() ? nullptr : mesh.colors0.data();
     const glm::vec4* const tangents = mesh.tangents.empty() ? nullptr : mesh.tangents.data();
+    // The draw's uniforms, copied once: the outputs are floats, as the uniforms are, so the
+    // compiler could not tell clip's and varyings' stores from the uniforms and loaded all of
+    // them again for every vertex (the copy made the 1 M grid's G-buffer 0.96x).
+    const GBufferUniforms uniforms = u;
     for (std::size_t i = first; i < last; ++i) {
         GBufferVertexInput in{positions[i], normals[i]};  // glTF's defaults where the mesh lacks an attribute
         if (uv) in.uv = uv[i];
         if (colors) in.color0 = colors[i];
         if (tangents) in.tangent = tangents[i];
-        const GBufferVertexOutput o = gbuffer_vertex(in, u);
+        const GBufferVertexOutput o = gbuffer_vertex(in, uniforms);
         clip[i] = o.clip_position;
         pack_varyings(o.varyings, slots, varyings + i * stride);
     }
