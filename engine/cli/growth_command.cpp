@@ -79,7 +79,7 @@ Command add_growth_command(CLI::App& app) {
     cmd->add_option("--pixel-scene", o->growth.pixel_scene, "the pixel study's scene (a built-in name or a glTF file)")->capture_default_str();
     cmd->add_option("--width", o->width, "the triangle study's width")->capture_default_str();
     cmd->add_option("--height", o->height, "the triangle study's height")->capture_default_str();
-    cmd->add_option("--threads", o->threads, "worker threads")->capture_default_str();
+    cmd->add_option("--threads", o->threads, "threads, the calling one included")->capture_default_str();
     cmd->add_option("--ssao-samples", o->samples, "SSAO kernel size")->capture_default_str();
     cmd->add_option("--frames", o->growth.frames, "timed frames per point")->capture_default_str();
     cmd->add_option("--warmup", o->growth.warmup, "untimed frames first")->capture_default_str();

@@ -59,7 +59,7 @@ void add_render_options(CLI::App* cmd, const std::shared_ptr<RenderOptions>& o) 
     cmd->add_option("scene", o->scene, "a .gltf/.glb file, or a built-in scene: 'cornell' (the Cornell box), 'plane' (texture filtering), 'spheres_grid' (1 M triangles)")->required();
     cmd->add_option("--width", o->settings.width, "image width in pixels")->capture_default_str();
     cmd->add_option("--height", o->settings.height, "image height in pixels")->capture_default_str();
-    cmd->add_option("--threads", o->settings.threads, "worker threads; 0 runs everything on the calling thread")
+    cmd->add_option("--threads", o->settings.threads, "threads, the calling one included; 0 runs everything on the calling thread, one pixel at a time")
         ->capture_default_str();
     cmd->add_option("--tile", o->tile, "tile size in pixels: WxH, or N for NxN (the image is the same for any)")->capture_default_str();
     cmd->add_flag("--scalar-shaders", o->settings.scalar_shaders,

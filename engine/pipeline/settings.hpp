@@ -58,7 +58,7 @@ struct SsaoSettings {
 struct RenderSettings {
     int width = 1280;
     int height = 720;
-    unsigned threads = 0;   // worker threads; 0 = everything on the calling thread
+    unsigned threads = 0;   // threads, the calling one included (ThreadPool); 0 = everything on the calling thread, one pixel at a time
     // Tiles wide and short, 2048x16 (at most a course's image wide, so in practice bands of
     // 16 rows): the G-buffer writes some 50 bytes a pixel into row-major images, and its
     // stores stream best along long rows. At 1280x720 the Cornell box's G-buffer takes 0.88x
