@@ -1,5 +1,8 @@
 #include "core/thread_pool.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #if defined(__linux__)
 #include <sched.h>
 #endif
@@ -70,8 +73,7 @@ void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::s
         slices_[k].next.store(count * k / n, std::memory_order_relaxed);
         slices_[k].end = count * (k + 1) / n;
     }
-    job_ = &fn;
-    error_ = nullptr;
+    job_ = &fn;  // (error_ is empty: the job before took its exception, if any)
     busy_.store(static_cast<unsigned>(workers_.size()), std::memory_order_relaxed);
     {
         // (Under the mutex: a worker about to sleep tests the generation under it.)

@@ -15,7 +15,6 @@
 // little it did (two wake-ups of a halted vCPU), and a 1 M-triangle frame's G-buffer runs six
 // jobs (docs/performance.md, step 47). A worker that has just finished a job sees the next one
 // within a spin; after kSpin without one it sleeps, so an idle pool costs no CPU.
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -25,7 +24,6 @@
 #include <functional>
 #include <mutex>
 #include <thread>
-#include <utility>
 #include <vector>
 
 namespace tessera {
