@@ -62,9 +62,13 @@ ThreadPool::~ThreadPool() {
 }
 
 void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::size_t)>& fn) {
+    parallel_for(count, Job([&fn](std::size_t i, unsigned) { fn(i); }));
+}
+
+void ThreadPool::parallel_for(std::size_t count, const Job& fn) {
     if (count == 0) return;
     if (workers_.empty() || count == 1) {  // one item: waking a worker only adds its latency
-        for (std::size_t i = 0; i < count; ++i) fn(i);
+        for (std::size_t i = 0; i < count; ++i) fn(i, 0);
         return;
     }
     // (Every worker is done with the job before: wait_for_workers saw busy_ reach 0.)
@@ -87,17 +91,17 @@ void ThreadPool::parallel_for(std::size_t count, const std::function<void(std::s
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
-void ThreadPool::run_slices(std::size_t first, const std::function<void(std::size_t)>& job) {
+void ThreadPool::run_slices(unsigned self, const Job& job) {
     const std::size_t n = slices_.size();
-    for (std::size_t k = 0; k < n; ++k) run_items(slices_[(first + k) % n], job);
+    for (std::size_t k = 0; k < n; ++k) run_items(slices_[(self + k) % n], self, job);
 }
 
-void ThreadPool::run_items(Slice& slice, const std::function<void(std::size_t)>& job) {
+void ThreadPool::run_items(Slice& slice, unsigned self, const Job& job) {
     for (;;) {
         const std::size_t i = slice.next.fetch_add(1, std::memory_order_relaxed);
         if (i >= slice.end) return;
         try {
-            job(i);
+            job(i, self);
         } catch (...) {
             std::lock_guard lock(mutex_);
             if (!error_) error_ = std::current_exception();
@@ -113,7 +117,7 @@ void ThreadPool::wait_for_workers() {
     done_.wait(lock, done);
 }
 
-const std::function<void(std::size_t)>* ThreadPool::wait_for_job(std::uint64_t seen) {
+const ThreadPool::Job* ThreadPool::wait_for_job(std::uint64_t seen) {
     const auto ready = [&] {
         return generation_.load(std::memory_order_acquire) != seen || stop_.load(std::memory_order_relaxed);
     };
@@ -129,7 +133,7 @@ void ThreadPool::worker_loop(unsigned index) {
     // The caller waits for every worker to finish each job before it publishes the next, so
     // the generations come one at a time.
     for (std::uint64_t seen = 0;; ++seen) {
-        const std::function<void(std::size_t)>* job = wait_for_job(seen);
+        const Job* job = wait_for_job(seen);
         if (!job) return;
         run_slices(index + 1, *job);
         if (busy_.fetch_sub(1, std::memory_order_acq_rel) == 1) {

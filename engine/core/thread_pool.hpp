@@ -41,6 +41,13 @@ public:
     // Calls fn(i) for i in [0, count) and returns when all calls have returned.
     // Exceptions thrown by fn are rethrown here (the first one).
     void parallel_for(std::size_t count, const std::function<void(std::size_t)>& fn);
+    // The same, telling fn(i, thread) which thread runs item i: 0 the caller, below
+    // max(1, thread_count()). One thread runs its items one at a time, so a job may keep state
+    // per thread. Thread k's own slice is the k-th of count items cut in thread_count()
+    // contiguous slices, the same for every job of that count: jobs whose items read what the
+    // same items of an earlier job wrote find it in their own core's cache (the front end's
+    // phases: docs/performance.md, step 49).
+    void parallel_for(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn);
 
     // How long a worker waits for the next job awake before it sleeps.
     static constexpr std::chrono::microseconds kSpin{200};
@@ -52,20 +59,22 @@ private:
         std::size_t end = 0;
     };
 
+    using Job = std::function<void(std::size_t, unsigned)>;
+
     void worker_loop(unsigned index);
     // The job of the generation after `seen`, once it is published, or null at stop.
-    const std::function<void(std::size_t)>* wait_for_job(std::uint64_t seen);
+    const Job* wait_for_job(std::uint64_t seen);
     // The caller's wait for every worker to finish the current job.
     void wait_for_workers();
-    // Runs the job's items, own slice `first` first, then what is left of the others'.
-    void run_slices(std::size_t first, const std::function<void(std::size_t)>& job);
-    void run_items(Slice& slice, const std::function<void(std::size_t)>& job);
+    // Runs the job's items on thread `self`: its own slice first, then what is left of the others'.
+    void run_slices(unsigned self, const Job& job);
+    void run_items(Slice& slice, unsigned self, const Job& job);
 
     unsigned threads_;
     std::chrono::microseconds spin_ = kSpin;  // (none where the threads outnumber the cores)
     std::vector<std::thread> workers_;
     std::vector<Slice> slices_;  // [0] the caller's, [k + 1] worker k's
-    const std::function<void(std::size_t)>* job_ = nullptr;
+    const Job* job_ = nullptr;
     std::atomic<std::uint64_t> generation_{0};  // published jobs; a worker takes each one once
     std::atomic<unsigned> busy_{0};             // workers not yet done with the current job
     std::atomic<bool> stop_{false};

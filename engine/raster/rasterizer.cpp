@@ -1,7 +1,6 @@
 #include "raster/rasterizer.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <deque>
 #include <memory>
 #include <cmath>
@@ -252,7 +251,7 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     // set up in a scratch block and its kept triangles copied into a block of their own; shrinking
     // that block in place with realloc instead had left the heap fragmented: 259 MiB of private
     // memory on the 1 M-triangle grid, against 175 MiB with the copy. Slabs are all one size.)
-    const std::size_t workers = std::max<std::size_t>(1, std::min<std::size_t>(pool_.thread_count(), items));
+    const std::size_t workers = std::max(1u, pool_.thread_count());  // (one per thread: any thread may take an item)
     // (A worker starts at most one slab before an item and one inside it; a vector holds at
     // most twice what it has.)
     const std::size_t most_slabs = 2 * items + workers;
@@ -301,38 +300,33 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         worker.back().new_slab(slab_for((items + workers - 1) / workers));
     }
     std::vector<SetupBlock> out(items);
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> failed{false};
-    pool_.parallel_for(workers, [&](std::size_t k) {
-        Worker& w = worker[k];
-        try {
-            for (std::size_t item; !failed && (item = next.fetch_add(1)) < items;) {
-                w.item = w.slab.size();  // (before new_slab, which moves the item's triangles: none yet)
-                if (w.slab.capacity() - w.slab.size() < kChunk) w.new_slab(slab_for(items - item));
-                w.varyings.clear();
-                for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
-                    const Segment& seg = plan.segments[s];
-                    set_up_segment(calls[seg.call], source[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
-                                   window.get() + first_vertex[seg.call], w);
-                }
-                if (w.slab.size() == w.item) continue;
-                // (Where the item ends up: clipping may have moved it to a new slab.)
-                out[item].triangles = {w.slab.data() + w.item, w.slab.size() - w.item};
-                if (!w.varyings.empty()) {
-                    w.kept.add(heap_bytes(w.varyings.size() * sizeof(float)), "set-up triangles (kept)");
-                    out[item].varyings.assign(w.varyings.begin(), w.varyings.end());
-                }
-            }
-        } catch (...) {
-            failed = true;
-            throw;
+    // Item by item, thread k's slice first (ThreadPool). compute_corners cut the same draws, in
+    // the same order, into as many slices, so thread k sets up about the triangles whose window
+    // vertices it made, and reads them from its own core's cache: a line another core wrote took
+    // 2.5-3x as long to read on this machine (docs/performance.md, step 49).
+    pool_.parallel_for(items, [&](std::size_t item, unsigned thread) {
+        Worker& w = worker[thread];
+        w.item = w.slab.size();  // (before new_slab, which moves the item's triangles: none yet)
+        if (w.slab.capacity() - w.slab.size() < kChunk) w.new_slab(slab_for(items - item));
+        w.varyings.clear();
+        for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
+            const Segment& seg = plan.segments[s];
+            set_up_segment(calls[seg.call], source[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
+                           window.get() + first_vertex[seg.call], w);
         }
-        w.finish_slab();
-        w.varyings = {};
-        w.scratch_memory.release(UINT64_MAX);
+        if (w.slab.size() == w.item) return;
+        // (Where the item ends up: clipping may have moved it to a new slab.)
+        out[item].triangles = {w.slab.data() + w.item, w.slab.size() - w.item};
+        if (!w.varyings.empty()) {
+            w.kept.add(heap_bytes(w.varyings.size() * sizeof(float)), "set-up triangles (kept)");
+            out[item].varyings.assign(w.varyings.begin(), w.varyings.end());
+        }
     });
     // (Counts are sums, so which worker took which item does not change them.)
     for (Worker& w : worker) {
+        w.finish_slab();
+        w.varyings = {};
+        w.scratch_memory.release(UINT64_MAX);
         for (TrivialArray<SetupTriangle>& slab : w.slabs) triangles_.adopt(std::move(slab));
         held_.absorb(w.kept);
         stats_.submitted += w.stats.submitted;

@@ -1,9 +1,10 @@
 // The thread pool's contract (engine/core/thread_pool.hpp): every item runs once, the caller
-// is one of the threads, 0 or 1 threads run in index order on the caller, an exception comes
+// is one of the threads, a job told each item's thread runs each thread's own slice first, 0 or 1 threads run in index order on the caller, an exception comes
 // back to the caller and leaves the pool usable, and jobs that follow one another at once
 // (what the workers' spin is for) or after the workers have gone to sleep all complete.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -63,6 +64,61 @@ TEST(ThreadPool, TheCallerIsOneOfTheThreads) {
         });
     EXPECT_LE(seen.size(), 3u);
     EXPECT_TRUE(caller_ran);
+}
+
+// The thread number a job is told: below max(1, threads), one per OS thread, 0 the caller's;
+// one thread runs its items one at a time (the plain per-thread counters below are raced by
+// nothing, which TSan checks); and a thread that is not held up takes its own slice, in order.
+TEST(ThreadPool, EachItemIsToldItsThreadWhichRunsItsOwnSliceFirst) {
+    for (unsigned threads : {0u, 1u, 2u, 3u, 5u}) {
+        ThreadPool pool(threads);
+        const unsigned n = std::max(1u, threads);
+        for (std::size_t count : {1u, 2u, 7u, 1000u}) {
+            std::vector<long> per_thread(n, 0);
+            std::vector<std::thread::id> id(n);
+            std::vector<std::atomic<int>> runs(count);
+            std::atomic<bool> in_range{true}, same_os_thread{true};
+            const std::thread::id caller = std::this_thread::get_id();
+            std::mutex m;
+            pool.parallel_for(count, [&](std::size_t i, unsigned thread) {
+                if (thread >= n) {
+                    in_range = false;
+                    return;
+                }
+                {
+                    std::lock_guard lock(m);
+                    if (id[thread] == std::thread::id()) id[thread] = std::this_thread::get_id();
+                    if (id[thread] != std::this_thread::get_id()) same_os_thread = false;
+                }
+                ++per_thread[thread];
+                runs[i].fetch_add(1, std::memory_order_relaxed);
+            });
+            ASSERT_TRUE(in_range) << threads << " threads";
+            EXPECT_TRUE(same_os_thread) << threads << " threads";
+            if (id[0] != std::thread::id()) {
+                EXPECT_EQ(id[0], caller) << "thread 0 is the caller";
+            }
+            long total = 0;
+            for (long c : per_thread) total += c;
+            EXPECT_EQ(total, static_cast<long>(count));
+            for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(runs[i].load(), 1);
+        }
+    }
+    // Slow items: every thread starts on its own slice, so item k * count / n runs on thread k.
+    // The caller starts at once, so item 0 is always its; a worker could be woken later than the
+    // 50 ms the others take over their slices only on a machine stalled for all five jobs.
+    ThreadPool pool(3);
+    int jobs_in_slice_order = 0;
+    for (int job = 0; job < 5; ++job) {
+        std::vector<unsigned> ran_on(30, 99);
+        pool.parallel_for(ran_on.size(), [&](std::size_t i, unsigned thread) {
+            ran_on[i] = thread;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        });
+        EXPECT_EQ(ran_on[0], 0u) << "job " << job;
+        jobs_in_slice_order += ran_on[0] == 0 && ran_on[10] == 1 && ran_on[20] == 2;
+    }
+    EXPECT_GT(jobs_in_slice_order, 0);
 }
 
 TEST(ThreadPool, AnExceptionReachesTheCallerAndThePoolGoesOn) {
