@@ -38,6 +38,9 @@ public:
     // The threads a job runs on, the caller's included, as asked for (0: the caller alone).
     unsigned thread_count() const { return threads_; }
 
+    // A job told which thread runs each item: fn(item, thread).
+    using Job = std::function<void(std::size_t, unsigned)>;
+
     // Calls fn(i) for i in [0, count) and returns when all calls have returned.
     // Exceptions thrown by fn are rethrown here (the first one).
     void parallel_for(std::size_t count, const std::function<void(std::size_t)>& fn);
@@ -47,7 +50,7 @@ public:
     // contiguous slices, the same for every job of that count: jobs whose items read what the
     // same items of an earlier job wrote find it in their own core's cache (the front end's
     // phases: docs/performance.md, step 49).
-    void parallel_for(std::size_t count, const std::function<void(std::size_t, unsigned)>& fn);
+    void parallel_for(std::size_t count, const Job& fn);
 
     // How long a worker waits for the next job awake before it sleeps.
     static constexpr std::chrono::microseconds kSpin{200};
@@ -58,8 +61,6 @@ private:
         std::atomic<std::size_t> next{0};
         std::size_t end = 0;
     };
-
-    using Job = std::function<void(std::size_t, unsigned)>;
 
     void worker_loop(unsigned index);
     // The job of the generation after `seen`, once it is published, or null at stop.

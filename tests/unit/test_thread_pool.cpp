@@ -1,7 +1,8 @@
 // The thread pool's contract (engine/core/thread_pool.hpp): every item runs once, the caller
-// is one of the threads, a job told each item's thread runs each thread's own slice first, 0 or 1 threads run in index order on the caller, an exception comes
-// back to the caller and leaves the pool usable, and jobs that follow one another at once
-// (what the workers' spin is for) or after the workers have gone to sleep all complete.
+// is one of the threads, a job told each item's thread runs each thread's own slice first,
+// 0 or 1 threads run in index order on the caller, an exception comes back to the caller and
+// leaves the pool usable, and jobs that follow one another at once (what the workers' spin is
+// for) or after the workers have gone to sleep all complete.
 #include <gtest/gtest.h>
 
 #include <algorithm>
