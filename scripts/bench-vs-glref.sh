@@ -4,6 +4,7 @@
 # `tessera bench --json` and glref, each reporting per-pass medians over its frames; prints a
 # markdown table of the medians over rounds and their ratio, the 1 -> 2 thread scaling and the
 # memory against the frame's buffers. Needs python3 and ../shared.
+# BENCH_FRAMES (default 10) frames are timed per run, after 2 warm-up, by both renderers.
 #   scripts/bench-vs-glref.sh [ROUNDS] [--splice docs/performance.md]
 # With --splice, the tables (side by side, thread scaling, memory, and `tessera growth`'s, whose
 # charts go to docs/images/growth) replace what lies between the <!-- bench:NAME --> and
@@ -28,6 +29,7 @@ python3 scripts/make-bench-scenes.py "$work/scenes"
 instances=$(realpath "$work/scenes/instances_5m.gltf")
 city=$(realpath "$work/scenes/city.gltf")
 out=$(mktemp -d)
+frames=${BENCH_FRAMES:-10}
 # name scene width height samples threads
 configs=(
   "cornell-720p-16-t2 $cornell 1280 720 16 2"
@@ -51,19 +53,33 @@ if [[ -n "${BENCH_ONLY:-}" ]]; then
   for c in "${configs[@]}"; do [[ "${c%% *}" == *"$BENCH_ONLY"* ]] && kept+=("$c"); done
   configs=("${kept[@]}")
 fi
+# How evenly the CPUs run: the 1 M-triangle G-buffer on 1 thread, pinned to each CPU in turn
+# (the first four), before every round and after the last. A shared host's vCPUs do not
+# always run alike (docs/performance.md, "The machine"); with one 1.3x slower than the other,
+# no program scales past 1 + 1/1.3 = 1.77x on two, so the scaling table gives the balance it
+# was measured under.
+balance() {
+  local cpus=$(( $(nproc) < 4 ? $(nproc) : 4 )) c
+  for ((c = 0; c < cpus; ++c)); do
+    taskset -c "$c" "$tessera" bench spheres_grid --width 1280 --height 720 --threads 1 --frames 5 --warmup 1 --no-ssao --json \
+      >"$out/balance.$1.cpu$c.json"
+  done
+}
 for ((r = 0; r < rounds; ++r)); do
+  balance "$r"
   for c in "${configs[@]}"; do
     read -r name scene w h n t <<<"$c"
-    "$tessera" bench "$scene" --width "$w" --height "$h" --ssao-samples "$n" --threads "$t" --frames 5 --warmup 2 --json \
+    "$tessera" bench "$scene" --width "$w" --height "$h" --ssao-samples "$n" --threads "$t" --frames "$frames" --warmup 2 --json \
       >"$out/$name.tessera.$r.json"
     # glibc never trims its heap, for llvmpipe as for Tessera (core/allocator.cpp): without it
     # llvmpipe's 1 M-triangle G-buffer is bimodal, re-faulting its bin memory in some frames
     # (glref's README and RESULTS.md).
-    GLIBC_TUNABLES=glibc.malloc.trim_threshold=4294967295 LP_NUM_THREADS=$t "$work/build/glref" --scene "$scene" --width "$w" --height "$h" --samples "$n" --frames 5 --warmup 2 \
+    GLIBC_TUNABLES=glibc.malloc.trim_threshold=4294967295 LP_NUM_THREADS=$t "$work/build/glref" --scene "$scene" --width "$w" --height "$h" --samples "$n" --frames "$frames" --warmup 2 \
       --prewarm 2 >"$out/$name.glref.$r.jsonl" 2>/dev/null
     echo "round $r: $name" >&2
   done
 done
+balance "$rounds"
 # How the cost grows with the triangles and the pixels (docs/performance.md, "Cost against
 # work"): Tessera alone, on the sphere grid's sizes and the Cornell box's resolutions.
 growth_md="$out/growth.md"
@@ -124,13 +140,31 @@ for name, (tess, gl) in runs.items():
         else:
             table.append(f"| {cfg} | {cell} | {tm:.2f} | — | {'(outside the passes)' if p == 'other' else '(no llvmpipe pass)'} |")
 
+# The scaling of a pass is the median over rounds of each round's ratio: a round runs 1 and 2
+# threads minutes apart at most, so a change in the machine between rounds (a shared host's
+# CPUs do not always run alike: docs/performance.md, "The machine") moves both sides of a ratio.
+def speedup(one, two):
+    ratios = sorted(a / b for a, b in zip(one, two))
+    cell = f"{med(ratios):.2f}×"
+    return cell + f" ({ratios[0]:.2f}–{ratios[-1]:.2f})" if len(ratios) > 1 else cell
+
 scaling = ["| configuration | " + " | ".join(PASSES) + " |", "|---" * (len(PASSES) + 1) + "|"]
 for name in runs:
     if not name.endswith("-t2") or name[:-1] + "1" not in runs: continue
     one, two = runs[name[:-1] + "1"], runs[name]
     for who, k in (("Tessera", 0), ("llvmpipe", 1)):
-        cells = [f"{med(one[k][p]) / med(two[k][p]):.2f}×" if p in one[k] and p in two[k] else "—" for p in PASSES]
+        cells = [speedup(one[k][p], two[k][p]) if p in one[k] and p in two[k] else "—" for p in PASSES]
         scaling.append(f"| {label(name).rsplit(',', 1)[0]}, {who} | " + " | ".join(cells) + " |")
+# Each probe's G-buffer median per CPU, and the slower CPU's over the faster's.
+import glob
+def balance(r):
+    ms = [next(p["median_ms"] for p in json.load(open(f))["passes"] if p["name"] == "gbuffer")
+          for f in sorted(glob.glob(f"{out}/balance.{r}.cpu*.json"))]
+    return max(ms) / min(ms), ms
+probes = [balance(r) for r in range(rounds + 1)]
+scaling.append("")
+scaling.append("CPU balance before each round and after the last (the 1 M-triangle G-buffer on 1 thread pinned to each CPU, "
+               "the slower CPU's time over the faster's): " + ", ".join(f"{b:.2f}" for b, _ in probes) + ".")
 
 memory = ["| configuration | frame buffers | peak private | ratio | peak resident | ratio |", "|---|---|---|---|---|---|"]
 for name, (tess, _) in runs.items():
