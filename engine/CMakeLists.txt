@@ -42,6 +42,7 @@ add_library(tessera_engine_objects OBJECT
   pipeline/view_lights.cpp
   pipeline/pass_uniforms.cpp
   pipeline/passes/geometry_stage.cpp
+  pipeline/passes/draw_order.cpp
   pipeline/passes/gbuffer_pass.cpp
   pipeline/passes/ssao_kernel_pass.cpp
   pipeline/passes/ssao_pass.cpp

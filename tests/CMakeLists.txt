@@ -15,6 +15,7 @@ add_executable(tessera_unit_tests
   unit/test_shader_math.cpp
   unit/test_raster_wide.cpp
   unit/test_setup_batch.cpp
+  unit/test_draw_order.cpp
   unit/test_gbuffer_wide.cpp
   unit/test_pipeline.cpp
   unit/test_reference.cpp

@@ -73,18 +73,44 @@ void for_each_triangle_of_range(const SetupList& list, std::size_t r, std::size_
     }
 }
 
-// fn(r) for every range r, on the pool's workers (or here, without one).
+// The ranges by the thread that set up most of each one's triangles (stable: by index within
+// a thread), so that the pool's thread k, whose slice is the k-th part of them, bins about
+// what it set up.
+std::vector<std::size_t> ranges_by_maker(const SetupList& list, std::size_t ranges) {
+    const std::size_t n = list.blocks();
+    std::vector<unsigned> maker(ranges, 0);
+    std::vector<std::size_t> made;
+    for (std::size_t r = 0; r < ranges; ++r) {
+        made.clear();
+        for (std::size_t b = r * n / ranges; b < (r + 1) * n / ranges; ++b) {
+            const unsigned m = list.maker(b);
+            if (made.size() <= m) made.resize(m + 1, 0);
+            made[m] += list.block(b).triangles.size();
+        }
+        if (!made.empty()) maker[r] = static_cast<unsigned>(std::max_element(made.begin(), made.end()) - made.begin());
+    }
+    std::vector<std::size_t> order(ranges);
+    for (std::size_t r = 0; r < ranges; ++r) order[r] = r;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return maker[a] < maker[b]; });
+    return order;
+}
+
+// fn(r) for every range r, on the pool's workers in `order` (or here, without one, in index order).
 template <class Fn>
-void for_each_range(std::size_t ranges, ThreadPool* pool, const Fn& fn) {
-    if (pool) pool->parallel_for(ranges, fn);
+void for_each_range(std::size_t ranges, ThreadPool* pool, const std::vector<std::size_t>& order, const Fn& fn) {
+    if (pool) pool->parallel_for(ranges, [&](std::size_t k) { fn(order[k]); });
     else for (std::size_t r = 0; r < ranges; ++r) fn(r);
 }
 
 }  // namespace
 
-std::size_t bin_ranges(const SetupList& list, unsigned threads) {
+std::size_t bin_ranges(const SetupList& list, unsigned threads, std::size_t tiles) {
     constexpr std::size_t kMinRange = 4096;
-    const std::size_t most = std::max<std::size_t>(1, std::min<std::size_t>(list.blocks(), 4 * std::max(1u, threads)));
+    const std::size_t per_thread = std::max(1u, threads);
+    std::size_t most = std::min<std::size_t>(list.blocks(), 16 * per_thread);
+    // (The count keeps a slot per range and tile: at most 8 MiB of them, but 4 ranges a thread.)
+    if (tiles > 0) most = std::min(most, std::max<std::size_t>(4 * per_thread, (std::size_t{1} << 20) / tiles));
+    most = std::max<std::size_t>(1, most);
     return std::clamp<std::size_t>((list.size() + kMinRange - 1) / kMinRange, 1, most);
 }
 
@@ -93,7 +119,8 @@ BinCount count_bins(const SetupList& list, const TileGrid& grid, std::size_t ran
     c.ranges = std::max<std::size_t>(1, ranges);
     const auto tiles = static_cast<std::size_t>(grid.count());
     c.slots.assign(c.ranges * tiles, 0);
-    for_each_range(c.ranges, pool, [&](std::size_t r) {
+    c.order = ranges_by_maker(list, c.ranges);
+    for_each_range(c.ranges, pool, c.order, [&](std::size_t r) {
         std::uint64_t* counts = c.slots.data() + r * tiles;
         // (Each a local: the loop's stores could alias the grid's and the list's fields, and
         // grid.cols() divides.)
@@ -139,7 +166,7 @@ Bins fill_bins(const SetupList& list, const TileGrid& grid, BinCount&& count, Th
     bins.first[tiles] = count.references;
     bins.refs.reserve(static_cast<std::size_t>(count.references));
     bins.refs.extend(static_cast<std::size_t>(count.references));
-    for_each_range(count.ranges, pool, [&](std::size_t r) {
+    for_each_range(count.ranges, pool, count.order, [&](std::size_t r) {
         std::uint64_t* next = count.slots.data() + r * tiles;  // this range's own row
         const int cols = grid.cols();
         std::uint32_t* const refs = bins.refs.data();

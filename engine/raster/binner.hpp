@@ -70,6 +70,7 @@ struct Bins {
 struct BinCount {
     std::size_t ranges = 1;
     std::vector<std::uint64_t> slots;  // [range * tiles + tile]: that range's first slot in the tile's list
+    std::vector<std::size_t> order;    // the ranges in the order the pool's threads take them
     std::uint64_t references = 0;
     // What the lists will allocate (the count itself is already allocated).
     std::uint64_t bin_bytes(const TileGrid& grid) const {
@@ -77,9 +78,13 @@ struct BinCount {
     }
 };
 
-// The ranges for a list on a pool of `threads` workers: a few per worker, of at least 4096
-// triangles each, and never more than the list has blocks (a range is whole blocks).
-std::size_t bin_ranges(const SetupList& list, unsigned threads);
+// The ranges for a list on a pool of `threads` workers: up to 16 per worker, of at least 4096
+// triangles each, and never more than the list has blocks (a range is whole blocks). The
+// pool's threads take the ranges in the order of the thread that set up most of each one's
+// triangles (SetupBlock::maker), so that each reads what its own core's cache holds; that
+// needs ranges fine enough to have one maker each (docs/performance.md, step 50).
+// `tiles`, where given, bounds them by the count's slots (one per range and tile).
+std::size_t bin_ranges(const SetupList& list, unsigned threads, std::size_t tiles = 0);
 BinCount count_bins(const SetupList& list, const TileGrid& grid, std::size_t ranges, ThreadPool* pool);
 // The second pass: the lists (consumes the count's slots).
 Bins fill_bins(const SetupList& list, const TileGrid& grid, BinCount&& count, ThreadPool* pool);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -16,7 +17,7 @@
 namespace tessera::raster {
 namespace {
 
-constexpr std::size_t kChunk = 2048;  // triangles per front-end work item
+constexpr std::size_t kChunk = Rasterizer::kItemTriangles;
 
 // Triangles [first, end) of one draw call; a work item is one or more segments, of 2048
 // triangles in all (fewer at the end), so a scene of many small draws makes few blocks.
@@ -48,6 +49,33 @@ WorkItems plan_items(const std::vector<DrawCall>& calls) {
     }
     if (!w.segments.empty()) w.first.push_back(w.segments.size());
     return w;
+}
+
+// `order` as given, or the calls' own order where it is empty.
+std::vector<std::uint32_t> take_order(std::size_t calls, std::span<const std::uint32_t> order) {
+    std::vector<std::uint32_t> o(order.begin(), order.end());
+    if (o.empty()) {
+        o.resize(calls);
+        for (std::size_t c = 0; c < calls; ++c) o[c] = static_cast<std::uint32_t>(c);
+    }
+    std::vector<char> seen(calls, 0);
+    for (const std::uint32_t c : o)
+        if (c >= calls || seen[c]++) throw std::invalid_argument("draw_all: `order` must name every call once");
+    if (o.size() != calls) throw std::invalid_argument("draw_all: `order` must name every call once");
+    return o;
+}
+
+// The items in the order the threads take them: by their first draw's place in `order`, in
+// submission order among those of one draw.
+std::vector<std::size_t> items_in_order(const WorkItems& plan, const std::vector<std::uint32_t>& order) {
+    std::vector<std::uint32_t> rank(order.size());
+    for (std::size_t s = 0; s < order.size(); ++s) rank[order[s]] = static_cast<std::uint32_t>(s);
+    std::vector<std::size_t> run(plan.count());
+    for (std::size_t item = 0; item < run.size(); ++item) run[item] = item;
+    std::stable_sort(run.begin(), run.end(), [&](std::size_t a, std::size_t b) {
+        return rank[plan.segments[plan.first[a]].call] < rank[plan.segments[plan.first[b]].call];
+    });
+    return run;
 }
 
 // Triangles per slab (SetupList::adopt): 2.5 MiB. A worker starts a new one when the one it
@@ -104,8 +132,9 @@ Rasterizer::Rasterizer(Viewport viewport, TileSize tile, int varying_count, Thre
 }
 
 Bins Rasterizer::bin(Reservation& memory) const {
-    const std::size_t ranges = bin_ranges(triangles_, pool_.thread_count());
-    memory.add(ranges * static_cast<std::uint64_t>(grid_.count()) * sizeof(std::uint64_t), "the bins' count");
+    const std::size_t ranges = bin_ranges(triangles_, pool_.thread_count(), static_cast<std::size_t>(grid_.count()));
+    memory.add(ranges * (static_cast<std::uint64_t>(grid_.count()) * sizeof(std::uint64_t) + 2 * sizeof(std::size_t) + sizeof(unsigned)),
+               "the bins' count");
     BinCount count = count_bins(triangles_, grid_, ranges, &pool_);
     memory.add(count.bin_bytes(grid_), "the tiles' bins (" + std::to_string(count.references) + " references)");
     return fill_bins(triangles_, grid_, std::move(count), &pool_);
@@ -213,8 +242,8 @@ void Rasterizer::set_up_segment(const DrawCall& call, std::uint32_t source, std:
 // outcode, and where it is inside every clip plane, its window vertex. Setup reads a triangle's
 // three corners from these instead of dividing and snapping each corner again (a vertex of a
 // closed mesh belongs to about six triangles).
-void Rasterizer::compute_corners(const std::vector<DrawCall>& calls, const std::vector<std::size_t>& first_vertex, Outcode* codes,
-                                 WindowVertex* window) const {
+void Rasterizer::compute_corners(const std::vector<DrawCall>& calls, std::span<const std::uint32_t> order,
+                                 const std::vector<std::size_t>& first_vertex, Outcode* codes, WindowVertex* window) const {
     constexpr std::size_t kVertexRun = 8192;
     const std::size_t vertices = first_vertex.back();
     pool_.parallel_for((vertices + kVertexRun - 1) / kVertexRun, [&](std::size_t r) {
@@ -225,14 +254,14 @@ void Rasterizer::compute_corners(const std::vector<DrawCall>& calls, const std::
         while (v < end) {
             while (v >= first_vertex[d + 1]) ++d;  // (past draws without vertices)
             const std::size_t stop = std::min(end, first_vertex[d + 1]);
-            const glm::vec4* clip = calls[d].input.clip.data() + (v - first_vertex[d]);
+            const glm::vec4* clip = calls[order[d]].input.clip.data() + (v - first_vertex[d]);
             set_up_corners(setup_isa_, {clip, stop - v, clip_planes(), viewport_, codes + v, window + v});
             v = stop;
         }
     });
 }
 
-void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
+void Rasterizer::draw_all(const std::vector<DrawCall>& calls, std::span<const std::uint32_t> order_given) {
     // Work items of kChunk triangles, every draw's in submission order, in one parallel loop,
     // so that a scene of many small draws (512 spheres of 2 000 triangles) keeps every thread
     // busy and makes few blocks.
@@ -257,10 +286,11 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
     const std::size_t most_slabs = 2 * items + workers;
     Reservation bookkeeping(ledger_, items * sizeof(SetupBlock) + plan.segments.capacity() * sizeof(Segment) +
                                          plan.first.capacity() * sizeof(std::size_t) + workers * sizeof(Worker) +
-                                         2 * most_slabs * sizeof(TrivialArray<SetupTriangle>),
+                                         2 * most_slabs * sizeof(TrivialArray<SetupTriangle>) + items * (sizeof(std::size_t) + sizeof(unsigned)) +
+                                         calls.size() * (3 * sizeof(std::uint32_t) + 2 * sizeof(std::size_t) + 1),
                             "the front end's work items (" + std::to_string(items) + ")");
     if (triangles_.capacity() < triangles_.blocks() + items) {
-        held_.add((triangles_.blocks() + items) * sizeof(SetupBlock), "the set-up list's blocks");
+        held_.add((triangles_.blocks() + items) * (sizeof(SetupBlock) + sizeof(unsigned)), "the set-up list's blocks");
         triangles_.reserve(triangles_.blocks() + items);
     }
     if (triangles_.slab_capacity() < triangles_.slabs() + most_slabs) {
@@ -279,16 +309,21 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         held_.add(in.periodic.size() * sizeof(PeriodicVarying), "the draws' corner sources");
         source[d] = triangles_.add_source({in.varyings.data(), in.indices.data(), in.periodic});
     }
-    // Every draw's vertices first: outcodes and window vertices, in parallel over runs of vertices.
-    std::vector<std::size_t> first_vertex(calls.size() + 1, 0);
-    for (std::size_t d = 0; d < calls.size(); ++d) first_vertex[d + 1] = first_vertex[d] + calls[d].input.clip.size();
+    // Every draw's vertices first: outcodes and window vertices, in parallel over runs of
+    // vertices, the draws laid out in `order`, so that thread k makes about the k-th part of it.
+    const std::vector<std::uint32_t> order = take_order(calls.size(), order_given);
+    std::vector<std::size_t> first_vertex(calls.size() + 1, 0), vertex_base(calls.size());
+    for (std::size_t s = 0; s < calls.size(); ++s) {
+        vertex_base[order[s]] = first_vertex[s];
+        first_vertex[s + 1] = first_vertex[s] + calls[order[s]].input.clip.size();
+    }
     const std::size_t vertices = first_vertex.back();
     Reservation vertex_memory(ledger_, vertices * (sizeof(Outcode) + sizeof(WindowVertex)),
                               "the window vertices (" + std::to_string(vertices) + ")");
     // (Left uninitialised: compute_corners writes every code, and every window vertex that is read.)
     const std::unique_ptr<Outcode[]> codes = std::make_unique_for_overwrite<Outcode[]>(vertices);
     const std::unique_ptr<WindowVertex[]> window = std::make_unique_for_overwrite<WindowVertex[]>(vertices);
-    compute_corners(calls, first_vertex, codes.get(), window.get());
+    compute_corners(calls, order, first_vertex, codes.get(), window.get());
 
     std::deque<Worker> worker;  // (a Reservation does not move)
     // A slab of room for every item left, up to kSlab: no more than the frame can fill.
@@ -300,23 +335,28 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         worker.back().new_slab(slab_for((items + workers - 1) / workers));
     }
     std::vector<SetupBlock> out(items);
-    // Item by item, thread k's slice first (ThreadPool). compute_corners cut the same draws, in
-    // the same order, into as many slices, so thread k sets up about the triangles whose window
-    // vertices it made, and reads them from its own core's cache: a line another core wrote took
-    // 2.5-3x as long to read on this machine (docs/performance.md, step 49).
-    pool_.parallel_for(items, [&](std::size_t item, unsigned thread) {
+    std::vector<unsigned> maker(items, 0);  // (the thread that set each item up: binning reads its triangles there)
+    // Item by item, in `order` of their first draws, thread k's slice first (ThreadPool).
+    // compute_corners cut the same draws, in the same order, into as many slices, so thread k
+    // sets up about the triangles whose window vertices it made, and reads them from its own
+    // core's cache: a line another core wrote took 2.5-3x as long to read on this machine
+    // (docs/performance.md, step 49). Each item's block is out[item] whoever sets it up.
+    const std::vector<std::size_t> run = items_in_order(plan, order);
+    pool_.parallel_for(items, [&](std::size_t next, unsigned thread) {
+        const std::size_t item = run[next];
         Worker& w = worker[thread];
         w.item = w.slab.size();  // (before new_slab, which moves the item's triangles: none yet)
-        if (w.slab.capacity() - w.slab.size() < kChunk) w.new_slab(slab_for(items - item));
+        if (w.slab.capacity() - w.slab.size() < kChunk) w.new_slab(slab_for(items - next));
         w.varyings.clear();
         for (std::size_t s = plan.first[item]; s < plan.first[item + 1]; ++s) {
             const Segment& seg = plan.segments[s];
-            set_up_segment(calls[seg.call], source[seg.call], seg.first, seg.end, codes.get() + first_vertex[seg.call],
-                           window.get() + first_vertex[seg.call], w);
+            set_up_segment(calls[seg.call], source[seg.call], seg.first, seg.end, codes.get() + vertex_base[seg.call],
+                           window.get() + vertex_base[seg.call], w);
         }
         if (w.slab.size() == w.item) return;
         // (Where the item ends up: clipping may have moved it to a new slab.)
         out[item].triangles = {w.slab.data() + w.item, w.slab.size() - w.item};
+        maker[item] = thread;
         if (!w.varyings.empty()) {
             w.kept.add(heap_bytes(w.varyings.size() * sizeof(float)), "set-up triangles (kept)");
             out[item].varyings.assign(w.varyings.begin(), w.varyings.end());
@@ -334,9 +374,9 @@ void Rasterizer::draw_all(const std::vector<DrawCall>& calls) {
         stats_.clipped += w.stats.clipped;
         stats_.nonfinite += w.stats.nonfinite;
     }
-    for (SetupBlock& block : out) {
-        stats_.binned += block.triangles.size();
-        triangles_.append(std::move(block));
+    for (std::size_t item = 0; item < items; ++item) {
+        stats_.binned += out[item].triangles.size();
+        triangles_.append(std::move(out[item]), maker[item]);
     }
 }
 

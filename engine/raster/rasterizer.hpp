@@ -55,14 +55,21 @@ struct DrawCall {
 
 class Rasterizer {
 public:
+    // Triangles per front-end work item: one or more draws' triangles, in submission order.
+    static constexpr std::size_t kItemTriangles = 2048;
     // With a ledger, every allocation of set-up triangles and bins is reserved in it first
     // (core/memory_ledger.hpp), and refused there if it would pass the frame's budget.
     Rasterizer(Viewport viewport, TileSize tile, int varying_count, ThreadPool& pool, MemoryLedger* ledger = nullptr);
 
     void draw(std::uint32_t draw_id, const DrawInput& input);
     // Several draws at once, in this order: the same triangles as one draw() after another, but
-    // the front-end work of all of them is spread over the threads together.
-    void draw_all(const std::vector<DrawCall>& calls);
+    // the front-end work of all of them is spread over the threads together. `order`, where
+    // given, is every index into `calls` once, in the order the threads should take their
+    // vertices and triangles (the pool's first thread the first, ...): the draws in the order
+    // of the tiles whose triangles they are likely to be (pipeline/passes/draw_order.hpp),
+    // so that one core makes and reads most of a tile's triangles. It changes which thread
+    // sets up what, never the set-up list, whose blocks stay in submission order.
+    void draw_all(const std::vector<DrawCall>& calls, std::span<const std::uint32_t> order = {});
 
     template <class Sink>
     void execute(ImageR32F& depth, const Sink& sink);
@@ -91,9 +98,10 @@ public:
 
 private:
     struct Worker;
-    // Every vertex's outcode and, inside the clip planes, window vertex (draw d's from first_vertex[d]).
-    void compute_corners(const std::vector<DrawCall>& calls, const std::vector<std::size_t>& first_vertex, Outcode* codes,
-                         WindowVertex* window) const;
+    // Every vertex's outcode and, inside the clip planes, window vertex: draw order[s]'s from
+    // first_vertex[s], in runs over s.
+    void compute_corners(const std::vector<DrawCall>& calls, std::span<const std::uint32_t> order,
+                         const std::vector<std::size_t>& first_vertex, Outcode* codes, WindowVertex* window) const;
     // Triangles [first, end) of one draw, whose vertices' codes and window vertices these are.
     void set_up_segment(const DrawCall& call, std::uint32_t source, std::size_t first, std::size_t end, const Outcode* codes,
                         const WindowVertex* window, Worker& worker) const;

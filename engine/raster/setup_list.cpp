@@ -10,7 +10,7 @@
 
 namespace tessera::raster {
 
-void SetupList::append(SetupBlock&& block) {
+void SetupList::append(SetupBlock&& block, unsigned maker) {
     if (block.triangles.empty()) return;
     if (block.triangles.size() > kMaxBlockTriangles)
         throw std::logic_error("a block of " + std::to_string(block.triangles.size()) + " set-up triangles (at most " +
@@ -19,6 +19,7 @@ void SetupList::append(SetupBlock&& block) {
         throw InputError("more than " + std::to_string(kMaxBlocks) + " blocks of set-up triangles: more than one frame can address");
     size_ += block.triangles.size();
     blocks_.push_back(std::move(block));
+    makers_.push_back(maker);
 }
 
 void rebase_periodic(float* corners, std::size_t stride, std::span<const PeriodicVarying> periodic) {
@@ -48,13 +49,15 @@ void SetupList::gather_corners(const SetupTriangle& t, float* out) const {
     rebase_periodic(out, nv, s.periodic);
 }
 
-SetupList SetupList::of(const std::vector<SetupTriangle>& triangles, std::size_t block_size) {
+SetupList SetupList::of(const std::vector<SetupTriangle>& triangles, std::size_t block_size, unsigned makers) {
     block_size = std::clamp<std::size_t>(block_size, 1, kMaxBlockTriangles);
     SetupList list;
     TrivialArray<SetupTriangle> slab;
     slab.assign(triangles.data(), triangles.data() + triangles.size());
-    for (std::size_t first = 0; first < triangles.size(); first += block_size)
-        list.append({{slab.data() + first, std::min(triangles.size(), first + block_size) - first}, {}});
+    makers = std::max(makers, 1u);
+    for (std::size_t first = 0, b = 0; first < triangles.size(); first += block_size, ++b)
+        list.append({{slab.data() + first, std::min(triangles.size(), first + block_size) - first}, {}},
+                    static_cast<unsigned>((5 * b + b / 3) % makers));
     list.adopt(std::move(slab));
     return list;
 }

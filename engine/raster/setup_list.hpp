@@ -67,8 +67,9 @@ public:
 
     // Appends a block (an empty one is dropped); throws InputError past kMaxBlocks. Its
     // triangles must be in a slab the list holds, or will hold before it is read.
-    void append(SetupBlock&& block);
-    void reserve(std::size_t blocks) { blocks_.reserve(blocks); }
+    // `maker` is the pool's thread that set it up, whose core's cache holds it (binner.hpp).
+    void append(SetupBlock&& block, unsigned maker = 0);
+    void reserve(std::size_t blocks) { blocks_.reserve(blocks), makers_.reserve(blocks); }
     std::size_t capacity() const { return blocks_.capacity(); }
     // Takes over storage that blocks' triangles lie in.
     void adopt(TrivialArray<SetupTriangle>&& slab) { slabs_.push_back(std::move(slab)); }
@@ -78,6 +79,7 @@ public:
 
     std::size_t blocks() const { return blocks_.size(); }
     const SetupBlock& block(std::size_t b) const { return blocks_[b]; }
+    unsigned maker(std::size_t b) const { return makers_[b]; }
     std::size_t size() const { return size_; }  // triangles in all blocks
 
     static std::uint32_t reference(std::size_t block, std::size_t index) {
@@ -106,14 +108,18 @@ public:
         return scratch;
     }
 
-    // Triangles that carry no varyings, in blocks of `block_size` (tests and benchmarks).
-    static SetupList of(const std::vector<SetupTriangle>& triangles, std::size_t block_size = kMaxBlockTriangles);
+    // Triangles that carry no varyings, in blocks of `block_size` (tests and benchmarks), block
+    // b made by thread (5 b + b / 3) % makers, as a pool's stealing scatters them.
+    static SetupList of(const std::vector<SetupTriangle>& triangles, std::size_t block_size = kMaxBlockTriangles, unsigned makers = 1);
 
 private:
     void gather_corners(const SetupTriangle& t, float* out) const;
 
     std::vector<TrivialArray<SetupTriangle>> slabs_;
     std::vector<SetupBlock> blocks_;
+    // (Beside the blocks, not in them: a 48-byte SetupBlock made the tiles' lookups of the
+    // 1 M-triangle grid's G-buffer 1.12x as long on 1 thread.)
+    std::vector<unsigned> makers_;
     std::size_t size_ = 0;
     std::size_t varying_count_ = 0;
     std::vector<CornerSource> sources_;

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -132,7 +133,8 @@ TEST(Rasterizer, VaryingsArePerspectiveCorrect) {
 
 // draw_all (every draw's chunks in one parallel loop) sets up the same triangles, in the same
 // order, as one draw() after another: the same depth buffer and the same fragments, with draws
-// of many chunks, of one triangle, of none, overlapping at equal depth (so the order decides).
+// of many chunks, of one triangle, of none, overlapping at equal depth (so the order decides);
+// and so for any order its threads take the draws in (`order`), which must name each once.
 TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
     const int w = 131, h = 77;
     Pcg32 rng(11);
@@ -154,7 +156,7 @@ TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
         std::uint32_t draw, primitive;
         float depth, v;
     };
-    auto render = [&](bool all, unsigned threads) {
+    auto render = [&](bool all, unsigned threads, const std::vector<std::uint32_t>& order = {}) {
         ThreadPool pool(threads);
         raster::Rasterizer r({w, h}, 32, 1, pool);
         std::vector<raster::DrawCall> calls;
@@ -163,7 +165,7 @@ TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
             if (all) calls.push_back({static_cast<std::uint32_t>(d), in});
             else r.draw(static_cast<std::uint32_t>(d), in);
         }
-        if (all) r.draw_all(calls);
+        if (all) r.draw_all(calls, order);
         ImageR32F depth(w, h, 1.0f);
         std::vector<Hit> last(static_cast<std::size_t>(w * h), Hit{~0u, ~0u, 0.0f, 0.0f});
         r.execute(depth, [&](const raster::Fragment& f) {  // each pixel belongs to one tile
@@ -172,11 +174,15 @@ TEST(Rasterizer, DrawAllIsTheSameAsOneDrawAfterAnother) {
         return std::make_pair(depth, last);
     };
     const auto [depth_one, hits_one] = render(false, 2);
-    for (const unsigned threads : {0u, 1u, 2u, 4u}) {
-        const auto [depth_all, hits_all] = render(true, threads);
-        ASSERT_EQ(std::memcmp(depth_one.data(), depth_all.data(), depth_one.bytes()), 0) << threads << " threads";
-        ASSERT_EQ(std::memcmp(hits_one.data(), hits_all.data(), hits_one.size() * sizeof(Hit)), 0) << threads << " threads";
-    }
+    const std::vector<std::vector<std::uint32_t>> orders = {{}, {5, 4, 3, 2, 1, 0}, {3, 0, 5, 1, 4, 2}};
+    for (const unsigned threads : {0u, 1u, 2u, 4u})
+        for (const std::vector<std::uint32_t>& order : orders) {
+            const auto [depth_all, hits_all] = render(true, threads, order);
+            ASSERT_EQ(std::memcmp(depth_one.data(), depth_all.data(), depth_one.bytes()), 0) << threads << " threads, order " << order.size();
+            ASSERT_EQ(std::memcmp(hits_one.data(), hits_all.data(), hits_one.size() * sizeof(Hit)), 0) << threads << " threads";
+        }
+    for (const std::vector<std::uint32_t>& bad : {std::vector<std::uint32_t>{0, 1, 2}, {0, 1, 2, 3, 4, 4}, {0, 1, 2, 3, 4, 6}})
+        EXPECT_THROW(render(true, 2, bad), std::invalid_argument);
 }
 
 // Items whose clipping fans outgrow the room their slab had left move to a new slab whole: every
@@ -305,25 +311,28 @@ std::vector<std::vector<std::uint32_t>> definition_lists(const std::vector<raste
     return expected;
 }
 
-// count_bins and fill_bins give those lists for every thread count and number of ranges.
+// count_bins and fill_bins give those lists for every thread count and number of ranges, and
+// whichever threads made the blocks (the order the pool's threads take the ranges in).
 void expect_definition_lists(const std::vector<raster::SetupTriangle>& tris, const raster::TileGrid& grid, std::size_t block) {
-    const raster::SetupList list = raster::SetupList::of(tris, block);
-    ASSERT_EQ(list.blocks(), (tris.size() + block - 1) / block);
     const std::vector<std::vector<std::uint32_t>> expected = definition_lists(tris, grid, block);
-    for (const unsigned threads : {0u, 1u, 2u, 5u})
-        for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, raster::bin_ranges(list, threads)}) {
-            SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(ranges) + " ranges");
-            ThreadPool pool(threads);
-            raster::BinCount count = raster::count_bins(list, grid, ranges, &pool);
-            const std::uint64_t references = count.references;
-            const raster::Bins bins = raster::fill_bins(list, grid, std::move(count), &pool);
-            ASSERT_EQ(bins.references, references);
-            ASSERT_EQ(bins.refs.size(), references);
-            for (std::size_t t = 0; t < expected.size(); ++t) {
-                const auto got = bins.tile(t);
-                ASSERT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), expected[t]) << "tile " << t;
+    for (const unsigned makers : {1u, 3u}) {
+        const raster::SetupList list = raster::SetupList::of(tris, block, makers);
+        ASSERT_EQ(list.blocks(), (tris.size() + block - 1) / block);
+        for (const unsigned threads : {0u, 1u, 2u, 5u})
+            for (const std::size_t ranges : {std::size_t{1}, std::size_t{3}, std::size_t{16}, std::size_t{40}, raster::bin_ranges(list, threads)}) {
+                SCOPED_TRACE(std::to_string(threads) + " threads, " + std::to_string(ranges) + " ranges, " + std::to_string(makers) + " makers");
+                ThreadPool pool(threads);
+                raster::BinCount count = raster::count_bins(list, grid, ranges, &pool);
+                const std::uint64_t references = count.references;
+                const raster::Bins bins = raster::fill_bins(list, grid, std::move(count), &pool);
+                ASSERT_EQ(bins.references, references);
+                ASSERT_EQ(bins.refs.size(), references);
+                for (std::size_t t = 0; t < expected.size(); ++t) {
+                    const auto got = bins.tile(t);
+                    ASSERT_EQ(std::vector<std::uint32_t>(got.begin(), got.end()), expected[t]) << "tile " << t;
+                }
             }
-        }
+    }
 }
 
 TEST_P(BinningGrids, RangesAndThreadsGiveTheSerialLists) {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/error.hpp"
+#include "pipeline/passes/draw_order.hpp"
 #include "pipeline/passes/geometry_stage.hpp"
 #include "pipeline/passes/passes.hpp"
 #include "pipeline/pass_uniforms.hpp"
@@ -207,10 +208,14 @@ public:
         for (std::size_t d = 0; d < draws; ++d)
             opaque[d] = frame.scene.material_of(frame.scene.meshes[static_cast<std::size_t>(frame.scene.instances[d].mesh)]).alpha_mode !=
                         AlphaMode::Blend;
-        shade_vertices(frame, uniforms, layout, clip, varyings, vertex_memory, opaque);
+        // Each thread takes the draws most likely to be in its tiles' band of rows (draw_order.hpp).
+        const std::vector<std::uint32_t> order = screen_order(frame.scene, uniforms, raster::TileGrid{w, h, frame.settings.tile}.rows());
+        shade_vertices(frame, uniforms, layout, clip, varyings, vertex_memory, opaque, order);
         std::vector<raster::DrawCall> calls;
+        std::vector<std::uint32_t> call_of(draws);  // (draw d's index in calls, where it has one)
         for (std::size_t d = 0; d < draws; ++d) {
             if (!opaque[d]) continue;
+            call_of[d] = static_cast<std::uint32_t>(calls.size());
             const MeshInstance& inst = frame.scene.instances[d];
             const Mesh& mesh = frame.scene.meshes[static_cast<std::size_t>(inst.mesh)];
             const bool cull = frame.settings.cull_back_faces && !uniforms[d].double_sided;
@@ -218,7 +223,10 @@ public:
                              {clip[d], varyings[d], mesh.indices, cull ? raster::CullMode::Back : raster::CullMode::None,
                               periodic_uv(layout, uniforms[d]), raster::front_face_of(inst.mirrored())}});
         }
-        rasterizer.draw_all(calls);
+        std::vector<std::uint32_t> call_order;
+        for (const std::uint32_t d : order)
+            if (opaque[d]) call_order.push_back(call_of[d]);
+        rasterizer.draw_all(calls, call_order);
         // The tiles read the unclipped triangles' corners from `varyings` (raster/setup_list.hpp),
         // which is kept until they are done; the clip positions are not read again.
         calls.clear();

@@ -44,9 +44,10 @@ struct VaryingLayout {
 // (shaders::gbuffer_vertices). clip[d] and varyings[d] (layout.count floats per vertex) are
 // filled for those draws, their bytes counted in `memory` before they are allocated (the
 // caller keeps it as long as them). They are TrivialArrays: std::vector's resize zeroed their
-// 40 bytes per vertex first (the 1 M-triangle grid: 1 % of the G-buffer).
+// 40 bytes per vertex first (the 1 M-triangle grid: 1 % of the G-buffer). The threads take the
+// draws in `order` (every draw once; submission order where empty: draw_order.hpp).
 void shade_vertices(FrameContext& frame, const std::vector<shaders::GBufferUniforms>& uniforms, const VaryingLayout& layout,
                     std::vector<TrivialArray<glm::vec4>>& clip, std::vector<TrivialArray<float>>& varyings, Reservation& memory,
-                    const std::vector<char>& shade = {});
+                    const std::vector<char>& shade = {}, const std::vector<std::uint32_t>& order = {});
 
 }  // namespace tessera
