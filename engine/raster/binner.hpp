@@ -81,7 +81,7 @@ struct BinCount {
 // The ranges for a list on a pool of `threads` workers: up to 16 per worker, of at least 4096
 // triangles each, and never more than the list has blocks (a range is whole blocks). The
 // pool's threads take the ranges in the order of the thread that set up most of each one's
-// triangles (SetupBlock::maker), so that each reads what its own core's cache holds; that
+// triangles (SetupList::maker), so that each reads what its own core's cache holds; that
 // needs ranges fine enough to have one maker each (docs/performance.md, step 50).
 // `tiles`, where given, bounds them by the count's slots (one per range and tile).
 std::size_t bin_ranges(const SetupList& list, unsigned threads, std::size_t tiles = 0);
